@@ -1,0 +1,1 @@
+# thin DDS node

@@ -1,0 +1,7 @@
+add_subdirectory(common)
+add_subdirectory(simworld)
+add_subdirectory(agent)
+add_subdirectory(perception)
+add_subdirectory(groundstation)
+add_subdirectory(integration)
+add_subdirectory(bench)
