@@ -1,11 +1,13 @@
 # Every third-party dependency, found once. All come from Debian 12 packages
 # installed by deploy/install-deps.sh.
 find_package(CycloneDDS REQUIRED)
+find_program(IDLC_EXECUTABLE idlc REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(SQLite3 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 find_package(octomap REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)

@@ -1,12 +1,24 @@
 # swarm_common: shared code without DDS (config, logging, clock, geometry).
 add_library(swarm_common STATIC
   src/config.cpp
+  src/logging.cpp
+  src/shutdown.cpp
+  src/scenario.cpp
 )
 target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog)
+target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
 swarm_target_settings(swarm_common)
 
 # Formation similarity metric (normalized Laplacian, paper Eq. 1).
 add_subdirectory(formation)
 # Ground-truth log format shared by simworld (writer) and evaluation (reader).
 add_subdirectory(truthlog)
+
+# swarm_dds: RAII types over the Cyclone C API, QoS profiles, sample
+# validation. Links the generated message types.
+add_library(swarm_dds STATIC dds/src/entities.cpp dds/src/qos.cpp dds/src/validate.cpp)
+target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
+target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common CycloneDDS::ddsc)
+swarm_target_settings(swarm_dds)
+# Multirotor model (mass, inertia, rotor layout, allocation) for plant and controller.
+add_subdirectory(vehicle)

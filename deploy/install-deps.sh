@@ -14,7 +14,7 @@ packages=(
   coinor-libclp-dev coinor-libosi-dev liboctomap-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   # logging, configuration, command lines, storage
-  libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev libsqlite3-dev
+  libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev libsqlite3-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # process tooling used by the launcher and the integration tests

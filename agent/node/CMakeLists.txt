@@ -1,1 +1,4 @@
-# thin DDS node
+# agent executable: the thin DDS node around the agent's core libraries.
+add_executable(agent main.cpp agent_node.cpp)
+target_link_libraries(agent PRIVATE agent_mission swarm_vehicle swarm_dds CLI11::CLI11)
+swarm_target_settings(agent)

@@ -1,1 +1,4 @@
-# thin DDS node
+# groundstation executable: the thin DDS node around groundstation_core.
+add_executable(groundstation main.cpp dispatch_node.cpp mission_config.cpp)
+target_link_libraries(groundstation PRIVATE swarm_dds CLI11::CLI11)
+swarm_target_settings(groundstation)

@@ -1,0 +1,4 @@
+# The agent's mission state machine (no DDS).
+add_library(agent_mission STATIC src/mission_state.cpp)
+target_include_directories(agent_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+swarm_target_settings(agent_mission)

@@ -1,0 +1,108 @@
+#include "swarm/agent/mission_state.hpp"
+
+namespace swarm::agent {
+
+const char* to_string(MissionState s) {
+  switch (s) {
+    case MissionState::kBoot: return "BOOT";
+    case MissionState::kReady: return "READY";
+    case MissionState::kMissionReceived: return "MISSION_RECEIVED";
+    case MissionState::kTakeoff: return "TAKEOFF";
+    case MissionState::kExecuting: return "EXECUTING";
+    case MissionState::kReturnHome: return "RETURN_HOME";
+    case MissionState::kLanding: return "LANDING";
+    case MissionState::kLanded: return "LANDED";
+    case MissionState::kFailsafe: return "FAILSAFE";
+    case MissionState::kAborted: return "ABORTED";
+  }
+  return "UNKNOWN";
+}
+
+const char* to_string(MissionCommand c) {
+  switch (c) {
+    case MissionCommand::kExecute: return "EXECUTE";
+    case MissionCommand::kAbort: return "ABORT";
+    case MissionCommand::kReturnHome: return "RETURN_HOME";
+    case MissionCommand::kLand: return "LAND";
+  }
+  return "UNKNOWN";
+}
+
+bool MissionStateMachine::go(MissionState next, std::string reason) {
+  if (next == state_) return false;
+  state_ = next;
+  reason_ = std::move(reason);
+  return true;
+}
+
+bool MissionStateMachine::airborne_state() const {
+  switch (state_) {
+    case MissionState::kTakeoff:
+    case MissionState::kExecuting:
+    case MissionState::kReturnHome:
+    case MissionState::kLanding:
+    case MissionState::kFailsafe:
+    case MissionState::kAborted:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool MissionStateMachine::on_mission(uint32_t mission_id) {
+  if (state_ != MissionState::kReady && state_ != MissionState::kMissionReceived) return false;
+  if (mission_id == mission_id_ && state_ == MissionState::kMissionReceived) return false;
+  mission_id_ = mission_id;
+  return go(MissionState::kMissionReceived, "mission " + std::to_string(mission_id) + " received");
+}
+
+bool MissionStateMachine::on_command(uint32_t mission_id, MissionCommand command) {
+  if (mission_id != mission_id_ || mission_id_ == 0) return false;
+  const std::string why = std::string(to_string(command)) + " command";
+  switch (command) {
+    case MissionCommand::kExecute:
+      if (state_ == MissionState::kMissionReceived) return go(MissionState::kTakeoff, why);
+      return false;
+    case MissionCommand::kAbort:
+      if (airborne_state() && state_ != MissionState::kLanding) return go(MissionState::kAborted, why);
+      if (state_ == MissionState::kMissionReceived) return go(MissionState::kReady, why);
+      return false;
+    case MissionCommand::kReturnHome:
+      if (state_ == MissionState::kTakeoff || state_ == MissionState::kExecuting ||
+          state_ == MissionState::kAborted) {
+        return go(MissionState::kReturnHome, why);
+      }
+      return false;
+    case MissionCommand::kLand:
+      if (airborne_state()) return go(MissionState::kLanding, why);
+      return false;
+  }
+  return false;
+}
+
+bool MissionStateMachine::on_tick(const FlightProgress& p) {
+  if (state_ == MissionState::kBoot) {
+    return p.have_state ? go(MissionState::kReady, "own state received") : false;
+  }
+  if (p.inputs_lost && airborne_state() && state_ != MissionState::kFailsafe &&
+      state_ != MissionState::kLanding) {
+    return go(MissionState::kFailsafe, "clock or state lost");
+  }
+  switch (state_) {
+    case MissionState::kTakeoff:
+      return p.takeoff_done ? go(MissionState::kExecuting, "take-off altitude reached") : false;
+    case MissionState::kExecuting:
+      return p.route_done ? go(MissionState::kReturnHome, "route complete") : false;
+    case MissionState::kReturnHome:
+      return p.at_home ? go(MissionState::kLanding, "above home") : false;
+    case MissionState::kFailsafe:
+    case MissionState::kAborted:
+      return p.hover_settled ? go(MissionState::kLanding, "hover settled, landing") : false;
+    case MissionState::kLanding:
+      return p.landed ? go(MissionState::kLanded, "touched down") : false;
+    default:
+      return false;
+  }
+}
+
+}  // namespace swarm::agent

@@ -1,0 +1,323 @@
+#include "agent_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "swarm/dds/convert.hpp"
+
+namespace swarm::agent {
+namespace {
+
+using dds::from_msg;
+using dds::to_msg;
+
+// Longest single wait, so that timers (heartbeat, input timeout) run even
+// when nothing arrives.
+constexpr std::chrono::milliseconds kMaxWaitSlice{50};
+
+dds::SampleLimits limits_for(const Scenario& scenario) {
+  dds::SampleLimits l;
+  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
+  return l;
+}
+
+swarm_msgs_AgentState to_msg(MissionState s) {
+  return static_cast<swarm_msgs_AgentState>(static_cast<int>(s));
+}
+
+std::optional<MissionCommand> command_from_msg(swarm_msgs_CommandKind k) {
+  switch (k) {
+    case swarm_msgs_CMD_EXECUTE: return MissionCommand::kExecute;
+    case swarm_msgs_CMD_ABORT: return MissionCommand::kAbort;
+    case swarm_msgs_CMD_RETURN_HOME: return MissionCommand::kReturnHome;
+    case swarm_msgs_CMD_LAND: return MissionCommand::kLand;
+  }
+  return std::nullopt;
+}
+
+MissionPlan plan_from_msg(const swarm_msgs_Mission& m) {
+  MissionPlan p;
+  p.mission_id = m.mission_id;
+  p.start_time = m.start_time;
+  for (uint32_t i = 0; i < m.waypoints._length; ++i) {
+    const swarm_msgs_Waypoint& w = m.waypoints._buffer[i];
+    p.waypoints.push_back({w.poi_id, from_msg(w.position), w.planned_arrival, w.window_open,
+                           w.window_close, w.service_time});
+  }
+  p.shape = static_cast<int>(m.formation.shape);
+  p.scale = m.formation.scale;
+  for (uint32_t i = 0; i < m.formation.slots._length; ++i) {
+    const swarm_msgs_FormationSlot& s = m.formation.slots._buffer[i];
+    p.slots.push_back({s.uav_id, from_msg(s.offset)});
+  }
+  p.central_uav_id = m.central_uav_id;
+  p.cruise_speed = m.cruise_speed;
+  p.flight_time_budget = m.flight_time_budget;
+  return p;
+}
+
+}  // namespace
+
+// The agent state enumerators must line up with the IDL's.
+static_assert(static_cast<int>(MissionState::kAborted) == swarm_msgs_AGENT_ABORTED);
+static_assert(static_cast<int>(MissionState::kReady) == swarm_msgs_AGENT_READY);
+
+void AgentNodeParams::load(const ConfigNode& node) {
+  node.read("heartbeat_period_s", heartbeat_period_s, Bounds<double>{0.01, 0.9});
+  node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.05, 600.0});
+  node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
+  node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
+  node.reject_unknown_keys();
+}
+
+AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params,
+                     bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown)
+    : id_(uav_id),
+      params_(params),
+      lockstep_(lockstep),
+      shutdown_(shutdown),
+      vehicle_(vehicle::VehicleParams::load_file(scenario.vehicle_file())),
+      participant_(domain_id),
+      clock_topic_(participant_),
+      state_topic_(participant_),
+      depth_topic_(participant_),
+      actuators_topic_(participant_),
+      events_topic_(participant_),
+      odometry_topic_(participant_),
+      trajectory_topic_(participant_),
+      heartbeat_topic_(participant_),
+      mission_topic_(participant_),
+      command_topic_(participant_),
+      clock_reader_(participant_, clock_topic_, limits_for(scenario)),
+      state_reader_(participant_, state_topic_,
+                    lockstep ? dds::QosProfile::kSimStateLockstep : dds::QosProfile::kSimStateRealtime,
+                    limits_for(scenario)),
+      depth_reader_(participant_, depth_topic_,
+                    lockstep ? dds::QosProfile::kDepthLockstep : dds::QosProfile::kDepth,
+                    limits_for(scenario)),
+      events_reader_(participant_, events_topic_, limits_for(scenario)),
+      trajectory_reader_(participant_, trajectory_topic_, limits_for(scenario)),
+      mission_reader_(participant_, mission_topic_, limits_for(scenario)),
+      command_reader_(participant_, command_topic_, limits_for(scenario)),
+      actuators_writer_(participant_, actuators_topic_),
+      odometry_writer_(participant_, odometry_topic_),
+      trajectory_writer_(participant_, trajectory_topic_),
+      heartbeat_writer_(participant_, heartbeat_topic_),
+      wake_(participant_),
+      waitset_(participant_),
+      wall_origin_(std::chrono::steady_clock::now()),
+      rotor_speeds_(static_cast<std::size_t>(vehicle_.rotor_count()), 0.0) {
+  if (id_ < 1 || id_ > scenario.swarm().count) {
+    throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
+                      scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
+  }
+  waitset_.attach(clock_reader_);
+  waitset_.attach(state_reader_);
+  waitset_.attach(depth_reader_);
+  waitset_.attach(events_reader_);
+  waitset_.attach(trajectory_reader_);
+  waitset_.attach(mission_reader_);
+  waitset_.attach(command_reader_);
+  waitset_.attach(wake_);
+  shutdown_.on_signal([this] { wake_.trigger(); });
+  spdlog::info("agent {}: vehicle {} ({} rotors), {} clock", id_, vehicle_.name,
+               vehicle_.rotor_count(), lockstep_ ? "lockstep" : "real-time");
+}
+
+double AgentNode::wall_now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
+}
+
+void AgentNode::take_inputs() {
+  state_reader_.take([&](const swarm_msgs_SimState& s, const dds_sample_info_t&) {
+    if (s.uav_id != id_ || (have_state_ && s.tick < own_.tick)) return;
+    own_.tick = s.tick;
+    own_.stamp = s.stamp;
+    own_.position = from_msg(s.position);
+    own_.velocity = from_msg(s.velocity);
+    own_.orientation_wxyz = {s.orientation.w, s.orientation.x, s.orientation.y, s.orientation.z};
+    own_.angular_velocity = from_msg(s.angular_velocity);
+    own_.flags = s.flags;
+    own_.depth_seq = s.depth_seq;
+    have_state_ = true;
+    last_input_wall_ = wall_now();
+  });
+  depth_reader_.take([&](const swarm_msgs_DepthImage& d, const dds_sample_info_t&) {
+    if (d.uav_id != id_) return;
+    // Perception (issue 5) integrates the frame here.
+    newest_depth_seq_ = std::max(newest_depth_seq_, d.seq);
+  });
+  trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
+    if (t.uav_id == id_) return;
+    uint32_t& seq = peer_trajectory_seq_[t.uav_id];
+    seq = std::max(seq, t.seq);
+  });
+  events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
+    if (e.kind == swarm_msgs_EVENT_SIM_END) sim_ended_ = true;
+    if (e.kind == swarm_msgs_EVENT_FAILED && e.uav_id == id_) {
+      spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, e.detail);
+    }
+  });
+  mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
+    MissionPlan plan = plan_from_msg(m);
+    if (!plan.slot_of(id_)) {
+      spdlog::info("agent {}: mission {} does not include this UAV; ignored", id_, m.mission_id);
+      return;
+    }
+    // Kept until the state machine can take it (it may arrive in BOOT, as
+    // a transient-local sample, before the first state).
+    offered_mission_ = std::move(plan);
+  });
+  command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
+    const auto cmd = command_from_msg(c.kind);
+    if (!cmd || c.seq <= last_command_seq_) return;
+    last_command_seq_ = c.seq;
+    pending_commands_.push_back({c.mission_id, *cmd, c.effective_time, c.seq});
+  });
+  clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+    if (c.tick <= answered_tick_ || (pending_tick_ && c.tick <= pending_tick_->tick)) return;
+    Tick t{c.tick, c.sim_time, c.dt, static_cast<bool>(c.lockstep), {}};
+    for (uint32_t i = 0; i < c.live._length; ++i) t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
+    pending_tick_ = std::move(t);
+    last_input_wall_ = wall_now();
+  });
+}
+
+bool AgentNode::tick_ready(const Tick& tick) {
+  // Lockstep: run tick k only on tick k's own state and depth, and on every
+  // live peer's trajectory as of tick k-1, so that results do not depend on
+  // which message happened to arrive first.
+  if (!have_state_ || own_.tick < tick.tick) return false;
+  if (!tick.lockstep) return true;
+  if (newest_depth_seq_ < own_.depth_seq) return false;
+  bool peers_ready = true;
+  for (const auto& [peer, seq] : tick.live) {
+    if (peer == id_ || seq == 0) continue;
+    auto it = peer_trajectory_seq_.find(peer);
+    if (it == peer_trajectory_seq_.end() || it->second < seq) peers_ready = false;
+  }
+  if (peers_ready) {
+    peer_wait_began_wall_ = -1.0;
+    return true;
+  }
+  if (peer_wait_began_wall_ < 0) peer_wait_began_wall_ = wall_now();
+  if (wall_now() - peer_wait_began_wall_ > params_.peer_sync_timeout_s) {
+    spdlog::warn("agent {}: tick {}: peers' trajectories missing after {} s; planning without them",
+                 id_, tick.tick, params_.peer_sync_timeout_s);
+    peer_wait_began_wall_ = -1.0;
+    return true;
+  }
+  return false;
+}
+
+void AgentNode::apply_due_commands(double now) {
+  auto due = [&](const PendingCommand& c) { return c.effective_time <= now; };
+  for (const PendingCommand& c : pending_commands_) {
+    if (!due(c)) continue;
+    if (fsm_.on_command(c.mission_id, c.command)) {
+      transition_log(to_string(c.command));
+    } else {
+      spdlog::info("agent {}: {} for mission {} ignored in state {}", id_, to_string(c.command),
+                   c.mission_id, to_string(fsm_.state()));
+    }
+  }
+  pending_commands_.erase(std::remove_if(pending_commands_.begin(), pending_commands_.end(), due),
+                          pending_commands_.end());
+}
+
+void AgentNode::run_tick(const Tick& tick) {
+  clock_.update(tick.sim_time);
+  apply_due_commands(tick.sim_time);
+
+  FlightProgress progress;
+  progress.have_state = have_state_;
+  progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
+  if (fsm_.on_tick(progress)) transition_log("tick");
+  if (offered_mission_ && fsm_.on_mission(offered_mission_->mission_id)) {
+    mission_ = std::move(offered_mission_);
+    transition_log("mission");
+    publish_heartbeat();
+  }
+  offered_mission_.reset();
+  if (fsm_.airborne_state()) airborne_time_s_ += tick.dt;
+
+  // Flight control arrives with the geometric controller (issue 4); until
+  // then the motors stay at rest and the UAV stays on the ground.
+  std::fill(rotor_speeds_.begin(), rotor_speeds_.end(), 0.0);
+
+  swarm_msgs_Actuators a{};
+  a.uav_id = id_;
+  a.tick = tick.tick;
+  a.trajectory_seq = trajectory_seq_;
+  a.rotor_speeds._buffer = rotor_speeds_.data();
+  a.rotor_speeds._length = static_cast<uint32_t>(rotor_speeds_.size());
+  a.rotor_speeds._maximum = a.rotor_speeds._length;
+  a.rotor_speeds._release = false;
+  publish_odometry();
+  if (const dds_return_t rc = actuators_writer_.write(a); rc < 0) {
+    spdlog::error("agent {}: writing sim/actuators failed: {}", id_, dds::retcode_text(rc));
+  }
+  answered_tick_ = tick.tick;
+}
+
+void AgentNode::publish_odometry() {
+  swarm_msgs_Odometry o{};
+  o.uav_id = id_;
+  o.stamp = own_.stamp;
+  o.position = to_msg(own_.position);
+  o.velocity = to_msg(own_.velocity);
+  o.orientation = {own_.orientation_wxyz[0], own_.orientation_wxyz[1], own_.orientation_wxyz[2],
+                   own_.orientation_wxyz[3]};
+  o.angular_velocity = to_msg(own_.angular_velocity);
+  if (const dds_return_t rc = odometry_writer_.write(o); rc < 0) {
+    spdlog::error("agent {}: writing swarm/odometry failed: {}", id_, dds::retcode_text(rc));
+  }
+}
+
+void AgentNode::publish_heartbeat() {
+  swarm_msgs_Heartbeat hb{};
+  hb.uav_id = id_;
+  hb.seq = ++heartbeat_seq_;
+  hb.stamp = clock_.valid() ? clock_.now() : 0.0;
+  hb.state = to_msg(fsm_.state());
+  hb.is_central = mission_ && mission_->central_uav_id == id_;
+  hb.mission_id = fsm_.mission_id();
+  hb.flight_time_left = params_.endurance_s - airborne_time_s_;
+  hb.last_tick = answered_tick_;
+  if (const dds_return_t rc = heartbeat_writer_.write(hb); rc < 0) {
+    spdlog::error("agent {}: writing swarm/heartbeat failed: {}", id_, dds::retcode_text(rc));
+  }
+  last_heartbeat_wall_ = wall_now();
+}
+
+void AgentNode::transition_log(const char* cause) {
+  spdlog::info("agent {}: -> {} ({}; {})", id_, to_string(fsm_.state()), fsm_.last_reason(), cause);
+}
+
+int AgentNode::run() {
+  spdlog::info("agent {}: waiting for simworld's clock", id_);
+  publish_heartbeat();
+  while (!shutdown_.requested() && !sim_ended_) {
+    waitset_.wait(kMaxWaitSlice);
+    take_inputs();
+    if (pending_tick_ && tick_ready(*pending_tick_)) {
+      run_tick(*pending_tick_);
+      pending_tick_.reset();
+    }
+    const double wall = wall_now();
+    if (wall - last_heartbeat_wall_ >= params_.heartbeat_period_s) publish_heartbeat();
+    if (fsm_.airborne_state() && wall - last_input_wall_ > params_.input_timeout_s) {
+      FlightProgress lost;
+      lost.have_state = have_state_;
+      lost.inputs_lost = true;
+      if (fsm_.on_tick(lost)) transition_log("input timeout");
+    }
+  }
+  spdlog::info("agent {}: {} in state {}", id_, sim_ended_ ? "simulation ended" : "stopping",
+               to_string(fsm_.state()));
+  return 0;
+}
+
+}  // namespace swarm::agent

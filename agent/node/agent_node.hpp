@@ -1,0 +1,135 @@
+// The agent's DDS node: one per UAV. It answers simworld's clock ticks with
+// rotor commands, publishes odometry, trajectory and heartbeats, and feeds
+// the mission and commands to the state machine. Everything it computes comes
+// from the agent's core libraries; this file only moves samples.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/agent/mission_plan.hpp"
+#include "swarm/agent/mission_state.hpp"
+#include "swarm/common/clock.hpp"
+#include "swarm/common/scenario.hpp"
+#include "swarm/common/shutdown.hpp"
+#include "swarm/dds/entities.hpp"
+#include "swarm/vehicle/vehicle_params.hpp"
+
+namespace swarm::agent {
+
+struct AgentNodeParams {
+  // s (wall): heartbeat period; well inside the 1 s liveliness lease.
+  double heartbeat_period_s = 0.2;
+  // s (wall): no clock or own state for this long while flying -> FAILSAFE.
+  double input_timeout_s = 2.0;
+  // s (wall): how long to wait for the peers' trajectories that a lockstep
+  // tick announces before planning without them (and logging it).
+  double peer_sync_timeout_s = 0.5;
+  // s: flight-time estimate at start (the fleet database refines it later).
+  double endurance_s = 1200.0;
+
+  void load(const ConfigNode& node);
+};
+
+class AgentNode {
+ public:
+  AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params, bool lockstep,
+            uint32_t domain_id, ShutdownSignal& shutdown);
+  // Runs until shutdown or the simulation ends; returns the process exit code.
+  int run();
+
+ private:
+  struct OwnState {
+    uint64_t tick = 0;
+    double stamp = 0.0;
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    Eigen::Vector4d orientation_wxyz{1, 0, 0, 0};
+    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
+    uint8_t flags = 0;
+    uint32_t depth_seq = 0;
+  };
+
+  // One sim/clock sample, copied out of the DDS loan.
+  struct Tick {
+    uint64_t tick = 0;
+    double sim_time = 0.0;
+    double dt = 0.0;
+    bool lockstep = true;
+    std::vector<std::pair<uint16_t, uint32_t>> live;  // uav id, trajectory seq
+  };
+
+  void take_inputs();
+  bool tick_ready(const Tick& tick);
+  void run_tick(const Tick& tick);
+  void apply_due_commands(double now);
+  void publish_heartbeat();
+  void publish_odometry();
+  void transition_log(const char* cause);
+  double wall_now() const;
+
+  uint16_t id_;
+  AgentNodeParams params_;
+  bool lockstep_;
+  ShutdownSignal& shutdown_;
+  vehicle::VehicleParams vehicle_;
+  MissionStateMachine fsm_;
+  std::optional<MissionPlan> mission_;
+  std::optional<MissionPlan> offered_mission_;  // received, not yet taken
+  SimClock clock_;
+
+  dds::Participant participant_;
+  dds::Topic<swarm_msgs_Clock> clock_topic_;
+  dds::Topic<swarm_msgs_SimState> state_topic_;
+  dds::Topic<swarm_msgs_DepthImage> depth_topic_;
+  dds::Topic<swarm_msgs_Actuators> actuators_topic_;
+  dds::Topic<swarm_msgs_SimEvent> events_topic_;
+  dds::Topic<swarm_msgs_Odometry> odometry_topic_;
+  dds::Topic<swarm_msgs_Trajectory> trajectory_topic_;
+  dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic_;
+  dds::Topic<swarm_msgs_Mission> mission_topic_;
+  dds::Topic<swarm_msgs_Command> command_topic_;
+  dds::Reader<swarm_msgs_Clock> clock_reader_;
+  dds::Reader<swarm_msgs_SimState> state_reader_;
+  dds::Reader<swarm_msgs_DepthImage> depth_reader_;
+  dds::Reader<swarm_msgs_SimEvent> events_reader_;
+  dds::Reader<swarm_msgs_Trajectory> trajectory_reader_;
+  dds::Reader<swarm_msgs_Mission> mission_reader_;
+  dds::Reader<swarm_msgs_Command> command_reader_;
+  dds::Writer<swarm_msgs_Actuators> actuators_writer_;
+  dds::Writer<swarm_msgs_Odometry> odometry_writer_;
+  dds::Writer<swarm_msgs_Trajectory> trajectory_writer_;
+  dds::Writer<swarm_msgs_Heartbeat> heartbeat_writer_;
+  dds::GuardCondition wake_;
+  dds::WaitSet waitset_;
+
+  std::chrono::steady_clock::time_point wall_origin_;
+  std::optional<Tick> pending_tick_;  // newest tick not yet answered
+  uint64_t answered_tick_ = 0;
+  OwnState own_;
+  bool have_state_ = false;
+  uint32_t newest_depth_seq_ = 0;
+  std::map<uint16_t, uint32_t> peer_trajectory_seq_;
+  uint32_t trajectory_seq_ = 0;
+  uint32_t heartbeat_seq_ = 0;
+  double last_heartbeat_wall_ = -1e9;
+  double last_input_wall_ = 0.0;
+  double peer_wait_began_wall_ = -1.0;
+  struct PendingCommand {
+    uint32_t mission_id;
+    MissionCommand command;
+    double effective_time;
+    uint32_t seq;
+  };
+  std::vector<PendingCommand> pending_commands_;
+  uint32_t last_command_seq_ = 0;
+  bool sim_ended_ = false;
+  double airborne_time_s_ = 0.0;  // s of simulated flight so far
+  std::vector<double> rotor_speeds_;
+};
+
+}  // namespace swarm::agent

@@ -1,0 +1,60 @@
+// agent: the software of one UAV (state, mission state machine, flight
+// control, swarm link), over DDS.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <optional>
+
+#include "agent_node.hpp"
+#include "swarm/common/logging.hpp"
+
+int main(int argc, char** argv) {
+  // First, before any thread exists (see shutdown.hpp).
+  swarm::ShutdownSignal shutdown;
+
+  CLI::App app{
+      "agent: runs one UAV of the swarm. It answers simworld's clock with rotor commands, "
+      "publishes odometry, its local trajectory and heartbeats keyed by its UAV id, and follows "
+      "the ground station's mission and commands."};
+  int id = 0;
+  std::string config = "config/scenarios/default.yaml";
+  std::string mode = "lockstep";
+  std::optional<int> agents;
+  unsigned domain_id = 0;
+  swarm::LoggingOptions log;
+  app.add_option("-i,--id", id, "UAV id of this agent (1..swarm.count of the scenario)")
+      ->required()
+      ->check(CLI::Range(1, 64));
+  app.add_option("-c,--config", config, "Scenario YAML file (its 'agent' section configures this process)")
+      ->capture_default_str();
+  app.add_option("--agents", agents, "Number of UAVs in the swarm (overrides swarm.count of the scenario)")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--mode", mode, "Clock mode of the simulation: lockstep or realtime (must match simworld)")
+      ->check(CLI::IsMember({"lockstep", "realtime"}))
+      ->capture_default_str();
+  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
+  app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
+      ->capture_default_str();
+  app.add_option("--log-file", log.file, "Also write the log to this file");
+  CLI11_PARSE(app, argc, argv);
+
+  log.process_name = "agent-" + std::to_string(id);
+  try {
+    swarm::setup_logging(log);
+    const swarm::Scenario scenario = swarm::Scenario::load(config, agents);
+    swarm::agent::AgentNodeParams params;
+    params.load(scenario.section("agent"));
+    int code = 0;
+    {
+      swarm::agent::AgentNode node(static_cast<uint16_t>(id), scenario, params, mode == "lockstep",
+                                   domain_id, shutdown);
+      code = node.run();
+    }  // participant deleted here
+    spdlog::shutdown();
+    return code;
+  } catch (const std::exception& e) {
+    spdlog::critical("agent {}: {}", id, e.what());
+    spdlog::shutdown();
+    return 2;
+  }
+}

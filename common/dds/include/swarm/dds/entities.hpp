@@ -1,0 +1,189 @@
+// Small RAII types over the Cyclone DDS C API.
+//
+// The Participant owns the DDS entity tree: deleting it deletes every topic,
+// reader, writer, condition and waitset created from it (Cyclone's examples:
+// one dds_delete of the participant). The other types are handles whose
+// lifetime must not exceed their participant's; they never delete anything.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <chrono>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/dds/error.hpp"
+#include "swarm/dds/qos.hpp"
+#include "swarm/dds/topics.hpp"
+#include "swarm/dds/validate.hpp"
+
+namespace swarm::dds {
+
+class Participant {
+ public:
+  // Joins `domain_id` with the configuration Cyclone finds in CYCLONEDDS_URI.
+  // The project never runs Cyclone unconfigured (NOTES.md: it would pick a
+  // non-loopback interface), so a missing CYCLONEDDS_URI is a start-up error
+  // unless `allow_default_config` is set.
+  explicit Participant(uint32_t domain_id, bool allow_default_config = false);
+  ~Participant();
+  Participant(const Participant&) = delete;
+  Participant& operator=(const Participant&) = delete;
+  Participant(Participant&& other) noexcept;
+  Participant& operator=(Participant&& other) noexcept;
+
+  dds_entity_t handle() const { return handle_; }
+  uint32_t domain_id() const { return domain_id_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+  uint32_t domain_id_ = 0;
+};
+
+// A topic of message type T (see topics.hpp for the names and types).
+template <class T>
+class Topic {
+ public:
+  explicit Topic(const Participant& participant)
+      : handle_(check(dds_create_topic(participant.handle(), TopicTraits<T>::descriptor(),
+                                       TopicTraits<T>::kName, nullptr, nullptr),
+                      std::string("create topic ") + TopicTraits<T>::kName)) {}
+  dds_entity_t handle() const { return handle_; }
+
+ private:
+  dds_entity_t handle_;
+};
+
+template <class T>
+class Writer {
+ public:
+  Writer(const Participant& participant, const Topic<T>& topic, QosProfile profile,
+         const HeartbeatTiming& timing = {}) {
+    QosPtr qos = make_qos(profile, timing);
+    handle_ = check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
+                    std::string("create writer on ") + TopicTraits<T>::kName);
+  }
+  Writer(const Participant& participant, const Topic<T>& topic)
+      : Writer(participant, topic, TopicTraits<T>::kDefaultQos) {}
+
+  // Loop-time call: returns DDS_RETCODE_OK or the failure code, never throws.
+  dds_return_t write(const T& sample) const { return dds_write(handle_, &sample); }
+  // Marks the sample's instance as gone (e.g. an agent shutting down).
+  dds_return_t dispose(const T& sample) const { return dds_dispose(handle_, &sample); }
+
+  // Number of readers currently matched; negative on error.
+  int32_t matched_readers() const {
+    dds_publication_matched_status_t st;
+    const dds_return_t rc = dds_get_publication_matched_status(handle_, &st);
+    return rc < 0 ? rc : static_cast<int32_t>(st.current_count);
+  }
+  dds_entity_t handle() const { return handle_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+// A reader that validates every sample it hands out: samples failing
+// `validate_sample` (topics.hpp, validate.hpp) are counted and dropped, never
+// passed to the application.
+template <class T>
+class Reader {
+ public:
+  // Most samples handed out by one take/read call.
+  static constexpr uint32_t kMaxBatch = 64;
+
+  Reader(const Participant& participant, const Topic<T>& topic, QosProfile profile,
+         SampleLimits limits, const HeartbeatTiming& timing = {})
+      : limits_(std::move(limits)) {
+    QosPtr qos = make_qos(profile, timing);
+    handle_ = check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr),
+                    std::string("create reader on ") + TopicTraits<T>::kName);
+  }
+  Reader(const Participant& participant, const Topic<T>& topic, SampleLimits limits)
+      : Reader(participant, topic, TopicTraits<T>::kDefaultQos, std::move(limits)) {}
+
+  // Takes up to kMaxBatch samples and calls on_sample(const T&,
+  // const dds_sample_info_t&) for each valid one. Returns the number of
+  // samples passed to on_sample, or a negative DDS return code.
+  template <class F>
+  int take(F&& on_sample) {
+    return access(true, DDS_ANY_STATE, std::forward<F>(on_sample));
+  }
+  // Like take, but leaves the samples in the reader (marked read); only
+  // samples not read before are passed on.
+  template <class F>
+  int read_new(F&& on_sample) {
+    return access(false, DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE | DDS_ANY_INSTANCE_STATE,
+                  std::forward<F>(on_sample));
+  }
+
+  const RejectCounter& rejects() const { return rejects_; }
+  dds_entity_t handle() const { return handle_; }
+  const SampleLimits& limits() const { return limits_; }
+
+ private:
+  template <class F>
+  int access(bool take, uint32_t mask, F&& on_sample) {
+    void* samples[kMaxBatch] = {};
+    dds_sample_info_t infos[kMaxBatch];
+    const dds_return_t n = take ? dds_take_mask_wl(handle_, samples, infos, kMaxBatch, mask)
+                                : dds_read_mask_wl(handle_, samples, infos, kMaxBatch, mask);
+    if (n < 0) return n;
+    int delivered = 0;
+    for (int i = 0; i < n; ++i) {
+      if (!infos[i].valid_data) continue;  // instance state changes only
+      const T& sample = *static_cast<const T*>(samples[i]);
+      if (auto reason = validate_sample(sample, limits_)) {
+        rejects_.record(TopicTraits<T>::kName, *reason);
+        continue;
+      }
+      on_sample(sample, infos[i]);
+      ++delivered;
+    }
+    const dds_return_t rc = dds_return_loan(handle_, samples, n);
+    return rc < 0 ? rc : delivered;
+  }
+
+  dds_entity_t handle_ = 0;
+  SampleLimits limits_;
+  RejectCounter rejects_;
+};
+
+// Wakes a WaitSet from another thread (e.g. the signal handler thread).
+class GuardCondition {
+ public:
+  explicit GuardCondition(const Participant& participant);
+  void trigger() const;  // thread-safe
+  void reset() const;
+  bool triggered() const;
+  dds_entity_t handle() const { return handle_; }
+
+ private:
+  dds_entity_t handle_ = 0;
+};
+
+// Blocks until data arrives on attached readers or a guard condition fires.
+class WaitSet {
+ public:
+  explicit WaitSet(const Participant& participant);
+  // Wakes when the reader holds samples not yet read.
+  template <class T>
+  void attach(const Reader<T>& reader) {
+    const dds_entity_t cond = check(
+        dds_create_readcondition(reader.handle(), DDS_NOT_READ_SAMPLE_STATE | DDS_ANY_VIEW_STATE |
+                                                      DDS_ANY_INSTANCE_STATE),
+        std::string("create read condition on ") + TopicTraits<T>::kName);
+    attach_entity(cond);
+  }
+  void attach(const GuardCondition& guard) { attach_entity(guard.handle()); }
+  // Returns the number of triggered conditions (0 on timeout) or a negative
+  // DDS return code.
+  int wait(std::chrono::nanoseconds timeout) const;
+
+ private:
+  void attach_entity(dds_entity_t entity);
+  dds_entity_t handle_ = 0;
+};
+
+}  // namespace swarm::dds

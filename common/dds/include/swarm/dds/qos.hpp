@@ -1,0 +1,46 @@
+// The named QoS profiles of DESIGN.md, one per topic role.
+#pragma once
+
+#include <dds/dds.h>
+
+#include <memory>
+
+namespace swarm::dds {
+
+enum class QosProfile {
+  kOdometry,         // swarm/odometry: best-effort, keep-last 1, volatile
+  kTrajectory,       // swarm/trajectory: reliable, keep-last 1
+  kHeartbeat,        // swarm/heartbeat: reliable, keep-last 1, liveliness + deadline
+  kMission,          // gs/mission: reliable, transient-local, keep-last 1
+  kCommand,          // gs/command: reliable, transient-local, keep-last 1
+  kClock,            // sim/clock: reliable, keep-last 1
+  kSimStateLockstep, // sim/state in lockstep: reliable, keep-last 1 per UAV
+  kSimStateRealtime, // sim/state in real time: best-effort, keep-last 1
+  kDepth,            // sim/depth in real time: best-effort, keep-last 1
+  kDepthLockstep,    // sim/depth in lockstep: reliable, keep-last 1 (agents wait for it)
+  kActuators,        // sim/actuators: reliable, keep-last 1 per UAV
+  kEvents,           // sim/events: reliable, keep-all (bounded by resource limits)
+};
+
+const char* to_string(QosProfile profile);
+
+// Timing parameters of the heartbeat profile (DESIGN.md: lease about 1 s).
+struct HeartbeatTiming {
+  double liveliness_lease_s = 1.0;  // automatic liveliness lease
+  double deadline_s = 1.0;          // max period between heartbeats per instance
+};
+
+// Most sim/events samples a reader buffers before the writer blocks
+// (reliable keep-all needs a bound; one mission produces far fewer).
+inline constexpr int kEventsMaxBuffered = 4096;
+
+struct QosDeleter {
+  void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
+};
+using QosPtr = std::unique_ptr<dds_qos_t, QosDeleter>;
+
+// Builds the QoS of a profile; the same object is used for the writer and
+// the reader side so that they always match.
+QosPtr make_qos(QosProfile profile, const HeartbeatTiming& timing = {});
+
+}  // namespace swarm::dds

@@ -1,0 +1,233 @@
+#include "swarm/dds/validate.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <sstream>
+
+namespace swarm::dds {
+namespace {
+
+// Log the first few rejects of a topic in full, then one in this many.
+constexpr uint64_t kRejectLogBurst = 5;
+constexpr uint64_t kRejectLogEvery = 100;
+
+// Collects the first problem found; each check is a no-op once one failed.
+class Check {
+ public:
+  explicit Check(const SampleLimits& l) : l_(l) {}
+
+  Check& finite(const char* field, double v) {
+    if (!bad_ && !std::isfinite(v)) fail(field, "is not finite", v);
+    return *this;
+  }
+  Check& range(const char* field, double v, double lo, double hi) {
+    finite(field, v);
+    if (!bad_ && (v < lo || v > hi)) {
+      std::ostringstream s;
+      s << "is outside [" << lo << ", " << hi << "]";
+      fail(field, s.str(), v);
+    }
+    return *this;
+  }
+  Check& time(const char* field, double v) { return range(field, v, 0.0, l_.max_time_s); }
+  Check& position(const char* field, const swarm_msgs_Vec3& p) {
+    const double m = l_.max_abs_position_m;
+    return range(field, p.x, -m, m).range(field, p.y, -m, m).range(field, p.z, -m, m);
+  }
+  Check& velocity(const char* field, const swarm_msgs_Vec3& v) {
+    finite(field, v.x).finite(field, v.y).finite(field, v.z);
+    if (!bad_) range(field, std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z), 0.0, l_.max_speed_mps);
+    return *this;
+  }
+  Check& rate(const char* field, const swarm_msgs_Vec3& w) {
+    const double m = l_.max_angular_rate_rps;
+    return range(field, w.x, -m, m).range(field, w.y, -m, m).range(field, w.z, -m, m);
+  }
+  Check& quaternion(const char* field, const swarm_msgs_Quat& q) {
+    finite(field, q.w).finite(field, q.x).finite(field, q.y).finite(field, q.z);
+    if (!bad_) {
+      const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
+      if (std::abs(n2 - 1.0) > l_.quaternion_norm_tolerance) fail(field, "is not a unit quaternion", n2);
+    }
+    return *this;
+  }
+  Check& uav_id(const char* field, uint16_t id, bool zero_allowed = false) {
+    if (!bad_ && !(id >= 1 && id <= l_.max_uav_id) && !(zero_allowed && id == 0)) {
+      fail(field, "is not a known UAV id (1.." + std::to_string(l_.max_uav_id) + ")", id);
+    }
+    return *this;
+  }
+  Check& that(bool ok, const char* field, const std::string& what) {
+    if (!bad_ && !ok) {
+      bad_ = true;
+      reason_ = std::string(field) + " " + what;
+    }
+    return *this;
+  }
+  template <class E>
+  Check& enumeration(const char* field, E v, E last) {
+    return that(static_cast<int>(v) >= 0 && static_cast<int>(v) <= static_cast<int>(last), field,
+                "is not a known enumerator (" + std::to_string(static_cast<int>(v)) + ")");
+  }
+
+  std::optional<std::string> result() const {
+    return bad_ ? std::optional<std::string>(reason_) : std::nullopt;
+  }
+
+ private:
+  void fail(const char* field, const std::string& what, double v) {
+    bad_ = true;
+    std::ostringstream s;
+    s << field << " " << what << " (value " << v << ")";
+    reason_ = s.str();
+  }
+
+  const SampleLimits& l_;
+  bool bad_ = false;
+  std::string reason_;
+};
+
+}  // namespace
+
+std::optional<std::string> validate_sample(const swarm_msgs_Odometry& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp).position("position", s.position);
+  c.velocity("velocity", s.velocity).quaternion("orientation", s.orientation);
+  c.rate("angular_velocity", s.angular_velocity);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Trajectory& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id).time("start_time", s.start_time);
+  c.range("knot_interval", s.knot_interval, 1e-3, 10.0);
+  c.that(s.degree >= 1 && s.degree <= 7, "degree", "must be in [1, 7]");
+  c.that(s.control_points._length <= swarm_msgs_MAX_CONTROL_POINTS, "control_points",
+         "exceeds the bound");
+  c.that(s.control_points._length > s.degree, "control_points", "must outnumber the degree");
+  for (uint32_t i = 0; i < s.control_points._length; ++i) {
+    c.position("control_points[i]", s.control_points._buffer[i]);
+  }
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Heartbeat& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp);
+  c.enumeration("state", s.state, swarm_msgs_AGENT_ABORTED);
+  c.range("flight_time_left", s.flight_time_left, -l.max_time_s, l.max_time_s);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Mission& s, const SampleLimits& l) {
+  Check c(l);
+  c.that(s.mission_id > 0, "mission_id", "must be > 0");
+  c.time("start_time", s.start_time);
+  c.that(s.waypoints._length >= 1 && s.waypoints._length <= swarm_msgs_MAX_WAYPOINTS,
+         "waypoints", "must hold 1.." + std::to_string(swarm_msgs_MAX_WAYPOINTS) + " entries");
+  for (uint32_t i = 0; i < s.waypoints._length; ++i) {
+    const swarm_msgs_Waypoint& w = s.waypoints._buffer[i];
+    c.position("waypoints[i].position", w.position);
+    c.time("waypoints[i].planned_arrival", w.planned_arrival);
+    c.time("waypoints[i].window_open", w.window_open).time("waypoints[i].window_close", w.window_close);
+    c.that(w.window_open <= w.window_close, "waypoints[i]", "window closes before it opens");
+    c.range("waypoints[i].service_time", w.service_time, 0.0, l.max_time_s);
+  }
+  c.enumeration("formation.shape", s.formation.shape, swarm_msgs_SHAPE_CUSTOM);
+  c.range("formation.scale", s.formation.scale, 0.0, l.max_abs_position_m);
+  c.that(s.formation.slots._length >= 1 && s.formation.slots._length <= swarm_msgs_MAX_UAVS,
+         "formation.slots", "must hold 1.." + std::to_string(swarm_msgs_MAX_UAVS) + " entries");
+  bool central_in_slots = false;
+  for (uint32_t i = 0; i < s.formation.slots._length; ++i) {
+    const swarm_msgs_FormationSlot& slot = s.formation.slots._buffer[i];
+    c.uav_id("formation.slots[i].uav_id", slot.uav_id).position("formation.slots[i].offset", slot.offset);
+    for (uint32_t j = 0; j < i; ++j) {
+      c.that(s.formation.slots._buffer[j].uav_id != slot.uav_id, "formation.slots",
+             "assigns UAV " + std::to_string(slot.uav_id) + " twice");
+    }
+    central_in_slots = central_in_slots || slot.uav_id == s.central_uav_id;
+  }
+  c.uav_id("central_uav_id", s.central_uav_id);
+  c.that(central_in_slots, "central_uav_id", "is not one of the formation's slots");
+  c.range("cruise_speed", s.cruise_speed, 1e-3, l.max_speed_mps);
+  c.range("flight_time_budget", s.flight_time_budget, 0.0, l.max_time_s);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Command& s, const SampleLimits& l) {
+  Check c(l);
+  c.that(s.mission_id > 0, "mission_id", "must be > 0");
+  c.enumeration("kind", s.kind, swarm_msgs_CMD_LAND);
+  c.time("issue_time", s.issue_time).time("effective_time", s.effective_time);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Clock& s, const SampleLimits& l) {
+  Check c(l);
+  c.that(s.tick >= 1, "tick", "must be >= 1");
+  c.time("sim_time", s.sim_time).range("dt", s.dt, 1e-5, 1.0);
+  c.that(s.live._length <= swarm_msgs_MAX_UAVS, "live", "exceeds the bound");
+  for (uint32_t i = 0; i < s.live._length; ++i) c.uav_id("live[i].uav_id", s.live._buffer[i].uav_id);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_SimState& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp).position("position", s.position);
+  c.velocity("velocity", s.velocity).quaternion("orientation", s.orientation);
+  c.rate("angular_velocity", s.angular_velocity);
+  // Specific force bound: 100 g covers any crash transient.
+  constexpr double kMaxSpecificForce = 100.0 * 9.81;
+  c.range("specific_force.x", s.specific_force.x, -kMaxSpecificForce, kMaxSpecificForce);
+  c.range("specific_force.y", s.specific_force.y, -kMaxSpecificForce, kMaxSpecificForce);
+  c.range("specific_force.z", s.specific_force.z, -kMaxSpecificForce, kMaxSpecificForce);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_DepthImage& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp);
+  c.that(s.width > 0 && s.height > 0, "width/height", "must be positive");
+  c.that(static_cast<uint64_t>(s.width) * s.height == s.depth_mm._length, "depth_mm",
+         "length does not equal width * height");
+  c.range("fx", s.fx, 1.0, 1e5).range("fy", s.fy, 1.0, 1e5);
+  c.range("cx", s.cx, 0.0, s.width).range("cy", s.cy, 0.0, s.height);
+  c.position("camera_position", s.camera_position).quaternion("camera_orientation", s.camera_orientation);
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_Actuators& s, const SampleLimits& l) {
+  Check c(l);
+  c.uav_id("uav_id", s.uav_id);
+  c.that(s.rotor_speeds._length >= 1 && s.rotor_speeds._length <= swarm_msgs_MAX_ROTORS,
+         "rotor_speeds", "must hold 1.." + std::to_string(swarm_msgs_MAX_ROTORS) + " entries");
+  for (uint32_t i = 0; i < s.rotor_speeds._length; ++i) {
+    c.range("rotor_speeds[i]", s.rotor_speeds._buffer[i], 0.0, l.max_rotor_speed_rps);
+  }
+  return c.result();
+}
+
+std::optional<std::string> validate_sample(const swarm_msgs_SimEvent& s, const SampleLimits& l) {
+  Check c(l);
+  c.time("stamp", s.stamp).enumeration("kind", s.kind, swarm_msgs_EVENT_SIM_END);
+  c.uav_id("uav_id", s.uav_id, true).uav_id("other_uav_id", s.other_uav_id, true);
+  c.position("position", s.position);
+  return c.result();
+}
+
+void RejectCounter::record(const char* topic, const std::string& reason) {
+  const uint64_t n = ++per_topic_[topic];
+  ++total_;
+  last_reason_ = reason;
+  if (n <= kRejectLogBurst || n % kRejectLogEvery == 0) {
+    spdlog::warn("rejected sample #{} on {}: {}", n, topic, reason);
+  }
+}
+
+uint64_t RejectCounter::count(const std::string& topic) const {
+  auto it = per_topic_.find(topic);
+  return it == per_topic_.end() ? 0 : it->second;
+}
+
+}  // namespace swarm::dds

@@ -1,0 +1,142 @@
+#!/usr/bin/env bash
+# Starts one local swarm: simworld, groundstation and N agents, all on the
+# loopback interface (deploy/cyclonedds/local.xml), one log file per process
+# in the run directory. Stops everything on Ctrl-C, or when the mission ends
+# (groundstation exits) or the simulation ends (simworld exits). Exit code 0
+# only if every process exited 0.
+set -uo pipefail
+
+usage() {
+  cat <<'USAGE'
+Usage: deploy/launch_local.sh --agents N [options]
+
+  --agents N         number of agent processes (UAV ids 1..N)          (required)
+  --config FILE      scenario YAML          (default: config/scenarios/default.yaml)
+  --run-dir DIR      where logs, truth log and report go (default: runs/<timestamp>)
+  --mode MODE        lockstep or realtime                          (default: lockstep)
+  --duration S       cap on simulated seconds (overrides simworld.max_duration_s)
+  --domain-id D      DDS domain id                                        (default: 0)
+  --build-dir DIR    where the executables are                  (default: build/bin)
+  --log-level LEVEL  trace, debug, info, warn, error                    (default: info)
+  -h, --help         this text
+
+Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
+pids (name pid per line), truth/ (ground-truth log), report.md.
+USAGE
+}
+
+repo="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+agents=""
+config="$repo/config/scenarios/default.yaml"
+run_dir=""
+mode="lockstep"
+duration=""
+domain_id=0
+bin_dir="$repo/build/bin"
+log_level="info"
+
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --agents) agents="${2:-}"; shift 2 ;;
+    --config) config="${2:-}"; shift 2 ;;
+    --run-dir) run_dir="${2:-}"; shift 2 ;;
+    --mode) mode="${2:-}"; shift 2 ;;
+    --duration) duration="${2:-}"; shift 2 ;;
+    --domain-id) domain_id="${2:-}"; shift 2 ;;
+    --build-dir) bin_dir="${2:-}"; shift 2 ;;
+    --log-level) log_level="${2:-}"; shift 2 ;;
+    -h|--help) usage; exit 0 ;;
+    *) echo "launch_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+
+if ! [[ "$agents" =~ ^[0-9]+$ ]] || [ "$agents" -lt 1 ] || [ "$agents" -gt 64 ]; then
+  echo "launch_local.sh: --agents must be a number from 1 to 64 (got '${agents}')" >&2; exit 2
+fi
+if [ "$mode" != lockstep ] && [ "$mode" != realtime ]; then
+  echo "launch_local.sh: --mode must be lockstep or realtime (got '$mode')" >&2; exit 2
+fi
+[ -f "$config" ] || { echo "launch_local.sh: scenario file '$config' not found" >&2; exit 2; }
+for exe in simworld agent groundstation; do
+  [ -x "$bin_dir/$exe" ] || { echo "launch_local.sh: $bin_dir/$exe not found; build first (see README)" >&2; exit 2; }
+done
+config="$(cd "$(dirname "$config")" && pwd)/$(basename "$config")"
+[ -n "$run_dir" ] || run_dir="$repo/runs/$(date +%Y%m%d-%H%M%S)"
+mkdir -p "$run_dir" || { echo "launch_local.sh: cannot create run directory '$run_dir'" >&2; exit 2; }
+run_dir="$(cd "$run_dir" && pwd)"
+
+# Loopback only (DESIGN.md, "Local networking rule").
+export CYCLONEDDS_URI="file://$repo/deploy/cyclonedds/local.xml"
+
+common=(--config "$config" --agents "$agents" --domain-id "$domain_id" --log-level "$log_level")
+declare -A name_of=()
+pids=()
+: > "$run_dir/pids"
+
+start() {  # start NAME LOGFILE CMD...
+  local name="$1" log="$2"; shift 2
+  "$@" > "$log" 2>&1 &
+  local pid=$!
+  name_of[$pid]="$name"
+  pids+=("$pid")
+  echo "$name $pid" >> "$run_dir/pids"
+}
+
+sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
+[ -n "$duration" ] && sim_args+=(--duration "$duration")
+start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
+for id in $(seq 1 "$agents"); do
+  start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}"
+done
+start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
+echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode); logs in $run_dir"
+
+declare -A status_of=()
+stopping=0
+# Grace period for a clean shutdown after SIGTERM, then SIGKILL.
+shutdown_grace_s=10
+stop_all() {
+  [ "$stopping" -eq 1 ] && return
+  stopping=1
+  local alive=()
+  for pid in "${pids[@]}"; do
+    if [ -z "${status_of[$pid]:-}" ]; then kill -TERM "$pid" 2>/dev/null; alive+=("$pid"); fi
+  done
+  # Watchdog: whatever has not stopped after the grace period is killed.
+  ( sleep "$shutdown_grace_s"
+    for pid in "${alive[@]}"; do
+      kill -0 "$pid" 2>/dev/null && { echo "launch_local.sh: pid $pid did not stop within ${shutdown_grace_s} s, killing it"; kill -KILL "$pid" 2>/dev/null; }
+    done ) &
+  watchdog=$!
+}
+trap 'echo "launch_local.sh: interrupted, stopping all processes"; stop_all' INT TERM
+
+watchdog=""
+while :; do
+  alive=()
+  for pid in "${pids[@]}"; do [ -n "${status_of[$pid]:-}" ] || alive+=("$pid"); done
+  [ "${#alive[@]}" -eq 0 ] && break
+  finished=""
+  wait -n -p finished "${alive[@]}" 2>/dev/null
+  rc=$?
+  if [ -n "$finished" ]; then
+    status_of[$finished]=$rc
+    name="${name_of[$finished]}"
+    echo "launch_local.sh: $name (pid $finished) exited with code $rc"
+    if [ "$stopping" -eq 0 ] && { [ "$name" = groundstation ] || [ "$name" = simworld ]; }; then
+      echo "launch_local.sh: $name finished, stopping the others"
+      stop_all
+    fi
+  fi
+done
+[ -n "$watchdog" ] && kill "$watchdog" 2>/dev/null
+
+failed=0
+for pid in "${pids[@]}"; do
+  if [ "${status_of[$pid]}" -ne 0 ]; then
+    failed=1
+    echo "launch_local.sh: FAILED: ${name_of[$pid]} exited with code ${status_of[$pid]} (log: $run_dir/${name_of[$pid]}.log)"
+  fi
+done
+[ -f "$run_dir/report.md" ] && echo "launch_local.sh: mission report: $run_dir/report.md"
+exit $failed

@@ -1,0 +1,264 @@
+#include "dispatch_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <fstream>
+#include <sstream>
+
+#include "swarm/dds/convert.hpp"
+
+namespace swarm::groundstation {
+namespace {
+
+constexpr std::chrono::milliseconds kMaxWaitSlice{100};
+
+dds::SampleLimits limits_for(const Scenario& scenario) {
+  dds::SampleLimits l;
+  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
+  return l;
+}
+
+const char* state_name(swarm_msgs_AgentState s) {
+  static_assert(swarm_msgs_AGENT_ABORTED == 9, "keep state names in step with swarm.idl");
+  constexpr const char* kNames[] = {"BOOT",        "READY",   "MISSION_RECEIVED", "TAKEOFF",
+                                    "EXECUTING",   "RETURN_HOME", "LANDING",      "LANDED",
+                                    "FAILSAFE",    "ABORTED"};
+  const int i = static_cast<int>(s);
+  return i >= 0 && i <= 9 ? kNames[i] : "UNKNOWN";
+}
+
+}  // namespace
+
+const char* to_string(MissionOutcome o) {
+  switch (o) {
+    case MissionOutcome::kCompleted: return "completed";
+    case MissionOutcome::kIncomplete: return "incomplete";
+    case MissionOutcome::kInterrupted: return "interrupted";
+    case MissionOutcome::kNotStarted: return "not started";
+  }
+  return "unknown";
+}
+
+DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, DispatchParams params,
+                           uint32_t domain_id, ShutdownSignal& shutdown)
+    : scenario_(scenario),
+      mission_(std::move(mission)),
+      params_(params),
+      shutdown_(shutdown),
+      ids_(scenario.swarm().ids()),
+      participant_(domain_id),
+      mission_topic_(participant_),
+      command_topic_(participant_),
+      heartbeat_topic_(participant_),
+      clock_topic_(participant_),
+      events_topic_(participant_),
+      mission_writer_(participant_, mission_topic_),
+      command_writer_(participant_, command_topic_),
+      heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
+      clock_reader_(participant_, clock_topic_, limits_for(scenario)),
+      events_reader_(participant_, events_topic_, limits_for(scenario)),
+      wake_(participant_),
+      waitset_(participant_),
+      wall_origin_(std::chrono::steady_clock::now()) {
+  for (uint16_t id : ids_) agents_[id] = AgentStatus{};
+  waitset_.attach(heartbeat_reader_);
+  waitset_.attach(clock_reader_);
+  waitset_.attach(events_reader_);
+  waitset_.attach(wake_);
+  shutdown_.on_signal([this] { wake_.trigger(); });
+  build_mission_sample();
+}
+
+double DispatchNode::wall_now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
+}
+
+void DispatchNode::build_mission_sample() {
+  const Eigen::Vector3d home = scenario_.home();
+  // Slots follow the spawn rule, so that the swarm takes off in formation.
+  const std::vector<SpawnPose> spawns = ring_spawn_layout(scenario_.swarm(), home);
+  auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open, double close) {
+    swarm_msgs_Waypoint w{};
+    w.poi_id = poi;
+    w.position = dds::to_msg(p);
+    w.window_open = open;
+    w.window_close = close;
+    w.service_time = service;
+    waypoints_.push_back(w);
+  };
+  constexpr double kOpenEnded = 1.0e6;  // s, "no window" (SampleLimits::max_time_s)
+  add(0, home, 0.0, 0.0, kOpenEnded);
+  // Planned arrivals at cruise speed along straight legs; the agents' global
+  // reference (issue 4) re-times them within the windows.
+  double t = 0.0;
+  Eigen::Vector3d prev = home;
+  for (const RouteWaypoint& w : mission_.waypoints) {
+    t += (w.position - prev).norm() / mission_.cruise_speed_mps;
+    add(w.poi_id, w.position, w.service_time_s, w.window_open_s, w.window_close_s);
+    waypoints_.back().planned_arrival = std::max(t, w.window_open_s);
+    t = waypoints_.back().planned_arrival + w.service_time_s;
+    prev = w.position;
+  }
+  add(0, home, 0.0, 0.0, kOpenEnded);
+  waypoints_.back().planned_arrival = t + (home - prev).norm() / mission_.cruise_speed_mps;
+
+  for (const SpawnPose& p : spawns) {
+    slots_.push_back({p.uav_id, dds::to_msg(p.position - home)});
+  }
+  sample_.mission_id = mission_.mission_id;
+  sample_.start_time = 0.0;
+  sample_.waypoints = {static_cast<uint32_t>(waypoints_.size()), static_cast<uint32_t>(waypoints_.size()),
+                       waypoints_.data(), false};
+  sample_.formation.shape = swarm_msgs_SHAPE_CUSTOM;
+  sample_.formation.scale = mission_.formation_scale_m;
+  sample_.formation.slots = {static_cast<uint32_t>(slots_.size()), static_cast<uint32_t>(slots_.size()),
+                             slots_.data(), false};
+  sample_.central_uav_id = scenario_.swarm().central_id;
+  sample_.cruise_speed = mission_.cruise_speed_mps;
+  sample_.flight_time_budget = mission_.flight_time_budget_s;
+}
+
+void DispatchNode::take_inputs() {
+  const double wall = wall_now();
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
+    AgentStatus& a = agents_[hb.uav_id];
+    if (a.state != hb.state) {
+      spdlog::info("groundstation: agent {} is {}", hb.uav_id, state_name(hb.state));
+    }
+    a.state = hb.state;
+    a.mission_id = hb.mission_id;
+    a.is_central = hb.is_central;
+    a.last_heartbeat_wall = wall;
+  });
+  clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+    sim_time_ = std::max(sim_time_, c.sim_time);
+    have_clock_ = true;
+  });
+  events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
+    std::ostringstream line;
+    line << "t=" << e.stamp << " s kind=" << static_cast<int>(e.kind) << " uav=" << e.uav_id
+         << " other=" << e.other_uav_id << " obstacle=" << e.obstacle_index << " " << e.detail;
+    event_lines_.push_back(line.str());
+    switch (e.kind) {
+      case swarm_msgs_EVENT_SIM_END: sim_ended_ = true; break;
+      case swarm_msgs_EVENT_FAILED:
+        if (agents_.count(e.uav_id)) agents_[e.uav_id].failed = true;
+        spdlog::warn("groundstation: simworld declared agent {} failed: {}", e.uav_id, e.detail);
+        break;
+      case swarm_msgs_EVENT_COLLISION_OBSTACLE:
+      case swarm_msgs_EVENT_COLLISION_UAV:
+      case swarm_msgs_EVENT_COLLISION_GROUND:
+        ++collisions_;
+        spdlog::warn("groundstation: collision reported: {}", line.str());
+        break;
+      default: break;
+    }
+  });
+  for (auto& [id, a] : agents_) {
+    if (!a.failed && a.last_heartbeat_wall >= 0 && wall - a.last_heartbeat_wall > params_.heartbeat_timeout_s) {
+      a.failed = true;
+      spdlog::warn("groundstation: agent {} lost (no heartbeat for {} s)", id, params_.heartbeat_timeout_s);
+    }
+  }
+}
+
+bool DispatchNode::all_have_mission() const {
+  for (const auto& [id, a] : agents_) {
+    if (a.failed) continue;
+    if (a.mission_id != mission_.mission_id || a.state != swarm_msgs_AGENT_MISSION_RECEIVED) return false;
+  }
+  return true;
+}
+
+bool DispatchNode::all_done() const {
+  bool any_alive = false;
+  for (const auto& [id, a] : agents_) {
+    if (a.failed) continue;
+    any_alive = true;
+    if (a.state != swarm_msgs_AGENT_LANDED) return false;
+  }
+  return any_alive;
+}
+
+void DispatchNode::send_command(swarm_msgs_CommandKind kind) {
+  swarm_msgs_Command c{};
+  c.mission_id = mission_.mission_id;
+  c.kind = kind;
+  c.issue_time = sim_time_;
+  c.effective_time = sim_time_ + params_.execute_margin_s;
+  c.seq = ++command_seq_;
+  if (const dds_return_t rc = command_writer_.write(c); rc < 0) {
+    spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
+  }
+  if (kind == swarm_msgs_CMD_EXECUTE) execute_sim_time_ = c.effective_time;
+}
+
+void DispatchNode::print_progress() {
+  std::ostringstream s;
+  for (const auto& [id, a] : agents_) {
+    s << " " << id << (a.is_central ? "*" : "") << ":" << (a.failed ? "LOST" : state_name(a.state));
+  }
+  spdlog::info("groundstation: t={:.1f} s, collisions {}, agents{}", sim_time_, collisions_, s.str());
+}
+
+MissionOutcome DispatchNode::run(const std::string& report_path) {
+  spdlog::info("groundstation: publishing mission {} ({} waypoints incl. home) to {} agents",
+               mission_.mission_id, waypoints_.size(), ids_.size());
+  if (const dds_return_t rc = mission_writer_.write(sample_); rc < 0) {
+    throw dds::DdsError("publish gs/mission", rc);
+  }
+  const double ready_deadline = wall_now() + params_.ready_timeout_s;
+  MissionOutcome outcome = MissionOutcome::kNotStarted;
+  double next_progress = wall_now() + params_.progress_period_s;
+  while (!shutdown_.requested() && !sim_ended_) {
+    waitset_.wait(kMaxWaitSlice);
+    take_inputs();
+    if (execute_sim_time_ < 0) {
+      const bool ready = all_have_mission() && have_clock_;
+      if (ready || wall_now() > ready_deadline) {
+        if (!ready) spdlog::warn("groundstation: not every agent reported the mission within {} s; executing with those that did", params_.ready_timeout_s);
+        send_command(swarm_msgs_CMD_EXECUTE);
+        spdlog::info("groundstation: EXECUTE sent, effective at t={:.2f} s", execute_sim_time_);
+      }
+    } else if (all_done()) {
+      outcome = MissionOutcome::kCompleted;
+      break;
+    }
+    if (wall_now() >= next_progress) {
+      next_progress += params_.progress_period_s;
+      print_progress();
+    }
+  }
+  if (outcome != MissionOutcome::kCompleted) {
+    outcome = shutdown_.requested() ? MissionOutcome::kInterrupted
+              : execute_sim_time_ < 0 ? MissionOutcome::kNotStarted
+                                      : MissionOutcome::kIncomplete;
+  }
+  print_progress();
+  spdlog::info("groundstation: mission {} {}", mission_.mission_id, to_string(outcome));
+  if (!report_path.empty()) write_report(report_path, outcome);
+  return outcome;
+}
+
+void DispatchNode::write_report(const std::string& path, MissionOutcome outcome) const {
+  std::ofstream out(path);
+  if (!out) {
+    spdlog::error("groundstation: cannot write the mission report to {}", path);
+    return;
+  }
+  out << "# Mission " << mission_.mission_id << " report\n\n";
+  out << "- scenario: " << scenario_.path() << "\n";
+  out << "- outcome: " << to_string(outcome) << "\n";
+  out << "- simulated time at the end: " << sim_time_ << " s\n";
+  out << "- collisions reported by simworld: " << collisions_ << "\n\n";
+  out << "| UAV | role | final state |\n|---|---|---|\n";
+  for (const auto& [id, a] : agents_) {
+    out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
+        << (a.failed ? "LOST" : state_name(a.state)) << " |\n";
+  }
+  out << "\n## simworld events\n\n";
+  for (const std::string& l : event_lines_) out << "- " << l << "\n";
+  spdlog::info("groundstation: report written to {}", path);
+}
+
+}  // namespace swarm::groundstation

@@ -1,0 +1,60 @@
+// groundstation: plans the mission, dispatches it to the swarm over DDS,
+// follows it and reports.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <optional>
+
+#include "dispatch_node.hpp"
+#include "swarm/common/logging.hpp"
+
+int main(int argc, char** argv) {
+  // First, before any thread exists (see shutdown.hpp).
+  swarm::ShutdownSignal shutdown;
+
+  CLI::App app{
+      "groundstation: publishes the scenario's mission to the swarm (transient-local, so late "
+      "joiners get it), waits until every agent has it, sends EXECUTE, follows heartbeats and "
+      "simworld events, and writes a mission report. Exits when every live agent has landed or "
+      "the simulation ends."};
+  std::string config = "config/scenarios/default.yaml";
+  std::optional<int> agents;
+  unsigned domain_id = 0;
+  std::string report;
+  swarm::LoggingOptions log;
+  log.process_name = "groundstation";
+  app.add_option("-c,--config", config,
+                 "Scenario YAML file (its 'mission' and 'groundstation' sections configure this process)")
+      ->capture_default_str();
+  app.add_option("--agents", agents, "Number of UAVs (overrides swarm.count of the scenario)")
+      ->check(CLI::Range(1, 64));
+  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
+  app.add_option("--report", report, "Write the mission report (Markdown) to this file");
+  app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
+      ->capture_default_str();
+  app.add_option("--log-file", log.file, "Also write the log to this file");
+  CLI11_PARSE(app, argc, argv);
+
+  try {
+    swarm::setup_logging(log);
+    const swarm::Scenario scenario = swarm::Scenario::load(config, agents);
+    swarm::groundstation::MissionConfig mission;
+    mission.load(scenario.section("mission"));
+    swarm::groundstation::DispatchParams params;
+    params.load(scenario.section("groundstation"));
+    swarm::groundstation::MissionOutcome outcome;
+    {
+      swarm::groundstation::DispatchNode node(scenario, mission, params, domain_id, shutdown);
+      outcome = node.run(report);
+    }  // participant deleted here
+    spdlog::shutdown();
+    // A mission that did not complete is reported, not a process failure;
+    // the launcher's exit code reflects crashed processes.
+    (void)outcome;
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::critical("groundstation: {}", e.what());
+    spdlog::shutdown();
+    return 2;
+  }
+}

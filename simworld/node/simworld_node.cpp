@@ -1,0 +1,366 @@
+#include "simworld_node.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+#include "swarm/dds/convert.hpp"
+#include "swarm/truthlog/truth_log.hpp"
+
+namespace swarm::simworld {
+namespace {
+
+using dds::from_msg;
+using dds::to_msg;
+
+// Longest single wait on the waitset, so that deadlines and signals are
+// checked at least this often even when nothing arrives.
+constexpr std::chrono::milliseconds kMaxWaitSlice{50};
+
+const char* event_kind_name(SimEvent::Kind k) {
+  switch (k) {
+    case SimEvent::Kind::kCollisionObstacle: return "collision_obstacle";
+    case SimEvent::Kind::kCollisionUav: return "collision_uav";
+    case SimEvent::Kind::kCollisionGround: return "collision_ground";
+    case SimEvent::Kind::kSpawned: return "spawned";
+    case SimEvent::Kind::kLanded: return "landed";
+    case SimEvent::Kind::kFailed: return "failed";
+    case SimEvent::Kind::kCrashed: return "crashed";
+  }
+  return "unknown";
+}
+
+swarm_msgs_SimEventKind event_kind_msg(SimEvent::Kind k) {
+  switch (k) {
+    case SimEvent::Kind::kCollisionObstacle: return swarm_msgs_EVENT_COLLISION_OBSTACLE;
+    case SimEvent::Kind::kCollisionUav: return swarm_msgs_EVENT_COLLISION_UAV;
+    case SimEvent::Kind::kCollisionGround: return swarm_msgs_EVENT_COLLISION_GROUND;
+    case SimEvent::Kind::kSpawned: return swarm_msgs_EVENT_SPAWNED;
+    case SimEvent::Kind::kLanded: return swarm_msgs_EVENT_LANDED;
+    case SimEvent::Kind::kFailed: return swarm_msgs_EVENT_FAILED;
+    case SimEvent::Kind::kCrashed: return swarm_msgs_EVENT_CRASHED;
+  }
+  return swarm_msgs_EVENT_FAILED;
+}
+
+bool is_collision(SimEvent::Kind k) {
+  return k == SimEvent::Kind::kCollisionObstacle || k == SimEvent::Kind::kCollisionUav ||
+         k == SimEvent::Kind::kCollisionGround;
+}
+
+Simulation make_simulation(const Scenario& scenario, const SimulationParams& params) {
+  WorldSpec world = WorldSpec::load_file(scenario.world_file());
+  std::vector<Spawn> spawns;
+  for (const SpawnPose& p : ring_spawn_layout(scenario.swarm(), world.home)) {
+    spawns.push_back(Spawn{p.uav_id, p.position, p.yaw});
+  }
+  return Simulation(params, std::move(world),
+                    vehicle::VehicleParams::load_file(scenario.vehicle_file()), std::move(spawns));
+}
+
+dds::SampleLimits limits_for(const Scenario& scenario) {
+  dds::SampleLimits l;
+  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
+  return l;
+}
+
+}  // namespace
+
+void SimworldNodeParams::load(const ConfigNode& node) {
+  node.read_enum("mode", mode, {{"lockstep", ClockMode::kLockstep}, {"realtime", ClockMode::kRealTime}});
+  node.read("real_time_factor", real_time_factor, Bounds<double>{0.01, 100.0});
+  node.read("max_duration_s", max_duration_s, Bounds<double>{0.01, 1.0e6});
+  node.read("realtime_command_timeout_s", realtime_command_timeout_s, Bounds<double>{0.01, 600.0});
+  node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 1.0e6});
+  if (auto c = node.optional_child("lockstep")) lockstep.load(*c);
+  if (auto c = node.optional_child("simulation")) simulation.load(*c);
+  node.reject_unknown_keys();
+  simulation.validate();
+}
+
+SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, uint32_t domain_id,
+                           ShutdownSignal& shutdown, std::string truth_log_path)
+    : params_(std::move(params)),
+      shutdown_(shutdown),
+      ids_(scenario.swarm().ids()),
+      sim_(make_simulation(scenario, params_.simulation)),
+      lockstep_(ids_, params_.lockstep),
+      participant_(domain_id),
+      clock_topic_(participant_),
+      state_topic_(participant_),
+      depth_topic_(participant_),
+      actuators_topic_(participant_),
+      events_topic_(participant_),
+      heartbeat_topic_(participant_),
+      clock_writer_(participant_, clock_topic_),
+      state_writer_(participant_, state_topic_,
+                    params_.mode == ClockMode::kLockstep ? dds::QosProfile::kSimStateLockstep
+                                                         : dds::QosProfile::kSimStateRealtime),
+      depth_writer_(participant_, depth_topic_,
+                    params_.mode == ClockMode::kLockstep ? dds::QosProfile::kDepthLockstep
+                                                         : dds::QosProfile::kDepth),
+      events_writer_(participant_, events_topic_),
+      actuators_reader_(participant_, actuators_topic_, limits_for(scenario)),
+      heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
+      wake_(participant_),
+      waitset_(participant_),
+      wall_origin_(std::chrono::steady_clock::now()),
+      depth_seq_(ids_.size(), 0),
+      last_command_wall_(ids_.size(), 0.0) {
+  if (!truth_log_path.empty()) truth_log_ = std::make_unique<truthlog::TruthLogWriter>(truth_log_path);
+  waitset_.attach(actuators_reader_);
+  waitset_.attach(heartbeat_reader_);
+  waitset_.attach(wake_);
+  shutdown_.on_signal([this] { wake_.trigger(); });
+  spdlog::info("simworld: {} UAVs, world {}, mode {}, control {} Hz, max {} s", ids_.size(),
+               scenario.world_file(), params_.mode == ClockMode::kLockstep ? "lockstep" : "realtime",
+               1.0 / sim_.control_dt(), params_.max_duration_s);
+}
+
+SimworldNode::~SimworldNode() = default;
+
+double SimworldNode::wall_now() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
+}
+
+void SimworldNode::wait_for_agents() {
+  lockstep_.begin_startup(wall_now());
+  spdlog::info("simworld: waiting up to {} s for {} agents to announce themselves",
+               params_.lockstep.startup_timeout_s, ids_.size());
+  while (!shutdown_.requested() && !lockstep_.all_joined() && !lockstep_.startup_expired(wall_now())) {
+    waitset_.wait(kMaxWaitSlice);
+    heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
+      lockstep_.mark_joined(hb.uav_id);
+    });
+    actuators_reader_.take([](const swarm_msgs_Actuators&, const dds_sample_info_t&) {});
+  }
+  for (uint16_t id : lockstep_.finish_startup()) declare_failed(id, "never announced itself");
+  spdlog::info("simworld: starting with {} live agents", lockstep_.live().size());
+}
+
+void SimworldNode::declare_failed(uint16_t id, const std::string& why) {
+  lockstep_.declare_failed(id);
+  sim_.declare_failed(id);
+  // The simulation reports the kFailed event with its next step.
+  spdlog::warn("simworld: agent {} declared failed at t={:.3f} s: {}", id, sim_.time(), why);
+}
+
+void SimworldNode::publish_event(swarm_msgs_SimEventKind kind, uint16_t id, const std::string& detail) {
+  swarm_msgs_SimEvent e{};
+  e.tick = tick_;
+  e.stamp = sim_.time();
+  e.kind = kind;
+  e.uav_id = id;
+  e.obstacle_index = -1;
+  if (id != 0) e.position = to_msg(sim_.truth(id).position);
+  std::snprintf(e.detail, sizeof(e.detail), "%s", detail.c_str());
+  if (const dds_return_t rc = events_writer_.write(e); rc < 0) {
+    spdlog::error("simworld: writing sim/events failed: {}", dds::retcode_text(rc));
+  }
+}
+
+void SimworldNode::publish_events(const std::vector<SimEvent>& events) {
+  for (const SimEvent& ev : events) {
+    if (is_collision(ev.kind)) ++collisions_;
+    swarm_msgs_SimEvent e{};
+    e.tick = tick_;
+    e.stamp = ev.time;
+    e.kind = event_kind_msg(ev.kind);
+    e.uav_id = ev.uav_id;
+    e.other_uav_id = ev.other_uav_id;
+    e.obstacle_index = ev.obstacle_index;
+    e.position = to_msg(ev.position);
+    std::snprintf(e.detail, sizeof(e.detail), "%s", ev.detail.c_str());
+    if (const dds_return_t rc = events_writer_.write(e); rc < 0) {
+      spdlog::error("simworld: writing sim/events failed: {}", dds::retcode_text(rc));
+    }
+    spdlog::log(is_collision(ev.kind) ? spdlog::level::warn : spdlog::level::info,
+                "simworld: t={:.3f} s {} uav {} other {} obstacle {} {}", ev.time,
+                event_kind_name(ev.kind), ev.uav_id, ev.other_uav_id, ev.obstacle_index, ev.detail);
+    if (truth_log_) {
+      truthlog::EventRecord r;
+      r.time = ev.time;
+      r.kind = event_kind_name(ev.kind);
+      r.uav_id = ev.uav_id;
+      r.other_uav_id = ev.other_uav_id == 0 ? -1 : ev.other_uav_id;
+      r.obstacle_index = ev.obstacle_index;
+      r.position = ev.position;
+      r.detail = ev.detail;
+      truth_log_->write_event(r);
+    }
+  }
+}
+
+void SimworldNode::publish_tick_outputs() {
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    const uint16_t id = ids_[i];
+    // Depth first, so that a state announcing depth_seq n is never seen
+    // before frame n could have been sent.
+    if (sim_.depth_due(id) && lockstep_.live().count(id)) {
+      DepthFrame f = sim_.render_depth(id);
+      swarm_msgs_DepthImage m{};
+      m.uav_id = id;
+      m.seq = ++depth_seq_[i];
+      m.stamp = f.stamp;
+      m.width = static_cast<uint16_t>(f.width);
+      m.height = static_cast<uint16_t>(f.height);
+      m.fx = f.fx;
+      m.fy = f.fy;
+      m.cx = f.cx;
+      m.cy = f.cy;
+      m.camera_position = to_msg(f.camera_position);
+      m.camera_orientation = to_msg(f.camera_orientation);
+      m.depth_mm._buffer = f.depth_mm.data();
+      m.depth_mm._length = static_cast<uint32_t>(f.depth_mm.size());
+      m.depth_mm._maximum = m.depth_mm._length;
+      m.depth_mm._release = false;
+      if (const dds_return_t rc = depth_writer_.write(m); rc < 0) {
+        spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
+      }
+    }
+    const UavState s = sim_.measured(id);
+    swarm_msgs_SimState m{};
+    m.uav_id = id;
+    m.tick = tick_;
+    m.stamp = s.time;
+    m.position = to_msg(s.position);
+    m.velocity = to_msg(s.velocity);
+    m.orientation = to_msg(s.orientation);
+    m.angular_velocity = to_msg(s.angular_velocity_body);
+    m.specific_force = to_msg(s.specific_force_body);
+    m.flags = (s.landed ? swarm_msgs_SIM_FLAG_LANDED : 0) | (s.crashed ? swarm_msgs_SIM_FLAG_CRASHED : 0) |
+              (s.failsafe ? swarm_msgs_SIM_FLAG_FAILSAFE : 0);
+    m.depth_seq = depth_seq_[i];
+    if (const dds_return_t rc = state_writer_.write(m); rc < 0) {
+      spdlog::error("simworld: writing sim/state for {} failed: {}", id, dds::retcode_text(rc));
+    }
+  }
+  swarm_msgs_TrajectoryMark marks[swarm_msgs_MAX_UAVS];
+  uint32_t n = 0;
+  for (uint16_t id : lockstep_.live()) marks[n++] = {id, lockstep_.trajectory_seq(id)};
+  swarm_msgs_Clock c{};
+  c.tick = tick_;
+  c.sim_time = sim_.time();
+  c.dt = sim_.control_dt();
+  c.lockstep = params_.mode == ClockMode::kLockstep;
+  c.live._buffer = marks;
+  c.live._length = n;
+  c.live._maximum = n;
+  c.live._release = false;
+  if (const dds_return_t rc = clock_writer_.write(c); rc < 0) {
+    spdlog::error("simworld: writing sim/clock failed: {}", dds::retcode_text(rc));
+  }
+}
+
+void SimworldNode::collect_answers_lockstep() {
+  lockstep_.begin_tick(tick_, wall_now());
+  while (!shutdown_.requested()) {
+    drain_heartbeats();
+    actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
+      const AnswerStatus st = lockstep_.record_answer(a.uav_id, a.tick, a.trajectory_seq);
+      if (st == AnswerStatus::kAccepted) {
+        rotor_buffer_.assign(a.rotor_speeds._buffer, a.rotor_speeds._buffer + a.rotor_speeds._length);
+        if (!sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_)) {
+          spdlog::warn("simworld: agent {} sent an unusable command ({} rotor speeds)", a.uav_id,
+                       a.rotor_speeds._length);
+        }
+      } else if (st != AnswerStatus::kStale && st != AnswerStatus::kFailedAgent) {
+        spdlog::warn("simworld: answer of agent {} to tick {} ignored: {}", a.uav_id, a.tick,
+                     to_string(st));
+      }
+    });
+    if (lockstep_.all_answered()) return;
+    for (uint16_t id : lockstep_.expire(wall_now())) {
+      declare_failed(id, "no answer to tick " + std::to_string(tick_) + " within " +
+                             std::to_string(params_.lockstep.answer_timeout_s) + " s");
+    }
+    if (lockstep_.all_answered()) return;
+    const double left = lockstep_.deadline() - wall_now();
+    waitset_.wait(std::min<std::chrono::nanoseconds>(
+        kMaxWaitSlice, std::chrono::nanoseconds(static_cast<int64_t>(std::max(left, 0.0) * 1e9))));
+  }
+}
+
+void SimworldNode::drain_heartbeats() {
+  // Heartbeats matter only at start-up; taking them keeps the waitset's read
+  // condition from firing on them for the rest of the run.
+  heartbeat_reader_.take([](const swarm_msgs_Heartbeat&, const dds_sample_info_t&) {});
+}
+
+void SimworldNode::collect_commands_realtime(double wall) {
+  drain_heartbeats();
+  actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
+    if (!lockstep_.live().count(a.uav_id)) return;
+    rotor_buffer_.assign(a.rotor_speeds._buffer, a.rotor_speeds._buffer + a.rotor_speeds._length);
+    if (sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_)) last_command_wall_[a.uav_id - 1] = wall;
+  });
+  std::vector<uint16_t> silent;
+  for (uint16_t id : lockstep_.live()) {
+    if (wall - last_command_wall_[id - 1] > params_.realtime_command_timeout_s) silent.push_back(id);
+  }
+  for (uint16_t id : silent) declare_failed(id, "no command for " + std::to_string(params_.realtime_command_timeout_s) + " s");
+}
+
+SimworldRunSummary SimworldNode::run() {
+  wait_for_agents();
+  const double wall_start = wall_now();
+  std::fill(last_command_wall_.begin(), last_command_wall_.end(), wall_start);
+  double next_progress = params_.progress_period_s;
+  while (!shutdown_.requested() && sim_.time() < params_.max_duration_s - 1e-9) {
+    ++tick_;
+    if (params_.mode == ClockMode::kLockstep) {
+      publish_tick_outputs();
+      collect_answers_lockstep();
+    } else {
+      // Real time: the tick is due at wall_start + sim_time / factor.
+      const double due = wall_start + sim_.time() / params_.real_time_factor;
+      while (!shutdown_.requested() && wall_now() < due) {
+        collect_commands_realtime(wall_now());
+        waitset_.wait(std::min<std::chrono::nanoseconds>(
+            kMaxWaitSlice,
+            std::chrono::nanoseconds(static_cast<int64_t>(std::max(due - wall_now(), 0.0) * 1e9))));
+      }
+      collect_commands_realtime(wall_now());
+      publish_tick_outputs();
+    }
+    if (shutdown_.requested()) break;
+    publish_events(sim_.step());
+    if (truth_log_) {
+      for (uint16_t id : ids_) {
+        const UavState& s = sim_.truth(id);
+        truthlog::StateRecord r;
+        r.time = s.time;
+        r.uav_id = id;
+        r.position = s.position;
+        r.velocity = s.velocity;
+        r.orientation = s.orientation;
+        r.angular_velocity_body = s.angular_velocity_body;
+        r.landed = s.landed;
+        r.crashed = s.crashed;
+        r.failsafe = s.failsafe;
+        truth_log_->write_state(r);
+      }
+    }
+    if (sim_.time() >= next_progress) {
+      next_progress += params_.progress_period_s;
+      const double wall = wall_now() - wall_start;
+      spdlog::info("simworld: t={:.1f} s, tick {}, {} live agents, {} collisions, {:.2f}x real time",
+                   sim_.time(), tick_, lockstep_.live().size(), collisions_,
+                   wall > 0 ? sim_.time() / wall : 0.0);
+    }
+  }
+  if (!shutdown_.requested()) publish_event(swarm_msgs_EVENT_SIM_END, 0, "max_duration_s reached");
+  if (truth_log_) truth_log_->flush();
+  SimworldRunSummary summary;
+  summary.ticks = tick_;
+  summary.sim_time_s = sim_.time();
+  summary.wall_time_s = wall_now() - wall_start;
+  summary.failed.assign(lockstep_.failed().begin(), lockstep_.failed().end());
+  summary.collisions = collisions_;
+  summary.interrupted = shutdown_.requested();
+  return summary;
+}
+
+}  // namespace swarm::simworld

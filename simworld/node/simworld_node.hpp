@@ -1,0 +1,104 @@
+// simworld's DDS node: wires the simulation core (simworld_core) and the
+// lockstep protocol (simworld_lockstep) to the topics of DESIGN.md. All
+// physics, sensing and collision logic lives in the core; this file only
+// moves samples and keeps the clock.
+#pragma once
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/common/scenario.hpp"
+#include "swarm/common/shutdown.hpp"
+#include "swarm/dds/entities.hpp"
+#include "swarm/simworld/lockstep.hpp"
+#include "swarm/simworld/simulation.hpp"
+
+namespace swarm::truthlog {
+class TruthLogWriter;
+}
+
+namespace swarm::simworld {
+
+enum class ClockMode { kLockstep, kRealTime };
+
+struct SimworldNodeParams {
+  ClockMode mode = ClockMode::kLockstep;
+  // Simulated seconds per wall second in real-time mode.
+  double real_time_factor = 1.0;
+  // s (simulated): the run stops here whatever the mission does; a cap so a
+  // stuck mission cannot run forever.
+  double max_duration_s = 600.0;
+  // s (wall), real-time mode: an agent whose commands stop for this long is
+  // declared failed and its UAV enters the failsafe.
+  double realtime_command_timeout_s = 1.0;
+  // Log a progress line every this many simulated seconds.
+  double progress_period_s = 10.0;
+  LockstepParams lockstep;
+  SimulationParams simulation;
+
+  void load(const ConfigNode& node);
+};
+
+struct SimworldRunSummary {
+  uint64_t ticks = 0;
+  double sim_time_s = 0.0;
+  double wall_time_s = 0.0;
+  std::vector<uint16_t> failed;
+  uint64_t collisions = 0;
+  bool interrupted = false;  // stopped by a signal
+};
+
+class SimworldNode {
+ public:
+  SimworldNode(const Scenario& scenario, SimworldNodeParams params, uint32_t domain_id,
+               ShutdownSignal& shutdown, std::string truth_log_path);
+  ~SimworldNode();
+  SimworldRunSummary run();
+
+ private:
+  void wait_for_agents();
+  void publish_tick_outputs();
+  void collect_answers_lockstep();
+  void collect_commands_realtime(double wall_now);
+  void drain_heartbeats();
+  void declare_failed(uint16_t id, const std::string& why);
+  void publish_events(const std::vector<SimEvent>& events);
+  void publish_event(swarm_msgs_SimEventKind kind, uint16_t id, const std::string& detail);
+  double wall_now() const;
+
+  SimworldNodeParams params_;
+  ShutdownSignal& shutdown_;
+  std::vector<uint16_t> ids_;
+  Simulation sim_;
+  LockstepCoordinator lockstep_;
+  std::unique_ptr<truthlog::TruthLogWriter> truth_log_;
+
+  dds::Participant participant_;
+  dds::Topic<swarm_msgs_Clock> clock_topic_;
+  dds::Topic<swarm_msgs_SimState> state_topic_;
+  dds::Topic<swarm_msgs_DepthImage> depth_topic_;
+  dds::Topic<swarm_msgs_Actuators> actuators_topic_;
+  dds::Topic<swarm_msgs_SimEvent> events_topic_;
+  dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic_;
+  dds::Writer<swarm_msgs_Clock> clock_writer_;
+  dds::Writer<swarm_msgs_SimState> state_writer_;
+  dds::Writer<swarm_msgs_DepthImage> depth_writer_;
+  dds::Writer<swarm_msgs_SimEvent> events_writer_;
+  dds::Reader<swarm_msgs_Actuators> actuators_reader_;
+  dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;
+  dds::GuardCondition wake_;
+  dds::WaitSet waitset_;
+
+  std::chrono::steady_clock::time_point wall_origin_;
+  uint64_t tick_ = 0;
+  uint64_t collisions_ = 0;
+  std::vector<uint32_t> depth_seq_;          // per UAV index
+  std::vector<double> last_command_wall_;    // per UAV index, real-time mode
+  std::vector<double> rotor_buffer_;
+};
+
+}  // namespace swarm::simworld
