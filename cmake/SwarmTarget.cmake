@@ -6,11 +6,15 @@ function(swarm_target_settings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wnon-virtual-dtor -Wvla)
 endfunction()
 
-# swarm_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ...)
+# The loopback-only Cyclone DDS configuration every local run and test uses.
+set(SWARM_LOCAL_DDS_URI "file://${CMAKE_SOURCE_DIR}/deploy/cyclonedds/local.xml")
+
+# swarm_add_test(NAME name SOURCES a.cpp ... LIBS lib ... LABELS unit ... [DDS])
 # Builds a GoogleTest executable into build/bin/tests and registers each of its
-# tests with CTest under the given labels.
+# tests with CTest under the given labels. DDS tests run with the loopback
+# configuration (DESIGN.md) and must each use their own domain id.
 function(swarm_add_test)
-  cmake_parse_arguments(T "" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(T "DDS" "NAME;TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   swarm_target_settings(${T_NAME})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
@@ -18,8 +22,15 @@ function(swarm_add_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  # Tests find the source tree (configs, worlds) and the executables here.
+  target_compile_definitions(${T_NAME} PRIVATE
+    SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}" SWARM_BIN_DIR="${CMAKE_BINARY_DIR}/bin")
+  set(env "")
+  if(T_DDS)
+    set(env "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
+  endif()
   gtest_discover_tests(${T_NAME}
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT}
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT ${T_TIMEOUT} ENVIRONMENT "${env}"
     DISCOVERY_TIMEOUT 30)
 endfunction()
 

@@ -119,6 +119,7 @@ while :; do
   finished=""
   wait -n -p finished "${alive[@]}" 2>/dev/null
   rc=$?
+  finished="${finished:-}"  # unset when a signal interrupted the wait
   if [ -n "$finished" ]; then
     status_of[$finished]=$rc
     name="${name_of[$finished]}"

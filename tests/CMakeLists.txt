@@ -1,4 +1,5 @@
 add_subdirectory(common)
+add_subdirectory(protocol)
 add_subdirectory(simworld)
 add_subdirectory(agent)
 add_subdirectory(perception)

@@ -31,6 +31,7 @@ struct AgentView {
   bool is_central = false;
   uint32_t mission_id = 0;
   uint32_t heartbeat_seq = 0;
+  uint64_t last_tick = 0;
   double flight_time_left = 0.0;
   Clock::time_point last_heartbeat{};
   bool have_heartbeat = false;
@@ -83,6 +84,7 @@ class Monitor {
       j["state"] = a.have_heartbeat ? state_name(a.state) : "UNKNOWN";
       j["role"] = a.is_central ? "central" : "member";
       j["mission_id"] = a.mission_id;
+      j["last_tick"] = a.last_tick;
       j["heartbeat_age_s"] = nullptr;
       if (a.have_heartbeat) j["heartbeat_age_s"] = std::chrono::duration<double>(now - a.last_heartbeat).count();
       j["odom_rate_hz"] = static_cast<double>(recent) / window_s;
@@ -115,6 +117,7 @@ class Monitor {
       a.is_central = hb.is_central;
       a.mission_id = hb.mission_id;
       a.heartbeat_seq = hb.seq;
+      a.last_tick = hb.last_tick;
       a.flight_time_left = hb.flight_time_left;
       a.last_heartbeat = now;
       a.have_heartbeat = true;

@@ -1,1 +1,17 @@
-# process-level tests
+# Process-level tests: real executables on the loopback interface, each test
+# on its own DDS domain so that ctest can run them in parallel. Every wait in
+# them is bounded; they stop what they start.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+function(swarm_add_process_test name script domain_id timeout labels)
+  add_test(NAME ${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+            --bin-dir ${CMAKE_BINARY_DIR}/bin ${ARGN})
+  set_tests_properties(${name} PROPERTIES
+    LABELS "${labels}" TIMEOUT ${timeout}
+    ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
+endfunction()
+
+swarm_add_process_test(integration.cli test_cli.py 152 120 integration)
+swarm_add_process_test(integration.loopback test_loopback.py 151 120 integration --domain-id 151)
+swarm_add_process_test(integration.launch_kill test_launch_kill.py 150 240 integration --domain-id 150)

@@ -53,7 +53,9 @@ bool MissionStateMachine::on_mission(uint32_t mission_id) {
   if (state_ != MissionState::kReady && state_ != MissionState::kMissionReceived) return false;
   if (mission_id == mission_id_ && state_ == MissionState::kMissionReceived) return false;
   mission_id_ = mission_id;
-  return go(MissionState::kMissionReceived, "mission " + std::to_string(mission_id) + " received");
+  reason_ = "mission " + std::to_string(mission_id) + " received";
+  state_ = MissionState::kMissionReceived;
+  return true;
 }
 
 bool MissionStateMachine::on_command(uint32_t mission_id, MissionCommand command) {

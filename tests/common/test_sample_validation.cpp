@@ -1,0 +1,175 @@
+// Sample validation: NaN, infinity, out-of-bounds values, unknown ids and
+// inconsistent sizes are rejected with a reason naming the field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "swarm/dds/validate.hpp"
+
+namespace swarm::dds {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+SampleLimits five_uavs() {
+  SampleLimits l;
+  l.max_uav_id = 5;
+  return l;
+}
+
+swarm_msgs_Odometry good_odometry() {
+  return {2, 10.0, {1, 2, 3}, {1, 0, 0}, {1, 0, 0, 0}, {0, 0, 0}};
+}
+
+// The reason must name the field, so that an operator can find the culprit.
+void expect_rejected(const std::optional<std::string>& r, const std::string& field) {
+  ASSERT_TRUE(r.has_value()) << "accepted, expected a complaint about " << field;
+  EXPECT_NE(r->find(field), std::string::npos) << *r;
+}
+
+TEST(SampleValidation, GoodOdometryPasses) {
+  EXPECT_FALSE(validate_sample(good_odometry(), five_uavs()).has_value());
+}
+
+TEST(SampleValidation, NonFiniteNumbers) {
+  auto o = good_odometry();
+  o.position.x = kNaN;
+  expect_rejected(validate_sample(o, five_uavs()), "position");
+  o = good_odometry();
+  o.velocity.z = kInf;
+  expect_rejected(validate_sample(o, five_uavs()), "velocity");
+  o = good_odometry();
+  o.stamp = -kInf;
+  expect_rejected(validate_sample(o, five_uavs()), "stamp");
+  o = good_odometry();
+  o.orientation.w = kNaN;
+  expect_rejected(validate_sample(o, five_uavs()), "orientation");
+}
+
+TEST(SampleValidation, OutOfBounds) {
+  auto o = good_odometry();
+  o.position.y = 2.0e4;  // beyond max_abs_position_m
+  expect_rejected(validate_sample(o, five_uavs()), "position");
+  o = good_odometry();
+  o.velocity = {200, 0, 0};
+  expect_rejected(validate_sample(o, five_uavs()), "velocity");
+  o = good_odometry();
+  o.orientation = {2, 0, 0, 0};  // not unit
+  expect_rejected(validate_sample(o, five_uavs()), "orientation");
+  o = good_odometry();
+  o.stamp = -1.0;
+  expect_rejected(validate_sample(o, five_uavs()), "stamp");
+}
+
+TEST(SampleValidation, UnknownIds) {
+  auto o = good_odometry();
+  o.uav_id = 6;
+  expect_rejected(validate_sample(o, five_uavs()), "uav_id");
+  o.uav_id = 0;
+  expect_rejected(validate_sample(o, five_uavs()), "uav_id");
+  swarm_msgs_Heartbeat h{9, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  expect_rejected(validate_sample(h, five_uavs()), "uav_id");
+}
+
+TEST(SampleValidation, UnknownEnumerators) {
+  swarm_msgs_Heartbeat h{1, 1, 0.0, static_cast<swarm_msgs_AgentState>(42), false, 0, 0.0, 0};
+  expect_rejected(validate_sample(h, five_uavs()), "state");
+  swarm_msgs_Command c{1, static_cast<swarm_msgs_CommandKind>(-1), 0.0, 0.0, 1};
+  expect_rejected(validate_sample(c, five_uavs()), "kind");
+}
+
+TEST(SampleValidation, TrajectoryShape) {
+  std::vector<swarm_msgs_Vec3> cps(6, swarm_msgs_Vec3{0, 0, 1});
+  swarm_msgs_Trajectory t{};
+  t.uav_id = 1;
+  t.knot_interval = 0.2;
+  t.degree = 3;
+  t.control_points = {6, 6, cps.data(), false};
+  EXPECT_FALSE(validate_sample(t, five_uavs()).has_value());
+  t.knot_interval = 0.0;
+  expect_rejected(validate_sample(t, five_uavs()), "knot_interval");
+  t.knot_interval = 0.2;
+  t.control_points._length = 3;  // not more than the degree
+  expect_rejected(validate_sample(t, five_uavs()), "control_points");
+  t.control_points._length = 6;
+  cps[4].x = kNaN;
+  expect_rejected(validate_sample(t, five_uavs()), "control_points");
+}
+
+TEST(SampleValidation, MissionConsistency) {
+  std::vector<swarm_msgs_Waypoint> wps = {{0, {0, 0, 0}, 0, 0, 100, 0}, {1, {5, 0, 2}, 3, 2, 10, 1}};
+  std::vector<swarm_msgs_FormationSlot> slots = {{1, {0, 0, 0}}, {2, {2, 0, 0}}};
+  swarm_msgs_Mission m{};
+  m.mission_id = 1;
+  m.waypoints = {2, 2, wps.data(), false};
+  m.formation.scale = 4;
+  m.formation.slots = {2, 2, slots.data(), false};
+  m.central_uav_id = 1;
+  m.cruise_speed = 2;
+  m.flight_time_budget = 100;
+  EXPECT_FALSE(validate_sample(m, five_uavs()).has_value());
+  wps[1].window_close = 1.0;  // before it opens
+  expect_rejected(validate_sample(m, five_uavs()), "window");
+  wps[1].window_close = 10.0;
+  slots[1].uav_id = 1;  // UAV 1 twice
+  expect_rejected(validate_sample(m, five_uavs()), "twice");
+  slots[1].uav_id = 2;
+  m.central_uav_id = 3;  // not in the formation
+  expect_rejected(validate_sample(m, five_uavs()), "central_uav_id");
+  m.central_uav_id = 1;
+  m.mission_id = 0;
+  expect_rejected(validate_sample(m, five_uavs()), "mission_id");
+}
+
+TEST(SampleValidation, DepthImageSize) {
+  std::vector<uint16_t> px(16 * 12, 1000);
+  swarm_msgs_DepthImage d{};
+  d.uav_id = 1;
+  d.width = 16;
+  d.height = 12;
+  d.fx = d.fy = 8;
+  d.cx = 8;
+  d.cy = 6;
+  d.camera_orientation = {1, 0, 0, 0};
+  d.depth_mm = {static_cast<uint32_t>(px.size()), static_cast<uint32_t>(px.size()), px.data(), false};
+  EXPECT_FALSE(validate_sample(d, five_uavs()).has_value());
+  d.depth_mm._length = 100;
+  expect_rejected(validate_sample(d, five_uavs()), "depth_mm");
+}
+
+TEST(SampleValidation, ActuatorsAndClock) {
+  std::vector<double> w = {400, 400, kNaN, 400};
+  swarm_msgs_Actuators a{};
+  a.uav_id = 1;
+  a.rotor_speeds = {4, 4, w.data(), false};
+  expect_rejected(validate_sample(a, five_uavs()), "rotor_speeds");
+  w[2] = -5.0;
+  expect_rejected(validate_sample(a, five_uavs()), "rotor_speeds");
+  w[2] = 400.0;
+  EXPECT_FALSE(validate_sample(a, five_uavs()).has_value());
+  swarm_msgs_Clock c{};
+  c.tick = 0;
+  c.dt = 0.01;
+  expect_rejected(validate_sample(c, five_uavs()), "tick");
+  c.tick = 1;
+  c.dt = kNaN;
+  expect_rejected(validate_sample(c, five_uavs()), "dt");
+}
+
+TEST(RejectCounter, CountsPerTopic) {
+  RejectCounter c;
+  c.record("a", "x");
+  c.record("a", "y");
+  c.record("b", "z");
+  EXPECT_EQ(c.total(), 3u);
+  EXPECT_EQ(c.count("a"), 2u);
+  EXPECT_EQ(c.count("b"), 1u);
+  EXPECT_EQ(c.count("c"), 0u);
+  EXPECT_EQ(c.last_reason(), "z");
+}
+
+}  // namespace
+}  // namespace swarm::dds

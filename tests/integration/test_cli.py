@@ -1,0 +1,86 @@
+#!/usr/bin/env python3
+"""Command lines: every executable's --help exits 0 and describes each of its
+options; bad command lines and bad configuration files fail with a clear
+message naming what is wrong, and never crash."""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from swarm_testlib import REPO, env_with_local_dds
+
+EXECUTABLES = ["simworld", "agent", "groundstation", "swarm-monitor"]
+
+
+def run(cmd, **kw):
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=60, env=env_with_local_dds(), **kw)
+
+
+def check_help(bin_dir, exe):
+    out = run([os.path.join(bin_dir, exe), "--help"])
+    assert out.returncode == 0, f"{exe} --help exited {out.returncode}: {out.stderr}"
+    text = out.stdout
+    options = [l for l in text.splitlines() if re.match(r"^\s+-", l)]
+    assert options, f"{exe} --help lists no options"
+    for line in options:
+        # CLI11 puts the description after the option's signature; wrapped
+        # long descriptions continue on the next line.
+        desc = re.sub(r"^\s+(-\S+(,\s*-\S+)*)(\s+(TEXT|INT|UINT|FLOAT|NUM|:.*?|\[.*?\]))*", "", line).strip()
+        nxt = text.splitlines()[text.splitlines().index(line) + 1] if line != text.splitlines()[-1] else ""
+        assert len(desc.split()) >= 2 or len(nxt.strip().split()) >= 2, f"{exe}: option not described: {line!r}"
+    print(f"{exe}: {len(options)} options described")
+
+
+def check_fails(cmd, expect_in_output, code=None):
+    out = run(cmd)
+    assert out.returncode != 0, f"{cmd} should fail"
+    assert out.returncode < 128, f"{cmd} crashed with signal {out.returncode - 128}"
+    if code is not None:
+        assert out.returncode == code, (cmd, out.returncode, out.stderr)
+    both = out.stdout + out.stderr
+    assert expect_in_output in both, f"{cmd}: expected {expect_in_output!r} in:\n{both}"
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--bin-dir", required=True)
+    args = ap.parse_args()
+    b = args.bin_dir
+    for exe in EXECUTABLES:
+        check_help(b, exe)
+    out = run([os.path.join(REPO, "deploy", "launch_local.sh"), "--help"])
+    assert out.returncode == 0 and "--agents N" in out.stdout
+
+    scenario = os.path.join(REPO, "config", "scenarios", "default.yaml")
+    check_fails([f"{b}/agent", "--config", scenario], "--id is required")
+    check_fails([f"{b}/agent", "--id", "0"], "--id")
+    check_fails([f"{b}/agent", "--id", "7", "--config", scenario, "--domain-id", "152"], "not a UAV of scenario", 2)
+    check_fails([f"{b}/simworld", "--config", "/nonexistent.yaml"], "/nonexistent.yaml", 2)
+    check_fails([f"{b}/simworld", "--mode", "fast"], "--mode")
+    check_fails([f"{b}/groundstation", "--log-level", "loud", "--config", scenario], "unknown log level", 2)
+
+    tmp = tempfile.mkdtemp(prefix="swarm-cli-")
+    bad = os.path.join(tmp, "bad.yaml")
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "simworld:\n  max_duration_s: -5\n")
+    check_fails([f"{b}/simworld", "--config", bad, "--domain-id", "152"], "'simworld.max_duration_s'", 2)
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "agent:\n  heartbeat_period: 0.2\n")
+    check_fails([f"{b}/agent", "--id", "1", "--config", bad, "--domain-id", "152"], "'agent.heartbeat_period'", 2)
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "mission:\n  waypoints:\n    - {position: [1, 2]}\n")
+    check_fails([f"{b}/groundstation", "--config", bad, "--domain-id", "152"], "'mission.waypoints[0].position'", 2)
+
+    check_fails([os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", "0"], "--agents must be", 2)
+    check_fails([os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", "2", "--bogus"], "unknown option", 2)
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
