@@ -22,3 +22,5 @@ target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common CycloneDDS::ddsc)
 swarm_target_settings(swarm_dds)
 # Multirotor model (mass, inertia, rotor layout, allocation) for plant and controller.
 add_subdirectory(vehicle)
+add_subdirectory(exploredmap)
+add_subdirectory(bspline)

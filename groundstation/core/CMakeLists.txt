@@ -1,1 +1,24 @@
-# Filled in by the component that owns this folder.
+# groundstation_core: mission planning without DDS (POI input, fleet
+# database, swarm selection, cost tables, PC-TSP-TW solver on CBC).
+add_library(groundstation_core STATIC
+  src/benchmark_io.cpp
+  src/cost_tables.cpp
+  src/dssr_bound.cpp
+  src/fleet.cpp
+  src/fleet_database.cpp
+  src/heuristic.cpp
+  src/milp_solver.cpp
+  src/planner.cpp
+  src/planning_problem.cpp
+  src/poi_csv.cpp
+  src/poi_yaml.cpp
+  src/reachability.cpp
+  src/swarm_selection.cpp
+  src/text_file.cpp
+  src/tour_evaluation.cpp
+)
+target_include_directories(groundstation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(groundstation_core
+  PUBLIC swarm_common Eigen3::Eigen
+  PRIVATE PkgConfig::CBC SQLite::SQLite3)
+swarm_target_settings(groundstation_core)

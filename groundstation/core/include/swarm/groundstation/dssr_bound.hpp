@@ -1,0 +1,48 @@
+// Upper bounds (and often the optimum) of the orienteering problem with time
+// windows by dynamic programming with decremental state-space relaxation
+// (Righini & Salani, "New dynamic programming algorithms for the resource
+// constrained elementary shortest path problem", Networks 51(3), 2008;
+// applied to the OPTW in Computers & OR 36(4), 2009).
+//
+// Labels (node, service start, prize, visited subset of the critical set Θ)
+// are extended forward in time order with Pareto dominance. Nodes outside Θ
+// may repeat, so each completed pass yields a valid upper bound; nodes that
+// the best path repeats join Θ and the pass is redone, until the best path
+// is elementary (then it is optimal) or the label budget runs out. Labels
+// whose prize plus an optimistic completion cannot beat the incumbent are
+// pruned, which keeps the bound valid: max(incumbent, best surviving path).
+// The label budget (not a clock) bounds the work, so results are
+// reproducible.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "swarm/groundstation/planning_problem.hpp"
+#include "swarm/groundstation/reachability.hpp"
+
+namespace swarm::groundstation {
+
+// Largest problem (nodes including home) the bit-set labels support.
+inline constexpr int kDssrMaxNodes = 128;
+
+struct DssrParams {
+  std::size_t max_labels_per_pass = 1'500'000;  // memory bound, ~60 B per label [-]
+  int max_passes = 40;                          // critical-set growth steps [-]
+};
+
+struct DssrOutcome {
+  bool ran = false;             // false: problem too large for the bit sets
+  bool proven_optimal = false;  // best_tour (or the incumbent) is optimal
+  double upper_bound = 0.0;     // valid upper bound on the prize (when ran)
+  std::vector<int> best_tour;   // best elementary tour seen (may be empty)
+  double best_prize = 0.0;
+  int passes = 0;
+  std::size_t critical_set_size = 0;
+};
+
+// `incumbent` must be feasible (may be empty).
+DssrOutcome dssr_upper_bound(const PlanningProblem& problem, const Reachability& reach,
+                             const std::vector<int>& incumbent, const DssrParams& params);
+
+}  // namespace swarm::groundstation

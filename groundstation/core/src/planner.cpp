@@ -1,0 +1,112 @@
+#include "swarm/groundstation/planner.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "swarm/groundstation/dssr_bound.hpp"
+#include "swarm/groundstation/milp_solver.hpp"
+#include "swarm/groundstation/reachability.hpp"
+#include "swarm/groundstation/tour_evaluation.hpp"
+
+namespace swarm::groundstation {
+namespace {
+
+// Upper limits accepted from configuration; beyond them a value is a typo.
+constexpr double kMaxTimeLimitS = 24.0 * 3600.0;  // one day [s]
+constexpr int kMaxHeuristicIterations = 10'000'000;
+
+PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
+  PlanResult r;
+  const TourEvaluation eval = evaluate_tour(p, tour);
+  r.tour_nodes = tour;
+  for (int node : tour) r.tour_poi_ids.push_back(p.poi_ids[node]);
+  r.arrival_s = eval.arrival_s;
+  r.service_start_s = eval.service_start_s;
+  r.return_time_s = eval.return_time_s;
+  r.prize = eval.prize;
+  r.travel_time_s = eval.travel_time_s;
+  return r;
+}
+
+}  // namespace
+
+void PlannerParams::load(const ConfigNode& node) {
+  node.read("time_limit_s", time_limit_s, Bounds<double>{0.0, kMaxTimeLimitS});
+  node.read("relative_gap", relative_gap, Bounds<double>{0.0, 1.0});
+  node.read("minimize_travel_time", minimize_travel_time);
+  node.read("solver_log", solver_log);
+  node.read("use_dssr_bound", use_dssr_bound);
+  if (auto h = node.optional_child("heuristic")) {
+    h->read("iterations", heuristic.iterations, Bounds<int>{0, kMaxHeuristicIterations});
+    h->read("max_no_improvement", heuristic.max_no_improvement,
+            Bounds<int>{1, kMaxHeuristicIterations});
+    unsigned seed = static_cast<unsigned>(heuristic.seed);
+    h->read("seed", seed);
+    heuristic.seed = seed;
+    h->reject_unknown_keys();
+  }
+  node.reject_unknown_keys();
+  validate();
+}
+
+void PlannerParams::validate() const {
+  if (!(time_limit_s > 0.0)) throw ConfigError("planner: time_limit_s must be positive");
+  if (heuristic.max_no_improvement < 1) {
+    throw ConfigError("planner: heuristic.max_no_improvement must be at least 1");
+  }
+}
+
+PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  problem.check_consistent();
+  const Reachability reach = analyse_reachability(problem);
+  std::vector<int> incumbent = iterated_local_search(problem, reach, params.heuristic);
+  // The DSSR relaxation bounds the prize (often proving the optimum); its
+  // bound enters the MILP as the valid inequality sum p_i y_i <= bound.
+  std::optional<double> prize_cap;
+  std::string method;
+  if (params.use_dssr_bound) {
+    const auto dssr_t0 = std::chrono::steady_clock::now();
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, incumbent, params.dssr);
+    if (dssr.ran) {
+      incumbent = dssr.best_tour;
+      prize_cap = dssr.upper_bound;
+      char buf[160];
+      std::snprintf(
+          buf, sizeof buf, "dssr(bound %.6g, %s, %d passes, |crit| %zu, %.2f s) + ",
+          dssr.upper_bound, dssr.proven_optimal ? "proven" : "open", dssr.passes,
+          dssr.critical_set_size,
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - dssr_t0).count());
+      method = buf;
+    }
+  }
+  const double heuristic_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  MilpParams milp;
+  milp.time_limit_s = std::max(0.0, params.time_limit_s - heuristic_s);
+  milp.relative_gap = params.relative_gap;
+  milp.minimize_travel_time = params.minimize_travel_time;
+  milp.log = params.solver_log;
+  const MilpOutcome outcome = solve_milp(problem, reach, incumbent, milp, prize_cap);
+
+  PlanResult result = fill_result(problem, outcome.tour);
+  result.prize_bound = std::max(outcome.prize_phase.bound, result.prize);
+  result.prize_optimal = outcome.prize_phase.proven_optimal;
+  result.optimal =
+      result.prize_optimal && (!params.minimize_travel_time || result.tour_nodes.empty() ||
+                               (outcome.travel_phase && outcome.travel_phase->proven_optimal));
+  char phases[160];
+  std::snprintf(phases, sizeof phases, "milp(prize %.2f s%s%s)", outcome.prize_phase.seconds,
+                outcome.travel_phase ? ", travel " : "",
+                outcome.travel_phase
+                    ? (std::to_string(outcome.travel_phase->seconds).substr(0, 6) + " s").c_str()
+                    : "");
+  result.method = method + phases;
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return result;
+}
+
+}  // namespace swarm::groundstation

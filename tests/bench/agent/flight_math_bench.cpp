@@ -1,0 +1,69 @@
+// Benchmarks of the agent's flight math: the formation metric the local
+// planner evaluates thousands of times per replan, the min-snap solve, and
+// the full Ipopt segment-time allocation.
+#include <benchmark/benchmark.h>
+
+#include <random>
+
+#include "swarm/agent/formation_shape.hpp"
+#include "swarm/agent/global_reference.hpp"
+#include "swarm/agent/min_snap.hpp"
+#include "swarm/formation/laplacian_similarity.hpp"
+
+namespace {
+
+void BM_FormationMetricAndGradient5(benchmark::State& state) {
+  swarm::agent::FormationSpec spec;  // the paper's square + centre, 4 m edge
+  const Eigen::Matrix3Xd desired = swarm::agent::formation_offsets(spec);
+  swarm::formation::LaplacianSimilarity metric(desired);
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> jitter(0.0, 0.3);
+  Eigen::Matrix3Xd current = desired;
+  for (int i = 0; i < current.cols(); ++i)
+    current.col(i) += Eigen::Vector3d(jitter(rng), jitter(rng), jitter(rng));
+  Eigen::Matrix3Xd gradient(3, current.cols());
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(metric.value_and_gradient(current, gradient));
+    benchmark::ClobberMemory();
+  }
+}
+BENCHMARK(BM_FormationMetricAndGradient5);
+
+swarm::agent::MinSnapProblem eight_waypoints() {
+  std::mt19937_64 rng(8);
+  std::uniform_real_distribution<double> coordinate(-20.0, 20.0);
+  swarm::agent::MinSnapProblem p;
+  for (int w = 0; w < 8; ++w)
+    p.positions.emplace_back(coordinate(rng), coordinate(rng), 2.0 + 0.1 * coordinate(rng));
+  p.segment_times_s.assign(7, 5.0);
+  return p;
+}
+
+void BM_MinSnapSolve8Waypoints(benchmark::State& state) {
+  const swarm::agent::MinSnapProblem problem = eight_waypoints();
+  for (auto _ : state) {
+    swarm::agent::MinSnapResult r = swarm::agent::solve_min_snap(problem);
+    benchmark::DoNotOptimize(r.snap_cost);
+  }
+}
+BENCHMARK(BM_MinSnapSolve8Waypoints)->Unit(benchmark::kMicrosecond);
+
+void BM_GlobalReference8Waypoints(benchmark::State& state) {
+  const swarm::agent::MinSnapProblem problem = eight_waypoints();
+  std::vector<swarm::agent::ReferenceWaypoint> waypoints;
+  for (std::size_t w = 0; w < problem.positions.size(); ++w) {
+    swarm::agent::ReferenceWaypoint wp;
+    wp.position = problem.positions[w];
+    wp.service_time_s = (w % 2 == 1) ? 2.0 : 0.0;
+    waypoints.push_back(wp);
+  }
+  const swarm::agent::TimeAllocationParams params;
+  for (auto _ : state) {
+    swarm::agent::GlobalReference r = swarm::agent::plan_global_reference(waypoints, 0.0, params);
+    if (!r.ok()) state.SkipWithError(r.message.c_str());
+    benchmark::DoNotOptimize(r.peak_speed_mps);
+  }
+}
+BENCHMARK(BM_GlobalReference8Waypoints)->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
