@@ -55,6 +55,8 @@ MissionPlan plan_from_msg(const swarm_msgs_Mission& m) {
   p.central_uav_id = m.central_uav_id;
   p.cruise_speed = m.cruise_speed;
   p.flight_time_budget = m.flight_time_budget;
+  p.takeoff_duration = m.takeoff_duration;
+  p.cruise_altitude = m.cruise_altitude;
   return p;
 }
 
@@ -69,6 +71,9 @@ void AgentNodeParams::load(const ConfigNode& node) {
   node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.05, 600.0});
   node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
   node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
+  node.read_enum("estimation", estimation, {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
+  if (auto c = node.optional_child("flight")) flight.load(*c);
+  if (auto c = node.optional_child("flight_manager")) flight_manager.load(*c);
   node.reject_unknown_keys();
 }
 
@@ -79,6 +84,8 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       lockstep_(lockstep),
       shutdown_(shutdown),
       vehicle_(vehicle::VehicleParams::load_file(scenario.vehicle_file())),
+      flight_(vehicle_, params_.flight, params_.flight_manager),
+      ekf_(params_.flight.estimator),
       participant_(domain_id),
       clock_topic_(participant_),
       state_topic_(participant_),
@@ -141,9 +148,15 @@ void AgentNode::take_inputs() {
     own_.angular_velocity = from_msg(s.angular_velocity);
     own_.flags = s.flags;
     own_.depth_seq = s.depth_seq;
+    own_.specific_force = from_msg(s.specific_force);
     have_state_ = true;
     last_input_wall_ = wall_now();
   });
+  if (fsm_.state() == MissionState::kBoot && have_state_) {
+    FlightProgress p;
+    p.have_state = true;
+    if (fsm_.on_tick(p)) transition_log("state");
+  }
   depth_reader_.take([&](const swarm_msgs_DepthImage& d, const dds_sample_info_t&) {
     if (d.uav_id != id_) return;
     // Perception (issue 5) integrates the frame here.
@@ -170,6 +183,7 @@ void AgentNode::take_inputs() {
     // a transient-local sample, before the first state).
     offered_mission_ = std::move(plan);
   });
+  handle_mission_preparation();
   command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
     const auto cmd = command_from_msg(c.kind);
     if (!cmd || c.seq <= last_command_seq_) return;
@@ -212,11 +226,78 @@ bool AgentNode::tick_ready(const Tick& tick) {
   return false;
 }
 
+void AgentNode::handle_mission_preparation() {
+  if (preparing_.valid()) {
+    if (preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return;
+    auto result = preparing_.get();
+    if (auto* prepared = std::get_if<PreparedMission>(&result)) {
+      const uint32_t id = prepared->plan.mission_id;
+      if (fsm_.on_mission(id)) {
+        spdlog::info("agent {}: mission {} ready: {} waypoints, route ends at t={:.1f} s (mission time)",
+                     id_, id, prepared->plan.waypoints.size(), prepared->central.trajectory.end_time());
+        mission_ = prepared->plan;
+        flight_.set_mission(std::move(*prepared));
+        transition_log("mission");
+        publish_heartbeat();
+      }
+    } else {
+      rejected_mission_id_ = preparing_id_;
+      spdlog::error("agent {}: mission {} cannot be flown: {}", id_, preparing_id_,
+                    std::get<std::string>(result));
+    }
+    return;
+  }
+  if (!offered_mission_ || !have_state_) return;
+  const bool can_take = fsm_.state() == MissionState::kReady ||
+                        fsm_.state() == MissionState::kMissionReceived;
+  const uint32_t id = offered_mission_->mission_id;
+  if (!can_take || id == fsm_.mission_id() || id == rejected_mission_id_) {
+    offered_mission_.reset();
+    return;
+  }
+  preparing_id_ = id;
+  spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id, offered_mission_->waypoints.size());
+  preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_, own_.position,
+                          params_.flight, params_.flight_manager);
+  offered_mission_.reset();
+}
+
+ControllerState AgentNode::estimate(double dt) {
+  ControllerState c;
+  const Eigen::Quaterniond q(own_.orientation_wxyz[0], own_.orientation_wxyz[1],
+                             own_.orientation_wxyz[2], own_.orientation_wxyz[3]);
+  if (params_.estimation == AgentNodeParams::Estimation::kDirect) {
+    c.position = own_.position;
+    c.velocity = own_.velocity;
+    c.orientation = q;
+    c.angular_velocity_body = own_.angular_velocity;
+    return c;
+  }
+  if (!ekf_.initialized()) {
+    ekf_.initialize(own_.position, own_.velocity, q);
+  } else {
+    // Predict with the IMU reading of the previous tick, then correct with
+    // this tick's GPS-like position, velocity and attitude.
+    ekf_.predict(last_specific_force_, last_gyro_, dt);
+    ekf_.update_position(own_.position);
+    ekf_.update_velocity(own_.velocity);
+    ekf_.update_attitude(q);
+  }
+  last_specific_force_ = own_.specific_force;
+  last_gyro_ = own_.angular_velocity;
+  c.position = ekf_.position();
+  c.velocity = ekf_.velocity();
+  c.orientation = ekf_.orientation();
+  c.angular_velocity_body = own_.angular_velocity;
+  return c;
+}
+
 void AgentNode::apply_due_commands(double now) {
   auto due = [&](const PendingCommand& c) { return c.effective_time <= now; };
   for (const PendingCommand& c : pending_commands_) {
     if (!due(c)) continue;
     if (fsm_.on_command(c.mission_id, c.command)) {
+      if (c.command == MissionCommand::kExecute) flight_.set_execute_time(c.effective_time);
       transition_log(to_string(c.command));
     } else {
       spdlog::info("agent {}: {} for mission {} ignored in state {}", id_, to_string(c.command),
@@ -234,18 +315,14 @@ void AgentNode::run_tick(const Tick& tick) {
   FlightProgress progress;
   progress.have_state = have_state_;
   progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
-  if (fsm_.on_tick(progress)) transition_log("tick");
-  if (offered_mission_ && fsm_.on_mission(offered_mission_->mission_id)) {
-    mission_ = std::move(offered_mission_);
-    transition_log("mission");
+  const ControllerState est = estimate(tick.dt);
+  const FlightOutput out = flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress);
+  rotor_speeds_ = out.rotor_speeds;
+  if (fsm_.on_tick(progress)) {
+    transition_log("tick");
     publish_heartbeat();
   }
-  offered_mission_.reset();
   if (fsm_.airborne_state()) airborne_time_s_ += tick.dt;
-
-  // Flight control arrives with the geometric controller (issue 4); until
-  // then the motors stay at rest and the UAV stays on the ground.
-  std::fill(rotor_speeds_.begin(), rotor_speeds_.end(), 0.0);
 
   swarm_msgs_Actuators a{};
   a.uav_id = id_;
@@ -302,6 +379,7 @@ int AgentNode::run() {
   while (!shutdown_.requested() && !sim_ended_) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
+    handle_mission_preparation();
     if (pending_tick_ && tick_ready(*pending_tick_)) {
       run_tick(*pending_tick_);
       pending_tick_.reset();

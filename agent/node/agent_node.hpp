@@ -11,7 +11,13 @@
 #include <string>
 #include <vector>
 
+#include <future>
+#include <variant>
+
+#include "swarm/agent/flight_manager.hpp"
+#include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/mission_plan.hpp"
+#include "swarm/agent/navigation_ekf.hpp"
 #include "swarm/agent/mission_state.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
@@ -31,6 +37,12 @@ struct AgentNodeParams {
   double peer_sync_timeout_s = 0.5;
   // s: flight-time estimate at start (the fleet database refines it later).
   double endurance_s = 1200.0;
+  // Where the state estimate comes from: "direct" uses sim/state as it is
+  // (ground truth when simworld's noise is off), "ekf" fuses its GPS-like
+  // position/velocity/attitude and IMU-like readings (issue 4).
+  enum class Estimation { kDirect, kEkf } estimation = Estimation::kDirect;
+  AgentFlightParams flight;       // controller, time allocation, formation frame, EKF
+  FlightManagerParams flight_manager;
 
   void load(const ConfigNode& node);
 };
@@ -52,6 +64,7 @@ class AgentNode {
     Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
     uint8_t flags = 0;
     uint32_t depth_seq = 0;
+    Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();
   };
 
   // One sim/clock sample, copied out of the DDS loan.
@@ -67,6 +80,8 @@ class AgentNode {
   bool tick_ready(const Tick& tick);
   void run_tick(const Tick& tick);
   void apply_due_commands(double now);
+  void handle_mission_preparation();
+  ControllerState estimate(double dt);
   void publish_heartbeat();
   void publish_odometry();
   void transition_log(const char* cause);
@@ -80,6 +95,14 @@ class AgentNode {
   MissionStateMachine fsm_;
   std::optional<MissionPlan> mission_;
   std::optional<MissionPlan> offered_mission_;  // received, not yet taken
+  // Mission preparation (Ipopt) runs off the control thread.
+  std::future<std::variant<PreparedMission, std::string>> preparing_;
+  uint32_t preparing_id_ = 0;
+  uint32_t rejected_mission_id_ = 0;
+  FlightManager flight_;
+  NavigationEkf ekf_;
+  Eigen::Vector3d last_specific_force_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   SimClock clock_;
 
   dds::Participant participant_;

@@ -32,7 +32,9 @@ mission:
   mission_id: 1
   cruise_speed_mps: 2.0
   flight_time_budget_s: 1200.0
-  formation_scale_m: 4.0
+  takeoff_duration_s: 8.0   # s from EXECUTE to the start of the route
+  cruise_altitude_m: 2.0    # m above home at the ends of the route
+  formation: {shape: polygon, edge_length_m: 4.0}   # square + centre, 4 m edge (paper)
   waypoints:               # visited in this order, starting and ending at home
     - {position: [10.0, 0.0, 2.0], service_time_s: 2.0}
     - {position: [10.0, 10.0, 2.0], service_time_s: 2.0}

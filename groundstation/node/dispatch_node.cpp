@@ -73,10 +73,20 @@ double DispatchNode::wall_now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
 }
 
+swarm_msgs_FormationShape shape_msg(agent::FormationShape s) {
+  switch (s) {
+    case agent::FormationShape::kPolygon: return swarm_msgs_SHAPE_POLYGON;
+    case agent::FormationShape::kLine: return swarm_msgs_SHAPE_LINE;
+    case agent::FormationShape::kWedge: return swarm_msgs_SHAPE_WEDGE;
+    case agent::FormationShape::kTetrahedron: return swarm_msgs_SHAPE_TETRAHEDRON;
+    case agent::FormationShape::kPrism: return swarm_msgs_SHAPE_PRISM;
+    case agent::FormationShape::kCustom: return swarm_msgs_SHAPE_CUSTOM;
+  }
+  return swarm_msgs_SHAPE_CUSTOM;
+}
+
 void DispatchNode::build_mission_sample() {
   const Eigen::Vector3d home = scenario_.home();
-  // Slots follow the spawn rule, so that the swarm takes off in formation.
-  const std::vector<SpawnPose> spawns = ring_spawn_layout(scenario_.swarm(), home);
   auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open, double close) {
     swarm_msgs_Waypoint w{};
     w.poi_id = poi;
@@ -88,34 +98,46 @@ void DispatchNode::build_mission_sample() {
   };
   constexpr double kOpenEnded = 1.0e6;  // s, "no window" (SampleLimits::max_time_s)
   add(0, home, 0.0, 0.0, kOpenEnded);
-  // Planned arrivals at cruise speed along straight legs; the agents' global
-  // reference (issue 4) re-times them within the windows.
-  double t = 0.0;
-  Eigen::Vector3d prev = home;
-  for (const RouteWaypoint& w : mission_.waypoints) {
+  // Planned arrivals: the planner's, or straight legs at cruise speed from
+  // the start of the central reference; the agents' global reference
+  // re-times them within the windows.
+  double t = mission_.takeoff_duration_s;
+  Eigen::Vector3d prev = home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m);
+  for (const RouteWaypoint& w : make_route(mission_, home)) {
     t += (w.position - prev).norm() / mission_.cruise_speed_mps;
     add(w.poi_id, w.position, w.service_time_s, w.window_open_s, w.window_close_s);
-    waypoints_.back().planned_arrival = std::max(t, w.window_open_s);
+    waypoints_.back().planned_arrival =
+        w.planned_arrival_s > 0 ? w.planned_arrival_s : std::max(t, w.window_open_s);
     t = waypoints_.back().planned_arrival + w.service_time_s;
     prev = w.position;
   }
   add(0, home, 0.0, 0.0, kOpenEnded);
-  waypoints_.back().planned_arrival = t + (home - prev).norm() / mission_.cruise_speed_mps;
+  waypoints_.back().planned_arrival =
+      t + (home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m) - prev).norm() / mission_.cruise_speed_mps;
 
-  for (const SpawnPose& p : spawns) {
-    slots_.push_back({p.uav_id, dds::to_msg(p.position - home)});
+  // Slot 0 (the geometric centre) is the central UAV; the others take the
+  // remaining slots in id order.
+  const Eigen::Matrix3Xd offsets = agent::formation_offsets(mission_.formation);
+  const uint16_t central = scenario_.swarm().central_id;
+  slots_.push_back({central, dds::to_msg(Eigen::Vector3d(offsets.col(0)))});
+  int slot = 1;
+  for (uint16_t id : ids_) {
+    if (id == central) continue;
+    slots_.push_back({id, dds::to_msg(Eigen::Vector3d(offsets.col(slot++)))});
   }
   sample_.mission_id = mission_.mission_id;
   sample_.start_time = 0.0;
   sample_.waypoints = {static_cast<uint32_t>(waypoints_.size()), static_cast<uint32_t>(waypoints_.size()),
                        waypoints_.data(), false};
-  sample_.formation.shape = swarm_msgs_SHAPE_CUSTOM;
-  sample_.formation.scale = mission_.formation_scale_m;
+  sample_.formation.shape = shape_msg(mission_.formation.shape);
+  sample_.formation.scale = mission_.formation.edge_length_m;
   sample_.formation.slots = {static_cast<uint32_t>(slots_.size()), static_cast<uint32_t>(slots_.size()),
                              slots_.data(), false};
-  sample_.central_uav_id = scenario_.swarm().central_id;
+  sample_.central_uav_id = central;
   sample_.cruise_speed = mission_.cruise_speed_mps;
   sample_.flight_time_budget = mission_.flight_time_budget_s;
+  sample_.takeoff_duration = mission_.takeoff_duration_s;
+  sample_.cruise_altitude = mission_.cruise_altitude_m;
 }
 
 void DispatchNode::take_inputs() {
@@ -184,8 +206,9 @@ void DispatchNode::send_command(swarm_msgs_CommandKind kind) {
   swarm_msgs_Command c{};
   c.mission_id = mission_.mission_id;
   c.kind = kind;
-  c.issue_time = sim_time_;
-  c.effective_time = sim_time_ + params_.execute_margin_s;
+  // Before the clock runs (lockstep waits for EXECUTE) time 0 is next.
+  c.issue_time = have_clock_ ? sim_time_ : 0.0;
+  c.effective_time = c.issue_time + params_.execute_margin_s;
   c.seq = ++command_seq_;
   if (const dds_return_t rc = command_writer_.write(c); rc < 0) {
     spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
@@ -214,7 +237,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
     if (execute_sim_time_ < 0) {
-      const bool ready = all_have_mission() && have_clock_;
+      const bool ready = all_have_mission();
       if (ready || wall_now() > ready_deadline) {
         if (!ready) spdlog::warn("groundstation: not every agent reported the mission within {} s; executing with those that did", params_.ready_timeout_s);
         send_command(swarm_msgs_CMD_EXECUTE);

@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "dispatch_node.hpp"
+#include "swarm/groundstation/commands.hpp"
 #include "swarm/common/logging.hpp"
 
 int main(int argc, char** argv) {
@@ -33,13 +34,20 @@ int main(int argc, char** argv) {
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
+  // Subcommands without DDS: plan (PC-TSP-TW on a POI file), fleet (capabilities database).
+  int command_exit_code = 0;
+  swarm::groundstation::add_plan_command(app, command_exit_code);
+  swarm::groundstation::add_fleet_command(app, command_exit_code);
+  app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
+  if (!app.get_subcommands().empty()) return command_exit_code;
 
   try {
     swarm::setup_logging(log);
     const swarm::Scenario scenario = swarm::Scenario::load(config, agents);
     swarm::groundstation::MissionConfig mission;
-    mission.load(scenario.section("mission"));
+    mission.load(scenario.section("mission"), scenario.swarm().count,
+                 [&](const std::string& p) { return scenario.resolve(p); });
     swarm::groundstation::DispatchParams params;
     params.load(scenario.section("groundstation"));
     swarm::groundstation::MissionOutcome outcome;

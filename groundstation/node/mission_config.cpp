@@ -1,14 +1,33 @@
 #include "mission_config.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+
+#include "swarm/groundstation/cost_tables.hpp"
+#include "swarm/groundstation/poi_io.hpp"
+
 namespace swarm::groundstation {
 
-void MissionConfig::load(const ConfigNode& node) {
+void MissionConfig::load_common(const ConfigNode& node, int swarm_size) {
   int id = static_cast<int>(mission_id);
   node.read("mission_id", id, Bounds<int>{1, 1 << 30});
   mission_id = static_cast<uint32_t>(id);
   node.read("cruise_speed_mps", cruise_speed_mps, Bounds<double>{0.1, 30.0});
   node.read("flight_time_budget_s", flight_time_budget_s, Bounds<double>{1.0, 1.0e5});
-  node.read("formation_scale_m", formation_scale_m, Bounds<double>{0.5, 100.0});
+  node.read("takeoff_duration_s", takeoff_duration_s, Bounds<double>{1.0, 600.0});
+  node.read("cruise_altitude_m", cruise_altitude_m, Bounds<double>{0.5, 500.0});
+  node.read("planning_speed_fraction", planning_speed_fraction, Bounds<double>{0.1, 1.0});
+  formation.uav_count = swarm_size;
+  if (auto f = node.optional_child("formation")) {
+    formation.load(*f);
+    if (formation.uav_count != swarm_size) {
+      f->fail("uav_count", "is " + std::to_string(formation.uav_count) + " but the swarm has " +
+                               std::to_string(swarm_size) + " UAVs");
+    }
+  }
+  formation.validate();
+  if (auto p = node.optional_child("planner")) planner.load(*p);
   uint32_t next_id = 1;
   for (const ConfigNode& w : node.child_list("waypoints")) {
     RouteWaypoint rw;
@@ -21,7 +40,6 @@ void MissionConfig::load(const ConfigNode& node) {
     if (rw.window_close_s < rw.window_open_s) w.fail("window_close_s", "is before window_open_s");
     waypoints.push_back(rw);
   }
-  node.reject_unknown_keys();
 }
 
 void DispatchParams::load(const ConfigNode& node) {
@@ -30,6 +48,40 @@ void DispatchParams::load(const ConfigNode& node) {
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 3600.0});
   node.read("heartbeat_timeout_s", heartbeat_timeout_s, Bounds<double>{0.1, 600.0});
   node.reject_unknown_keys();
+}
+
+std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen::Vector3d& home) {
+  if (mission.poi_file.empty()) return mission.waypoints;
+  const std::string ext = std::filesystem::path(mission.poi_file).extension().string();
+  MissionInput input = (ext == ".yaml" || ext == ".yml") ? read_poi_yaml(mission.poi_file)
+                                                         : read_poi_csv(mission.poi_file);
+  // The swarm leaves home when the central reference starts.
+  input.home = home + Eigen::Vector3d(0.0, 0.0, mission.cruise_altitude_m);
+  input.start_time_s = std::max(input.start_time_s, mission.takeoff_duration_s);
+  const PlanningProblem problem = make_planning_problem(
+      input, mission.planning_speed_fraction * mission.cruise_speed_mps, mission.flight_time_budget_s);
+  spdlog::info("groundstation: planning a tour of {} POIs from {} (time limit {} s)", input.pois.size(),
+               mission.poi_file, mission.planner.time_limit_s);
+  const PlanResult plan = plan_tour(problem, mission.planner);
+  spdlog::info("groundstation: tour of {} POIs, prize {} (bound {}, {}), travel {:.1f} s, {:.2f} s to solve",
+               plan.tour_poi_ids.size(), plan.prize, plan.prize_bound,
+               plan.optimal ? "optimal" : "not proven optimal", plan.travel_time_s, plan.seconds);
+  std::vector<RouteWaypoint> route;
+  for (std::size_t k = 0; k < plan.tour_poi_ids.size(); ++k) {
+    for (const Poi& p : input.pois) {
+      if (p.id != plan.tour_poi_ids[k]) continue;
+      RouteWaypoint w;
+      w.poi_id = p.id;
+      w.position = p.position;
+      w.service_time_s = p.service_s;
+      w.window_open_s = p.window_open_s;
+      w.window_close_s = p.window_close_s;
+      w.planned_arrival_s = plan.service_start_s[k];
+      route.push_back(w);
+    }
+  }
+  if (route.empty()) throw ConfigError(mission.poi_file + ": the planner found no feasible POI to visit");
+  return route;
 }
 
 }  // namespace swarm::groundstation

@@ -1,14 +1,18 @@
 // The ground station's mission settings from the scenario's 'mission' and
-// 'groundstation' sections (the waypoint-file mission of issue 4; the TSP
-// planner replaces the hand-written route in issue 7).
+// 'groundstation' sections. The route comes either from a POI file, planned
+// as a prize-collecting TSP with time windows (paper Sec. III-D), or from a
+// hand-written waypoint list (flight tests without the planner).
 #pragma once
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/config.hpp"
+#include "swarm/groundstation/planner.hpp"
 
 namespace swarm::groundstation {
 
@@ -18,23 +22,49 @@ struct RouteWaypoint {
   double service_time_s = 0.0;                         // s, hover at the waypoint
   double window_open_s = 0.0;                          // s, mission time
   double window_close_s = 1.0e6;                       // s, mission time
+  double planned_arrival_s = 0.0;                      // s, mission time (0: not planned)
 };
 
 struct MissionConfig {
   uint32_t mission_id = 1;
   double cruise_speed_mps = 2.0;        // m/s (DESIGN.md reference: 2 m/s)
   double flight_time_budget_s = 1200.0; // s
-  double formation_scale_m = 4.0;       // m, edge length (paper: 4 m square)
-  std::vector<RouteWaypoint> waypoints; // in visiting order, home excluded
+  // s, from EXECUTE until the central reference starts; every UAV climbs to
+  // its formation slot in this time (must fit the slowest take-off move).
+  double takeoff_duration_s = 8.0;
+  double cruise_altitude_m = 2.0;       // m above home, of the route's ends
+  // The TSP's leg times use this fraction of the cruise speed, so that the
+  // min-snap reference (which must accelerate and brake at every stop) can
+  // still meet the windows the planner promises.
+  double planning_speed_fraction = 0.8;
+  agent::FormationSpec formation;       // shape and edge length; uav_count = swarm size
+  std::string poi_file;                 // absolute; empty: use `waypoints`
+  PlannerParams planner;
+  std::vector<RouteWaypoint> waypoints; // hand-written route, home excluded
 
-  void load(const ConfigNode& node);
+  // `resolve` turns a path relative to the scenario file into an absolute one.
+  template <class Resolve>
+  void load(const ConfigNode& node, int swarm_size, Resolve&& resolve) {
+    load_common(node, swarm_size);
+    std::string file;
+    node.read("poi_file", file);
+    if (!file.empty()) poi_file = resolve(file);
+    node.reject_unknown_keys();
+    if (poi_file.empty() && waypoints.empty()) {
+      node.fail("waypoints", "is empty and no poi_file is given: the mission has no route");
+    }
+  }
+
+ private:
+  void load_common(const ConfigNode& node, int swarm_size);
 };
 
 struct DispatchParams {
   // s (wall): how long to wait for every agent to report the mission.
   double ready_timeout_s = 60.0;
-  // s (sim): EXECUTE takes effect this far after the newest clock sample, so
-  // that in lockstep every agent acts on the same tick.
+  // s (sim): EXECUTE takes effect this long after the newest clock sample
+  // (after time 0 when the clock has not started: in lockstep simworld waits
+  // for EXECUTE), so that every agent acts on the same tick.
   double execute_margin_s = 1.0;
   // s (wall): refresh period of the progress line.
   double progress_period_s = 5.0;
@@ -43,5 +73,10 @@ struct DispatchParams {
 
   void load(const ConfigNode& node);
 };
+
+// The route to fly: the hand-written waypoints, or the planner's tour of the
+// POI file (logged with prize, bound and optimality). Throws ConfigError for
+// an unreadable POI file.
+std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen::Vector3d& home);
 
 }  // namespace swarm::groundstation

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   std::string mode;
   std::optional<double> rate;
   std::optional<double> duration;
+  std::string start_on;
   unsigned domain_id = 0;
   std::string truth_log;
   swarm::LoggingOptions log;
@@ -36,6 +37,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0.01, 100.0));
   app.add_option("--duration", duration, "Stop after this many simulated seconds (overrides simworld.max_duration_s)")
       ->check(CLI::Range(0.01, 1.0e6));
+  app.add_option("--start-on", start_on,
+                 "Start the clock once every agent is there ('agents') or also after the ground "
+                 "station's EXECUTE ('execute'); overrides simworld.start_on")
+      ->check(CLI::IsMember({"agents", "execute"}));
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
   app.add_option("--truth-log", truth_log, "Directory for the ground-truth log (states.csv, events.csv); empty: none");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
@@ -57,6 +62,10 @@ int main(int argc, char** argv) {
       params.real_time_factor = *rate;
     }
     if (duration) params.max_duration_s = *duration;
+    if (!start_on.empty()) {
+      params.start_on = start_on == "agents" ? swarm::simworld::StartOn::kAgents
+                                             : swarm::simworld::StartOn::kExecute;
+    }
 
     swarm::simworld::SimworldRunSummary summary;
     {

@@ -74,6 +74,8 @@ void SimworldNodeParams::load(const ConfigNode& node) {
   node.read("max_duration_s", max_duration_s, Bounds<double>{0.01, 1.0e6});
   node.read("realtime_command_timeout_s", realtime_command_timeout_s, Bounds<double>{0.01, 600.0});
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 1.0e6});
+  node.read_enum("start_on", start_on, {{"agents", StartOn::kAgents}, {"execute", StartOn::kExecute}});
+  node.read("startup_state_period_s", startup_state_period_s, Bounds<double>{0.01, 10.0});
   if (auto c = node.optional_child("lockstep")) lockstep.load(*c);
   if (auto c = node.optional_child("simulation")) simulation.load(*c);
   node.reject_unknown_keys();
@@ -94,6 +96,7 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
       actuators_topic_(participant_),
       events_topic_(participant_),
       heartbeat_topic_(participant_),
+      command_topic_(participant_),
       clock_writer_(participant_, clock_topic_),
       state_writer_(participant_, state_topic_,
                     params_.mode == ClockMode::kLockstep ? dds::QosProfile::kSimStateLockstep
@@ -104,6 +107,7 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
       events_writer_(participant_, events_topic_),
       actuators_reader_(participant_, actuators_topic_, limits_for(scenario)),
       heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
+      command_reader_(participant_, command_topic_, limits_for(scenario)),
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()),
@@ -112,6 +116,7 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
   if (!truth_log_path.empty()) truth_log_ = std::make_unique<truthlog::TruthLogWriter>(truth_log_path);
   waitset_.attach(actuators_reader_);
   waitset_.attach(heartbeat_reader_);
+  waitset_.attach(command_reader_);
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
   spdlog::info("simworld: {} UAVs, world {}, mode {}, control {} Hz, max {} s", ids_.size(),
@@ -127,14 +132,30 @@ double SimworldNode::wall_now() const {
 
 void SimworldNode::wait_for_agents() {
   lockstep_.begin_startup(wall_now());
-  spdlog::info("simworld: waiting up to {} s for {} agents to announce themselves",
-               params_.lockstep.startup_timeout_s, ids_.size());
-  while (!shutdown_.requested() && !lockstep_.all_joined() && !lockstep_.startup_expired(wall_now())) {
+  const bool need_execute = params_.start_on == StartOn::kExecute;
+  spdlog::info("simworld: waiting up to {} s for {} agents to announce themselves{}",
+               params_.lockstep.startup_timeout_s, ids_.size(),
+               need_execute ? " and for the ground station's EXECUTE" : "");
+  bool execute_seen = false;
+  double next_states = 0.0;
+  while (!shutdown_.requested() && !(lockstep_.all_joined() && (execute_seen || !need_execute)) &&
+         !lockstep_.startup_expired(wall_now())) {
+    if (wall_now() >= next_states) {
+      publish_states();  // tick 0: where every UAV stands before the clock runs
+      next_states = wall_now() + params_.startup_state_period_s;
+    }
     waitset_.wait(kMaxWaitSlice);
     heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
       lockstep_.mark_joined(hb.uav_id);
     });
+    command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
+      execute_seen = execute_seen || c.kind == swarm_msgs_CMD_EXECUTE;
+    });
     actuators_reader_.take([](const swarm_msgs_Actuators&, const dds_sample_info_t&) {});
+  }
+  if (need_execute && !execute_seen && !shutdown_.requested()) {
+    spdlog::warn("simworld: no EXECUTE within {} s; starting the clock anyway",
+                 params_.lockstep.startup_timeout_s);
   }
   for (uint16_t id : lockstep_.finish_startup()) declare_failed(id, "never announced itself");
   spdlog::info("simworld: starting with {} live agents", lockstep_.live().size());
@@ -194,33 +215,56 @@ void SimworldNode::publish_events(const std::vector<SimEvent>& events) {
 }
 
 void SimworldNode::publish_tick_outputs() {
+  // Depth first, so that a state announcing depth_seq n is never seen before
+  // frame n could have been sent.
   for (std::size_t i = 0; i < ids_.size(); ++i) {
     const uint16_t id = ids_[i];
-    // Depth first, so that a state announcing depth_seq n is never seen
-    // before frame n could have been sent.
-    if (sim_.depth_due(id) && lockstep_.live().count(id)) {
-      DepthFrame f = sim_.render_depth(id);
-      swarm_msgs_DepthImage m{};
-      m.uav_id = id;
-      m.seq = ++depth_seq_[i];
-      m.stamp = f.stamp;
-      m.width = static_cast<uint16_t>(f.width);
-      m.height = static_cast<uint16_t>(f.height);
-      m.fx = f.fx;
-      m.fy = f.fy;
-      m.cx = f.cx;
-      m.cy = f.cy;
-      m.camera_position = to_msg(f.camera_position);
-      m.camera_orientation = to_msg(f.camera_orientation);
-      m.depth_mm._buffer = f.depth_mm.data();
-      m.depth_mm._length = static_cast<uint32_t>(f.depth_mm.size());
-      m.depth_mm._maximum = m.depth_mm._length;
-      m.depth_mm._release = false;
-      if (const dds_return_t rc = depth_writer_.write(m); rc < 0) {
-        spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
-      }
+    if (!sim_.depth_due(id) || !lockstep_.live().count(id)) continue;
+    DepthFrame f = sim_.render_depth(id);
+    swarm_msgs_DepthImage m{};
+    m.uav_id = id;
+    m.seq = ++depth_seq_[i];
+    m.stamp = f.stamp;
+    m.width = static_cast<uint16_t>(f.width);
+    m.height = static_cast<uint16_t>(f.height);
+    m.fx = f.fx;
+    m.fy = f.fy;
+    m.cx = f.cx;
+    m.cy = f.cy;
+    m.camera_position = to_msg(f.camera_position);
+    m.camera_orientation = to_msg(f.camera_orientation);
+    m.depth_mm._buffer = f.depth_mm.data();
+    m.depth_mm._length = static_cast<uint32_t>(f.depth_mm.size());
+    m.depth_mm._maximum = m.depth_mm._length;
+    m.depth_mm._release = false;
+    if (const dds_return_t rc = depth_writer_.write(m); rc < 0) {
+      spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
     }
-    const UavState s = sim_.measured(id);
+  }
+  publish_states();
+  swarm_msgs_TrajectoryMark marks[swarm_msgs_MAX_UAVS];
+  uint32_t n = 0;
+  for (uint16_t id : lockstep_.live()) marks[n++] = {id, lockstep_.trajectory_seq(id)};
+  swarm_msgs_Clock c{};
+  c.tick = tick_;
+  c.sim_time = sim_.time();
+  c.dt = sim_.control_dt();
+  c.lockstep = params_.mode == ClockMode::kLockstep;
+  c.live._buffer = marks;
+  c.live._length = n;
+  c.live._maximum = n;
+  c.live._release = false;
+  if (const dds_return_t rc = clock_writer_.write(c); rc < 0) {
+    spdlog::error("simworld: writing sim/clock failed: {}", dds::retcode_text(rc));
+  }
+}
+
+void SimworldNode::publish_states() {
+  for (std::size_t i = 0; i < ids_.size(); ++i) {
+    const uint16_t id = ids_[i];
+    // Before tick 1 the truth is published: measured() draws noise, and the
+    // number of start-up repetitions must not change the noise streams.
+    const UavState s = tick_ == 0 ? sim_.truth(id) : sim_.measured(id);
     swarm_msgs_SimState m{};
     m.uav_id = id;
     m.tick = tick_;
@@ -236,21 +280,6 @@ void SimworldNode::publish_tick_outputs() {
     if (const dds_return_t rc = state_writer_.write(m); rc < 0) {
       spdlog::error("simworld: writing sim/state for {} failed: {}", id, dds::retcode_text(rc));
     }
-  }
-  swarm_msgs_TrajectoryMark marks[swarm_msgs_MAX_UAVS];
-  uint32_t n = 0;
-  for (uint16_t id : lockstep_.live()) marks[n++] = {id, lockstep_.trajectory_seq(id)};
-  swarm_msgs_Clock c{};
-  c.tick = tick_;
-  c.sim_time = sim_.time();
-  c.dt = sim_.control_dt();
-  c.lockstep = params_.mode == ClockMode::kLockstep;
-  c.live._buffer = marks;
-  c.live._length = n;
-  c.live._maximum = n;
-  c.live._release = false;
-  if (const dds_return_t rc = clock_writer_.write(c); rc < 0) {
-    spdlog::error("simworld: writing sim/clock failed: {}", dds::retcode_text(rc));
   }
 }
 

@@ -25,6 +25,13 @@ namespace swarm::simworld {
 
 enum class ClockMode { kLockstep, kRealTime };
 
+// When tick 1 is published. kExecute (default) waits, after every agent has
+// announced itself, for the ground station's EXECUTE command as well, so that
+// simulation time 0 is the same moment in every run whatever the machine
+// load (agents plan the mission before they report it). kAgents starts as
+// soon as every agent is there (runs without a ground station).
+enum class StartOn { kAgents, kExecute };
+
 struct SimworldNodeParams {
   ClockMode mode = ClockMode::kLockstep;
   // Simulated seconds per wall second in real-time mode.
@@ -37,6 +44,10 @@ struct SimworldNodeParams {
   double realtime_command_timeout_s = 1.0;
   // Log a progress line every this many simulated seconds.
   double progress_period_s = 10.0;
+  StartOn start_on = StartOn::kExecute;
+  // s (wall): while waiting to start, the initial states are republished
+  // this often so that late-starting agents learn where they stand.
+  double startup_state_period_s = 0.2;
   LockstepParams lockstep;
   SimulationParams simulation;
 
@@ -62,6 +73,7 @@ class SimworldNode {
  private:
   void wait_for_agents();
   void publish_tick_outputs();
+  void publish_states();
   void collect_answers_lockstep();
   void collect_commands_realtime(double wall_now);
   void drain_heartbeats();
@@ -84,12 +96,14 @@ class SimworldNode {
   dds::Topic<swarm_msgs_Actuators> actuators_topic_;
   dds::Topic<swarm_msgs_SimEvent> events_topic_;
   dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic_;
+  dds::Topic<swarm_msgs_Command> command_topic_;
   dds::Writer<swarm_msgs_Clock> clock_writer_;
   dds::Writer<swarm_msgs_SimState> state_writer_;
   dds::Writer<swarm_msgs_DepthImage> depth_writer_;
   dds::Writer<swarm_msgs_SimEvent> events_writer_;
   dds::Reader<swarm_msgs_Actuators> actuators_reader_;
   dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;
+  dds::Reader<swarm_msgs_Command> command_reader_;
   dds::GuardCondition wake_;
   dds::WaitSet waitset_;
 

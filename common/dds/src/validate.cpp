@@ -152,6 +152,8 @@ std::optional<std::string> validate_sample(const swarm_msgs_Mission& s, const Sa
   c.that(central_in_slots, "central_uav_id", "is not one of the formation's slots");
   c.range("cruise_speed", s.cruise_speed, 1e-3, l.max_speed_mps);
   c.range("flight_time_budget", s.flight_time_budget, 0.0, l.max_time_s);
+  c.range("takeoff_duration", s.takeoff_duration, 0.0, l.max_time_s);
+  c.range("cruise_altitude", s.cruise_altitude, 0.0, l.max_abs_position_m);
   return c.result();
 }
 

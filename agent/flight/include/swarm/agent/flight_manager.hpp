@@ -1,0 +1,110 @@
+// What the UAV flies in each mission state, without DDS.
+//
+// prepare_mission() turns a received mission into this UAV's plan: the
+// central UAV's global reference (min-snap with Ipopt time allocation,
+// expensive, so the node runs it off the control thread) and the formation
+// frame. FlightManager then gives, every tick, the control reference of the
+// current state and the controller's rotor speeds:
+//
+//   TAKEOFF      rest-to-rest quintic from the spawn to the slot's start
+//   EXECUTING    slot reference: central reference + rotated slot offset
+//   RETURN_HOME  rest-to-rest quintic to the slot above home (after a command)
+//   ABORTED, FAILSAFE  hold the position of entry, then land
+//   LANDING      straight down at the landing speed until touchdown
+//   others       motors off
+//
+// Mission time is simulation time minus EXECUTE's effective time; POI windows
+// are in mission time, and the central reference starts at the mission's
+// takeoff_duration.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "swarm/agent/flight_params.hpp"
+#include "swarm/agent/formation_frame.hpp"
+#include "swarm/agent/geometric_controller.hpp"
+#include "swarm/agent/global_reference.hpp"
+#include "swarm/agent/mission_plan.hpp"
+#include "swarm/agent/mission_state.hpp"
+#include "swarm/vehicle/vehicle_params.hpp"
+
+namespace swarm::agent {
+
+struct FlightManagerParams {
+  double hover_settle_s = 2.0;       // s, hold after ABORT or FAILSAFE before landing
+  double landing_speed_mps = 0.5;    // m/s, descent rate of LANDING
+  // Quintic rest-to-rest moves (take-off, return home) peak at 1.875 d/T and
+  // 5.77 d/T^2; they are timed to stay under this fraction of the limits.
+  double transfer_limit_fraction = 0.8;
+  double min_transfer_time_s = 2.0;  // s, shortest return-home move
+
+  void load(const ConfigNode& node);
+};
+
+// A mission made ready to fly: deterministic, the same on every agent.
+struct PreparedMission {
+  MissionPlan plan;
+  GlobalReference central;                     // mission time
+  std::shared_ptr<const FormationFrame> frame; // built from central.trajectory
+  Eigen::Vector3d slot_offset = Eigen::Vector3d::Zero();
+  Eigen::Vector3d home = Eigen::Vector3d::Zero();  // home waypoint on the ground
+};
+
+// Plans the central reference and the formation frame for UAV `uav_id`.
+// Returns the plan or a message saying why the mission cannot be flown
+// (infeasible windows, not part of the formation, take-off too short).
+std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& plan, uint16_t uav_id,
+                                                           const Eigen::Vector3d& start_position,
+                                                           const AgentFlightParams& flight,
+                                                           const FlightManagerParams& params);
+
+struct FlightOutput {
+  std::vector<double> rotor_speeds;  // rad/s, vehicle rotor order
+  ControlReference reference;
+  bool motors_on = false;
+};
+
+class FlightManager {
+ public:
+  FlightManager(const vehicle::VehicleParams& vehicle, const AgentFlightParams& flight,
+                FlightManagerParams params);
+
+  void set_mission(PreparedMission mission) { mission_ = std::move(mission); }
+  const std::optional<PreparedMission>& mission() const { return mission_; }
+  // Simulation time at which EXECUTE took effect (mission time zero).
+  void set_execute_time(double sim_time) { execute_time_ = sim_time; }
+  double mission_time(double sim_time) const { return sim_time - execute_time_; }
+
+  // One control tick in `state` at simulation time `t` (dt since the last
+  // tick). Fills `progress` with what the state machine needs to know.
+  FlightOutput step(MissionState state, double t, double dt, const ControllerState& estimate,
+                    bool landed, FlightProgress& progress);
+
+ private:
+  struct Transfer {  // rest-to-rest quintic in simulation time
+    Eigen::Vector3d from, to;
+    double t0 = 0.0, duration = 1.0;
+    ControlReference at(double t, double yaw) const;
+  };
+  void enter(MissionState state, double t, const ControllerState& estimate);
+  double transfer_time(double distance) const;
+
+  vehicle::VehicleParams vehicle_;
+  AgentFlightParams flight_;
+  FlightManagerParams params_;
+  GeometricController controller_;
+  std::optional<PreparedMission> mission_;
+  double execute_time_ = 0.0;
+  MissionState current_ = MissionState::kBoot;
+  double entered_at_ = 0.0;
+  Eigen::Vector3d entry_position_ = Eigen::Vector3d::Zero();
+  double entry_yaw_ = 0.0;
+  Transfer transfer_;
+};
+
+}  // namespace swarm::agent
