@@ -21,7 +21,8 @@ Usage: deploy/launch_local.sh --agents N [options]
   -h, --help         this text
 
 Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
-pids (name pid per line), truth/ (ground-truth log), report.md.
+pids (name pid per line), truth/ (ground-truth log), reference-<id>.csv
+(each agent's references, docs/logs.md), report.md.
 USAGE
 }
 
@@ -86,7 +87,8 @@ sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
 [ -n "$duration" ] && sim_args+=(--duration "$duration")
 start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
-  start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}"
+  start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
+    --reference-log "$run_dir/reference-$id.csv"
 done
 start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
 echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode); logs in $run_dir"

@@ -78,7 +78,8 @@ void AgentNodeParams::load(const ConfigNode& node) {
 }
 
 AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params,
-                     bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown)
+                     bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown,
+                     const std::string& reference_log)
     : id_(uav_id),
       params_(params),
       lockstep_(lockstep),
@@ -119,6 +120,12 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
   if (id_ < 1 || id_ > scenario.swarm().count) {
     throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
                       scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
+  }
+  if (!reference_log.empty()) {
+    reference_log_.open(reference_log);
+    if (!reference_log_) throw ConfigError("cannot write the reference log '" + reference_log + "'");
+    // Format: docs/logs.md. One row per answered tick.
+    reference_log_ << "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,global_y,global_z\n";
   }
   waitset_.attach(clock_reader_);
   waitset_.attach(state_reader_);
@@ -318,6 +325,15 @@ void AgentNode::run_tick(const Tick& tick) {
   const ControllerState est = estimate(tick.dt);
   const FlightOutput out = flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress);
   rotor_speeds_ = out.rotor_speeds;
+  if (reference_log_.is_open()) {
+    const auto g = flight_.global_reference(tick.sim_time);
+    const Eigen::Vector3d r = out.motors_on ? out.reference.position : est.position;
+    const Eigen::Vector3d gp = g.value_or(Eigen::Vector3d::Zero());
+    reference_log_ << fmt::format("{:.4f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f}\n",
+                                  tick.sim_time, id_, to_string(fsm_.state()), r.x(), r.y(), r.z(),
+                                  est.position.x(), est.position.y(), est.position.z(), g ? 1 : 0,
+                                  gp.x(), gp.y(), gp.z());
+  }
   if (fsm_.on_tick(progress)) {
     transition_log("tick");
     publish_heartbeat();

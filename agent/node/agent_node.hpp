@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <fstream>
 #include <future>
 #include <variant>
 
@@ -49,8 +50,9 @@ struct AgentNodeParams {
 
 class AgentNode {
  public:
+  // `reference_log`: CSV file for the per-tick references (empty: none).
   AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params, bool lockstep,
-            uint32_t domain_id, ShutdownSignal& shutdown);
+            uint32_t domain_id, ShutdownSignal& shutdown, const std::string& reference_log);
   // Runs until shutdown or the simulation ends; returns the process exit code.
   int run();
 
@@ -153,6 +155,7 @@ class AgentNode {
   bool sim_ended_ = false;
   double airborne_time_s_ = 0.0;  // s of simulated flight so far
   std::vector<double> rotor_speeds_;
+  std::ofstream reference_log_;
 };
 
 }  // namespace swarm::agent

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   std::optional<int> agents;
   unsigned domain_id = 0;
   swarm::LoggingOptions log;
+  std::string reference_log;
   app.add_option("-i,--id", id, "UAV id of this agent (1..swarm.count of the scenario)")
       ->required()
       ->check(CLI::Range(1, 64));
@@ -33,6 +34,8 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
+  app.add_option("--reference-log", reference_log,
+                 "Write per-tick references and estimates to this CSV file (docs/logs.md)");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
@@ -47,7 +50,7 @@ int main(int argc, char** argv) {
     int code = 0;
     {
       swarm::agent::AgentNode node(static_cast<uint16_t>(id), scenario, params, mode == "lockstep",
-                                   domain_id, shutdown);
+                                   domain_id, shutdown, reference_log);
       code = node.run();
     }  // participant deleted here
     spdlog::shutdown();

@@ -13,7 +13,7 @@ swarm:
 
 simworld:
   mode: lockstep         # lockstep (deterministic) or realtime
-  max_duration_s: 20.0   # s simulated; the run stops here at the latest
+  max_duration_s: 300.0  # s simulated; the run stops here at the latest
   progress_period_s: 5.0 # s simulated between progress lines
   lockstep:
     answer_timeout_s: 2.0    # s wall before a silent agent is declared failed

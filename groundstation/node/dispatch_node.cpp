@@ -252,6 +252,19 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
       print_progress();
     }
   }
+  if (outcome == MissionOutcome::kCompleted && have_clock_) {
+    // Let the simulation end on its own (it stops a fixed simulated time
+    // after the last landing), so that the run's end is deterministic.
+    const double until = wall_now() + params_.end_wait_s;
+    while (!shutdown_.requested() && !sim_ended_ && wall_now() < until) {
+      waitset_.wait(kMaxWaitSlice);
+      take_inputs();
+    }
+  }
+  take_inputs();  // the last heartbeats may have come with the end of the simulation
+  if (outcome != MissionOutcome::kCompleted && execute_sim_time_ >= 0 && all_done()) {
+    outcome = MissionOutcome::kCompleted;
+  }
   if (outcome != MissionOutcome::kCompleted) {
     outcome = shutdown_.requested() ? MissionOutcome::kInterrupted
               : execute_sim_time_ < 0 ? MissionOutcome::kNotStarted

@@ -47,6 +47,7 @@ void DispatchParams::load(const ConfigNode& node) {
   node.read("execute_margin_s", execute_margin_s, Bounds<double>{0.0, 600.0});
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 3600.0});
   node.read("heartbeat_timeout_s", heartbeat_timeout_s, Bounds<double>{0.1, 600.0});
+  node.read("end_wait_s", end_wait_s, Bounds<double>{0.0, 600.0});
   node.reject_unknown_keys();
 }
 

@@ -70,6 +70,9 @@ struct DispatchParams {
   double progress_period_s = 5.0;
   // s (wall): an agent whose heartbeat is older than this counts as lost.
   double heartbeat_timeout_s = 3.0;
+  // s (wall): after every UAV has landed, how long to wait for simworld to
+  // end the run before exiting anyway.
+  double end_wait_s = 10.0;
 
   void load(const ConfigNode& node);
 };

@@ -76,6 +76,7 @@ void SimworldNodeParams::load(const ConfigNode& node) {
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 1.0e6});
   node.read_enum("start_on", start_on, {{"agents", StartOn::kAgents}, {"execute", StartOn::kExecute}});
   node.read("startup_state_period_s", startup_state_period_s, Bounds<double>{0.01, 10.0});
+  node.read("end_after_all_landed_s", end_after_all_landed_s, Bounds<double>{0.0, 3600.0});
   if (auto c = node.optional_child("lockstep")) lockstep.load(*c);
   if (auto c = node.optional_child("simulation")) simulation.load(*c);
   node.reject_unknown_keys();
@@ -332,6 +333,23 @@ void SimworldNode::collect_commands_realtime(double wall) {
   for (uint16_t id : silent) declare_failed(id, "no command for " + std::to_string(params_.realtime_command_timeout_s) + " s");
 }
 
+bool SimworldNode::mission_over() {
+  if (params_.end_after_all_landed_s <= 0.0) return false;
+  bool all_landed = true;
+  for (uint16_t id : ids_) {
+    const UavState& s = sim_.truth(id);
+    if (!s.landed && !s.crashed) all_landed = false;
+  }
+  if (!all_landed) {
+    any_flew_ = true;
+    all_landed_since_ = -1.0;
+    return false;
+  }
+  if (!any_flew_) return false;
+  if (all_landed_since_ < 0) all_landed_since_ = sim_.time();
+  return sim_.time() - all_landed_since_ >= params_.end_after_all_landed_s;
+}
+
 SimworldRunSummary SimworldNode::run() {
   wait_for_agents();
   const double wall_start = wall_now();
@@ -372,6 +390,11 @@ SimworldRunSummary SimworldNode::run() {
         truth_log_->write_state(r);
       }
     }
+    if (mission_over()) {
+      spdlog::info("simworld: every UAV has landed; ending the run at t={:.2f} s", sim_.time());
+      all_landed_ended_ = true;
+      break;
+    }
     if (sim_.time() >= next_progress) {
       next_progress += params_.progress_period_s;
       const double wall = wall_now() - wall_start;
@@ -380,7 +403,9 @@ SimworldRunSummary SimworldNode::run() {
                    wall > 0 ? sim_.time() / wall : 0.0);
     }
   }
-  if (!shutdown_.requested()) publish_event(swarm_msgs_EVENT_SIM_END, 0, "max_duration_s reached");
+  if (!shutdown_.requested()) {
+    publish_event(swarm_msgs_EVENT_SIM_END, 0, all_landed_ended_ ? "every UAV landed" : "max_duration_s reached");
+  }
   if (truth_log_) truth_log_->flush();
   SimworldRunSummary summary;
   summary.ticks = tick_;
@@ -389,6 +414,7 @@ SimworldRunSummary SimworldNode::run() {
   summary.failed.assign(lockstep_.failed().begin(), lockstep_.failed().end());
   summary.collisions = collisions_;
   summary.interrupted = shutdown_.requested();
+  summary.all_landed = all_landed_ended_;
   return summary;
 }
 

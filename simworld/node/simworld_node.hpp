@@ -45,6 +45,10 @@ struct SimworldNodeParams {
   // Log a progress line every this many simulated seconds.
   double progress_period_s = 10.0;
   StartOn start_on = StartOn::kExecute;
+  // s (simulated): once UAVs have flown, the run ends when every UAV has
+  // stood landed this long, so that a mission's end is the same tick in
+  // every run (0: never; then max_duration_s or a signal ends it).
+  double end_after_all_landed_s = 2.0;
   // s (wall): while waiting to start, the initial states are republished
   // this often so that late-starting agents learn where they stand.
   double startup_state_period_s = 0.2;
@@ -61,6 +65,7 @@ struct SimworldRunSummary {
   std::vector<uint16_t> failed;
   uint64_t collisions = 0;
   bool interrupted = false;  // stopped by a signal
+  bool all_landed = false;   // ended because every UAV had landed
 };
 
 class SimworldNode {
@@ -77,6 +82,7 @@ class SimworldNode {
   void collect_answers_lockstep();
   void collect_commands_realtime(double wall_now);
   void drain_heartbeats();
+  bool mission_over();
   void declare_failed(uint16_t id, const std::string& why);
   void publish_events(const std::vector<SimEvent>& events);
   void publish_event(swarm_msgs_SimEventKind kind, uint16_t id, const std::string& detail);
@@ -110,6 +116,9 @@ class SimworldNode {
   std::chrono::steady_clock::time_point wall_origin_;
   uint64_t tick_ = 0;
   uint64_t collisions_ = 0;
+  bool any_flew_ = false;
+  double all_landed_since_ = -1.0;
+  bool all_landed_ended_ = false;
   std::vector<uint32_t> depth_seq_;          // per UAV index
   std::vector<double> last_command_wall_;    // per UAV index, real-time mode
   std::vector<double> rotor_buffer_;

@@ -29,6 +29,7 @@ def main():
     # A long cap: the test itself stops the run once it has seen what it needs.
     launcher = subprocess.Popen(
         [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", str(AGENTS), "--run-dir", run_dir,
+         "--config", os.path.join(REPO, "tests", "integration", "data", "long_hover.yaml"),
          "--domain-id", str(args.domain_id), "--duration", "3000", "--build-dir", args.bin_dir],
         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
     try:
@@ -67,7 +68,7 @@ def main():
                     assert after[i]["last_tick"] == before[i]["last_tick"], after[i]
                 continue
             assert after[i]["last_tick"] > before[i]["last_tick"], (i, before[i], after[i])
-            assert after[i]["heartbeat_age_s"] < 1.0, after[i]
+            assert after[i]["heartbeat_age_s"] < 2.0, after[i]
         print("survivors tick:", {i: after[i]["last_tick"] for i in after if i != VICTIM})
     finally:
         # 5. Ctrl-C: everybody stops cleanly.

@@ -32,7 +32,7 @@ def main():
     procs = {}
     try:
         procs["simworld"] = subprocess.Popen(
-            [os.path.join(args.bin_dir, "simworld"), *common, "--duration", "2"],
+            [os.path.join(args.bin_dir, "simworld"), *common, "--duration", "2", "--start-on", "agents"],
             env=traced_env(f"{tmp}/simworld.trace"), stdout=open(f"{tmp}/simworld.log", "w"),
             stderr=subprocess.STDOUT)
         for i in (1, 2):

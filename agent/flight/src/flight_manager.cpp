@@ -125,6 +125,14 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
   }
 }
 
+std::optional<Eigen::Vector3d> FlightManager::global_reference(double t) const {
+  if (!mission_) return std::nullopt;
+  const double tau = mission_time(t);
+  const PiecewisePolynomial& c = mission_->central.trajectory;
+  if (tau < c.start_time() || tau > c.end_time()) return std::nullopt;
+  return mission_->frame->slot_reference(tau, mission_->slot_offset).position;
+}
+
 FlightOutput FlightManager::step(MissionState state, double t, double dt, const ControllerState& s,
                                  bool landed, FlightProgress& progress) {
   const bool needs_route = state == MissionState::kTakeoff || state == MissionState::kExecuting ||

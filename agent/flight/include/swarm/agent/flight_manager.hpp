@@ -85,6 +85,11 @@ class FlightManager {
   FlightOutput step(MissionState state, double t, double dt, const ControllerState& estimate,
                     bool landed, FlightProgress& progress);
 
+  // This UAV's initial (pre-replanning) global reference at simulation time
+  // t: the slot reference while the route runs, nullopt outside it. The
+  // trajectory-deviation metric (DESIGN.md) is measured against it.
+  std::optional<Eigen::Vector3d> global_reference(double t) const;
+
  private:
   struct Transfer {  // rest-to-rest quintic in simulation time
     Eigen::Vector3d from, to;

@@ -1,0 +1,65 @@
+// The measured outcomes of DESIGN.md, computed from a run's logs:
+//
+// - formation deviation of UAV i (paper Eq. 7, Table I):
+//     e_i(t) = | ||p_i(t) - p_c(t)|| - d0_i |   over the route,
+//   c the central UAV, d0_i the desired distance, i.e. the distance between
+//   the two UAVs' global references (a rotated slot offset keeps its length);
+// - trajectory deviation of UAV i (paper Eq. 8, Table II):
+//     ||p_ref,i(t) - p_i(t)||   against the initial global reference;
+// - path length per UAV and collisions.
+//
+// p comes from simworld's ground-truth log, the references from each agent's
+// reference log (docs/logs.md). Samples are matched by simulation time.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "swarm/truthlog/records.hpp"
+
+namespace swarm::metrics {
+
+// One row of an agent's reference log.
+struct ReferenceSample {
+  double time = 0.0;
+  uint16_t uav_id = 0;
+  std::string state;
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // executed reference
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
+  bool global_valid = false;                           // inside the route
+  Eigen::Vector3d global = Eigen::Vector3d::Zero();    // initial global reference
+};
+
+// Reads reference-<id>.csv; throws std::runtime_error naming file and line.
+std::vector<ReferenceSample> read_reference_log(const std::string& path);
+
+struct UavMetrics {
+  uint16_t uav_id = 0;
+  bool central = false;
+  double desired_distance_m = 0.0;  // d0_i
+  double formation_dev_mean_m = 0.0;
+  double formation_dev_mean_pct = 0.0;  // of d0_i (0 for the central UAV)
+  double formation_dev_max_m = 0.0;
+  double traj_dev_mean_m = 0.0;
+  double traj_dev_max_m = 0.0;
+  double path_length_m = 0.0;
+  std::size_t route_samples = 0;  // samples that entered the deviations
+};
+
+struct MissionMetrics {
+  std::vector<UavMetrics> uavs;  // ascending id
+  int collisions = 0;
+  double route_start_s = 0.0;
+  double route_end_s = 0.0;
+};
+
+// `references` maps uav id -> its reference log. Formation deviation is
+// taken at times when both UAV i and the central UAV are on the route.
+MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
+                               const std::map<uint16_t, std::vector<ReferenceSample>>& references,
+                               uint16_t central_id);
+
+}  // namespace swarm::metrics

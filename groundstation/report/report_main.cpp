@@ -1,0 +1,102 @@
+// swarm-report: the paper's tables for one finished run (formation deviation,
+// Table I; trajectory deviation, Table II; path length; collisions), from the
+// run directory the launcher wrote.
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <regex>
+
+#include "swarm/common/scenario.hpp"
+#include "swarm/metrics/mission_metrics.hpp"
+#include "swarm/truthlog/truth_log.hpp"
+
+namespace {
+
+nlohmann::json to_json(const swarm::metrics::MissionMetrics& m) {
+  nlohmann::json out;
+  out["collisions"] = m.collisions;
+  out["route_start_s"] = m.route_start_s;
+  out["route_end_s"] = m.route_end_s;
+  out["uavs"] = nlohmann::json::array();
+  for (const auto& u : m.uavs) {
+    out["uavs"].push_back({{"id", u.uav_id},
+                           {"central", u.central},
+                           {"desired_distance_m", u.desired_distance_m},
+                           {"formation_dev_mean_m", u.formation_dev_mean_m},
+                           {"formation_dev_mean_pct", u.formation_dev_mean_pct},
+                           {"formation_dev_max_m", u.formation_dev_max_m},
+                           {"traj_dev_mean_m", u.traj_dev_mean_m},
+                           {"traj_dev_max_m", u.traj_dev_max_m},
+                           {"path_length_m", u.path_length_m},
+                           {"route_samples", u.route_samples}});
+  }
+  return out;
+}
+
+void print_tables(const swarm::metrics::MissionMetrics& m) {
+  auto row = [&](const char* label, auto value) {
+    std::printf("| %-10s |", label);
+    for (const auto& u : m.uavs) std::printf(" %7s |", value(u).c_str());
+    std::printf("\n");
+  };
+  auto fmt = [](double v, int digits) {
+    char b[32];
+    std::snprintf(b, sizeof(b), "%.*f", digits, v);
+    return std::string(b);
+  };
+  std::printf("Formation deviation (paper Table I), route t=%.1f..%.1f s\n", m.route_start_s, m.route_end_s);
+  row("UAV", [](const auto& u) { return "UAV " + std::to_string(u.uav_id); });
+  row("Mean (m)", [&](const auto& u) { return fmt(u.formation_dev_mean_m, 3); });
+  row("Mean (%)", [&](const auto& u) { return fmt(u.formation_dev_mean_pct, 1); });
+  row("Max (m)", [&](const auto& u) { return fmt(u.formation_dev_max_m, 3); });
+  std::printf("\nTrajectory deviation (paper Table II)\n");
+  row("UAV", [](const auto& u) { return "UAV " + std::to_string(u.uav_id); });
+  row("Mean (m)", [&](const auto& u) { return fmt(u.traj_dev_mean_m, 3); });
+  row("Max (m)", [&](const auto& u) { return fmt(u.traj_dev_max_m, 3); });
+  row("Path (m)", [&](const auto& u) { return fmt(u.path_length_m, 1); });
+  std::printf("\nCollisions: %d\n", m.collisions);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{
+      "swarm-report: formation and trajectory deviation (DESIGN.md, paper Tables I and II), path "
+      "lengths and collisions of one run, from the run directory of deploy/launch_local.sh "
+      "(truth/ and reference-<id>.csv)."};
+  std::string run_dir;
+  std::string config = "config/scenarios/default.yaml";
+  bool json = false;
+  app.add_option("run_dir", run_dir, "Run directory written by the launcher")->required();
+  app.add_option("-c,--config", config, "Scenario of the run (for the central UAV's id)")
+      ->capture_default_str();
+  app.add_flag("--json", json, "Print one JSON object instead of the tables");
+  CLI11_PARSE(app, argc, argv);
+  try {
+    const swarm::Scenario scenario = swarm::Scenario::load(config);
+    const auto truth = swarm::truthlog::read_truth_log(run_dir + "/truth");
+    std::map<uint16_t, std::vector<swarm::metrics::ReferenceSample>> refs;
+    const std::regex name(R"(reference-(\d+)\.csv)");
+    for (const auto& entry : std::filesystem::directory_iterator(run_dir)) {
+      std::smatch m;
+      const std::string file = entry.path().filename().string();
+      if (std::regex_match(file, m, name)) {
+        refs[static_cast<uint16_t>(std::stoi(m[1]))] = swarm::metrics::read_reference_log(entry.path().string());
+      }
+    }
+    if (refs.empty()) throw std::runtime_error(run_dir + ": no reference-<id>.csv files");
+    const auto metrics = swarm::metrics::compute_metrics(truth, refs, scenario.swarm().central_id);
+    if (json) {
+      std::cout << to_json(metrics).dump(2) << std::endl;
+    } else {
+      print_tables(metrics);
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::cerr << "swarm-report: " << e.what() << std::endl;
+    return 2;
+  }
+}
