@@ -1,1 +1,4 @@
-# Filled in by the component that owns this folder.
+# Perception benchmarks (frame integration + ESDF update, distance queries).
+swarm_add_benchmark(NAME bench_perception
+  SOURCES bench_local_map.cpp
+  LIBS agent_perception perception_test_scene)

@@ -1,0 +1,69 @@
+// Log-odds occupancy over the rolling window.
+//
+// Each voxel keeps a clamped log-odds value and whether it was ever observed:
+// a voxel is kUnknown until the first hit or miss, then kOccupied above the
+// occupancy threshold and kFree otherwise. Voxels that leave the window are
+// forgotten: the slabs that enter it start kUnknown.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "swarm/perception/perception_params.hpp"
+#include "swarm/perception/window_geometry.hpp"
+
+namespace swarm::perception {
+
+enum class VoxelClass : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
+
+// Log-odds increments and clamps derived from probabilities.
+struct LogOddsModel {
+  float hit;
+  float miss;
+  float min;
+  float max;
+  float occupied_threshold;
+
+  static LogOddsModel from(const IntegrationParams& params);
+};
+
+class OccupancyGrid {
+ public:
+  OccupancyGrid(const WindowGeometry& geometry, const LogOddsModel& model);
+
+  const WindowGeometry& geometry() const { return geometry_; }
+  const LogOddsModel& model() const { return model_; }
+
+  VoxelClass voxel_class(std::size_t index) const {
+    return static_cast<VoxelClass>(flags_[index] & kClassMask);
+  }
+  float log_odds(std::size_t index) const { return log_odds_[index]; }
+
+  // One hit / miss observation. Returns true when the voxel's class changed.
+  bool observe_hit(std::size_t index) { return observe(index, model_.hit); }
+  bool observe_miss(std::size_t index) { return observe(index, model_.miss); }
+
+  // Per-frame mark so that a voxel hit in a frame is not also cleared by it.
+  bool marked(std::size_t index) const { return (flags_[index] & kMarkBit) != 0; }
+  void set_mark(std::size_t index) { flags_[index] |= kMarkBit; }
+  void clear_mark(std::size_t index) { flags_[index] &= static_cast<std::uint8_t>(~kMarkBit); }
+
+  // Forces a class (tests, prior knowledge). Returns true when it changed.
+  bool set_class(std::size_t index, VoxelClass voxel_class);
+
+  // Moves the window; voxels entering it become kUnknown.
+  void shift_to(const Eigen::Vector3i& new_origin);
+
+ private:
+  static constexpr std::uint8_t kClassMask = 0x3;
+  static constexpr std::uint8_t kMarkBit = 0x4;
+
+  bool observe(std::size_t index, float delta);
+
+  WindowGeometry geometry_;
+  LogOddsModel model_;
+  std::vector<float> log_odds_;
+  std::vector<std::uint8_t> flags_;
+};
+
+}  // namespace swarm::perception

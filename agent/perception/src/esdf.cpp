@@ -1,0 +1,351 @@
+#include "swarm/perception/esdf.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace swarm::perception {
+
+namespace {
+
+double window_diagonal(const WindowGeometry& geometry) {
+  return geometry.size().cast<double>().norm() * geometry.resolution();
+}
+
+bool saturates(double max_distance_m, const WindowGeometry& geometry) {
+  return max_distance_m > 0.0 && max_distance_m < window_diagonal(geometry);
+}
+
+}  // namespace
+
+Esdf::Esdf(const WindowGeometry& geometry, bool initial_occupied, double max_distance_m)
+    : geometry_(geometry),
+      saturation_distance_(static_cast<float>(
+          saturates(max_distance_m, geometry) ? max_distance_m : window_diagonal(geometry))),
+      max_squared_cells_(saturates(max_distance_m, geometry)
+                             ? static_cast<std::int32_t>(
+                                   std::floor(max_distance_m * geometry.inverse_resolution() *
+                                              max_distance_m * geometry.inverse_resolution()))
+                             : kInfiniteSquaredDistance - 1),
+      cell_(geometry.voxel_count(), initial_occupied ? kOccupiedBit : 0),
+      x_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
+      y_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
+      sdf_(geometry.voxel_count(), initial_occupied ? -saturation_distance_ : saturation_distance_),
+      dirty_x_(static_cast<std::size_t>(geometry.size().y()) * geometry.size().z(), 0),
+      x_line_occupied_(dirty_x_.size(),
+                       static_cast<std::uint16_t>(initial_occupied ? geometry.size().x() : 0)),
+      x_line_uniform_(dirty_x_.size(), 1),
+      dirty_y_(static_cast<std::size_t>(geometry.size().x()) * geometry.size().z(), 0),
+      dirty_z_(static_cast<std::size_t>(geometry.size().x()) * geometry.size().y(), 0),
+      envelope_(geometry.size().maxCoeff()) {
+  const auto n = static_cast<std::size_t>(geometry.size().maxCoeff());
+  line_occupied_.resize(n);
+  line_values_.resize(n);
+  line_input_.resize(n);
+  line_positive_.resize(n);
+  line_negative_.resize(n);
+  line_result_.resize(n);
+  line_index_.resize(n);
+}
+
+std::size_t Esdf::x_line_of(std::size_t index) const {
+  // Storage index = rx * (ny * nz) + (ry * nz + rz): the remainder is the
+  // index of the voxel's x line.
+  const auto plane = static_cast<std::uint32_t>(geometry_.size().y() * geometry_.size().z());
+  return static_cast<std::uint32_t>(index) % plane;
+}
+
+void Esdf::force(std::size_t index) {
+  if (!mark_forced(index)) return;
+  dirty_x_[x_line_of(index)] = 1;
+}
+
+bool Esdf::mark_forced(std::size_t index) {
+  if (cell_[index] & kForcedBit) return false;
+  cell_[index] |= kForcedBit;
+  forced_.push_back(static_cast<std::uint32_t>(index));
+  return true;
+}
+
+void Esdf::set_occupied(std::size_t index, bool occupied) {
+  if (this->occupied(index) == occupied) return;
+  cell_[index] ^= kOccupiedBit;
+  x_line_occupied_[x_line_of(index)] += occupied ? 1 : -1;
+  force(index);
+}
+
+void Esdf::shift_to(const Eigen::Vector3i& new_origin, bool entering_occupied) {
+  const Eigen::Vector3i old_origin = geometry_.origin();
+  const Eigen::Vector3i delta = new_origin - old_origin;
+  if (delta.isZero()) return;
+  geometry_.for_each_entering(old_origin, new_origin, [&](std::size_t index) {
+    if (occupied(index) != entering_occupied) {
+      cell_[index] ^= kOccupiedBit;
+      x_line_occupied_[x_line_of(index)] += entering_occupied ? 1 : -1;
+    }
+    mark_forced(index);
+  });
+  geometry_.set_origin(new_origin);
+  ++shifts_since_update_;
+  const int nx = geometry_.size().x();
+  if (delta.x() == 0) {
+    x_entering_begin_ = x_entering_end_ = 0;
+  } else if (delta.x() > 0) {
+    x_entering_begin_ = std::max(0, nx - delta.x());
+    x_entering_end_ = nx;
+  } else {
+    x_entering_begin_ = 0;
+    x_entering_end_ = std::min(nx, -delta.x());
+  }
+  full_x_ = full_x_ || delta.x() != 0;
+  full_y_ = full_y_ || delta.y() != 0;
+  full_z_ = full_z_ || delta.z() != 0;
+  if (full_x_) return;  // every x line is recomputed anyway
+  // Without an x move the entering voxels fill whole x lines: those of the
+  // entering y and z slabs.
+  const Eigen::Vector3i& size = geometry_.size();
+  for (int ly = 0; ly < size.y(); ++ly) {
+    const int gy = new_origin.y() + ly;
+    const bool y_held = gy >= old_origin.y() && gy < old_origin.y() + size.y();
+    for (int lz = 0; lz < size.z(); ++lz) {
+      const int gz = new_origin.z() + lz;
+      if (y_held && gz >= old_origin.z() && gz < old_origin.z() + size.z()) continue;
+      dirty_x_[static_cast<std::size_t>(geometry_.ring(1, ly)) * size.z() + geometry_.ring(2, lz)] =
+          1;
+    }
+  }
+}
+
+EsdfUpdateStats Esdf::update() {
+  EsdfUpdateStats stats;
+  stats.flipped_voxels = forced_.size();
+  run_x_pass(stats);
+  run_y_pass(stats);
+  run_z_pass(stats);
+  for (const std::uint32_t index : forced_) cell_[index] &= static_cast<std::uint8_t>(~kForcedBit);
+  forced_.clear();
+  full_x_ = full_y_ = full_z_ = false;
+  shifts_since_update_ = 0;
+  return stats;
+}
+
+EsdfUpdateStats Esdf::rebuild() {
+  // Every line of every pass is recomputed from its up-to-date input, so no
+  // change tracking is needed.
+  full_x_ = full_y_ = full_z_ = true;
+  return update();
+}
+
+void Esdf::signed_envelope(int n) {
+  // Positive field at a free voxel: the nearest occupied voxel of the line
+  // (previous-pass value 0) or a free voxel's previous-pass value plus the
+  // squared offset. Negative field at an occupied voxel: the same with the
+  // roles swapped. The zero-valued sites of the other sign reduce to the
+  // squared distance to the nearest other-sign voxel of the line (two cheap
+  // sweeps), so each envelope holds only same-sign sites with finite values.
+  opposite_state_squared_distance(line_occupied_.data(), n, line_result_.data());
+  bool any_positive_site = false;
+  bool any_negative_site = false;
+  for (int i = 0; i < n; ++i) {
+    const bool finite = line_values_[i] != kInfiniteSquaredDistance;
+    if (line_occupied_[i]) {
+      line_input_[i] = kInfiniteSquaredDistance;
+      line_negative_[i] = line_values_[i];
+      any_negative_site = any_negative_site || finite;
+    } else {
+      line_input_[i] = line_values_[i];
+      line_negative_[i] = kInfiniteSquaredDistance;
+      any_positive_site = any_positive_site || finite;
+    }
+  }
+  if (any_positive_site) {
+    envelope_.transform(line_input_.data(), n, line_positive_.data());
+    for (int i = 0; i < n; ++i) {
+      if (!line_occupied_[i]) line_result_[i] = std::min(line_result_[i], line_positive_[i]);
+    }
+  }
+  if (any_negative_site) {
+    envelope_.transform(line_negative_.data(), n, line_positive_.data());
+    for (int i = 0; i < n; ++i) {
+      if (line_occupied_[i]) line_result_[i] = std::min(line_result_[i], line_positive_[i]);
+    }
+  }
+}
+
+void Esdf::saturate(int n) {
+  for (int i = 0; i < n; ++i) {
+    if (line_result_[i] > max_squared_cells_) line_result_[i] = kInfiniteSquaredDistance;
+  }
+}
+
+void Esdf::run_x_pass(EsdfUpdateStats& stats) {
+  const Eigen::Vector3i& size = geometry_.size();
+  const int nx = size.x();
+  const std::size_t nz = size.z();
+  for (int ry = 0; ry < size.y(); ++ry) {
+    for (int rz = 0; rz < size.z(); ++rz) {
+      const std::size_t line = ry * nz + rz;
+      std::uint8_t& dirty = dirty_x_[line];
+      if (!full_x_ && !dirty) continue;
+      const int occupied_count = x_line_occupied_[line];
+      const bool uniform = occupied_count == 0 || occupied_count == nx;
+      if (!dirty && x_line_uniform_[line] && uniform && shifts_since_update_ == 1) {
+        // Moved along x only: every value stays infinite, the voxels that
+        // entered (forced) still need it written and propagated.
+        for (int lx = x_entering_begin_; lx < x_entering_end_; ++lx) {
+          const int rx = geometry_.ring(0, lx);
+          x_pass_[geometry_.linear(rx, ry, rz)] = kInfiniteSquaredDistance;
+          dirty_y_[static_cast<std::size_t>(rx) * nz + rz] = 1;
+        }
+        continue;
+      }
+      dirty = 0;
+      x_line_uniform_[line] = uniform ? 1 : 0;
+      ++stats.x_lines;
+      for (int lx = 0; lx < nx; ++lx) {
+        const std::size_t index = geometry_.linear(geometry_.ring(0, lx), ry, rz);
+        line_index_[lx] = index;
+        line_occupied_[lx] = cell_[index] & kOccupiedBit;
+      }
+      opposite_state_squared_distance(line_occupied_.data(), nx, line_result_.data());
+      saturate(nx);
+      for (int lx = 0; lx < nx; ++lx) {
+        const std::size_t index = line_index_[lx];
+        if (line_result_[lx] != x_pass_[index] || (cell_[index] & kForcedBit)) {
+          x_pass_[index] = line_result_[lx];
+          dirty_y_[static_cast<std::size_t>(geometry_.ring(0, lx)) * nz + rz] = 1;
+        }
+      }
+    }
+  }
+}
+
+void Esdf::run_y_pass(EsdfUpdateStats& stats) {
+  const Eigen::Vector3i& size = geometry_.size();
+  const int ny = size.y();
+  const std::size_t nz = size.z();
+  for (int rx = 0; rx < size.x(); ++rx) {
+    for (int rz = 0; rz < size.z(); ++rz) {
+      std::uint8_t& dirty = dirty_y_[rx * nz + rz];
+      if (!full_y_ && !dirty) continue;
+      dirty = 0;
+      ++stats.y_lines;
+      for (int ly = 0; ly < ny; ++ly) {
+        const std::size_t index = geometry_.linear(rx, geometry_.ring(1, ly), rz);
+        line_index_[ly] = index;
+        line_occupied_[ly] = cell_[index] & kOccupiedBit;
+        line_values_[ly] = x_pass_[index];
+      }
+      signed_envelope(ny);
+      saturate(ny);
+      for (int ly = 0; ly < ny; ++ly) {
+        const std::size_t index = line_index_[ly];
+        if (line_result_[ly] != y_pass_[index] || (cell_[index] & kForcedBit)) {
+          y_pass_[index] = line_result_[ly];
+          dirty_z_[static_cast<std::size_t>(rx) * ny + geometry_.ring(1, ly)] = 1;
+        }
+      }
+    }
+  }
+}
+
+void Esdf::run_z_pass(EsdfUpdateStats& stats) {
+  const Eigen::Vector3i& size = geometry_.size();
+  const int nz = size.z();
+  const float resolution = static_cast<float>(geometry_.resolution());
+  for (int rx = 0; rx < size.x(); ++rx) {
+    for (int ry = 0; ry < size.y(); ++ry) {
+      std::uint8_t& dirty = dirty_z_[static_cast<std::size_t>(rx) * size.y() + ry];
+      if (!full_z_ && !dirty) continue;
+      dirty = 0;
+      ++stats.z_lines;
+      const std::size_t base = geometry_.linear(rx, ry, 0);
+      for (int lz = 0; lz < nz; ++lz) {
+        const std::size_t index = base + geometry_.ring(2, lz);
+        line_index_[lz] = index;
+        line_occupied_[lz] = cell_[index] & kOccupiedBit;
+        line_values_[lz] = y_pass_[index];
+      }
+      signed_envelope(nz);
+      saturate(nz);
+      for (int lz = 0; lz < nz; ++lz) {
+        const std::int32_t squared = line_result_[lz];
+        const float magnitude = squared == kInfiniteSquaredDistance
+                                    ? saturation_distance_
+                                    : std::sqrt(static_cast<float>(squared)) * resolution;
+        sdf_[line_index_[lz]] = line_occupied_[lz] ? -magnitude : magnitude;
+      }
+    }
+  }
+}
+
+Esdf::Corner Esdf::locate(const Eigen::Vector3d& p) const {
+  Corner c;
+  int ring0[3];
+  int ring1[3];
+  for (int axis = 0; axis < 3; ++axis) {
+    const int n = geometry_.size()[axis];
+    // Window-local continuous coordinate with voxel centres at integers.
+    double q = p[axis] * geometry_.inverse_resolution() - geometry_.origin()[axis] - 0.5;
+    c.clamped[axis] = false;
+    if (!(q >= 0.0)) {  // also catches NaN
+      q = 0.0;
+      c.clamped[axis] = true;
+    } else if (q > n - 1) {
+      q = n - 1;
+      c.clamped[axis] = true;
+    }
+    const int base = std::min(static_cast<int>(q), n - 2);
+    c.t[axis] = q - base;
+    ring0[axis] = geometry_.ring(axis, base);
+    ring1[axis] = ring0[axis] + 1 == n ? 0 : ring0[axis] + 1;
+  }
+  for (int corner = 0; corner < 8; ++corner) {
+    c.index[corner] =
+        geometry_.linear((corner & 4) ? ring1[0] : ring0[0], (corner & 2) ? ring1[1] : ring0[1],
+                         (corner & 1) ? ring1[2] : ring0[2]);
+  }
+  return c;
+}
+
+double Esdf::distance(const Eigen::Vector3d& p) const {
+  const Corner c = locate(p);
+  double v[8];
+  for (int corner = 0; corner < 8; ++corner) v[corner] = sdf_[c.index[corner]];
+  const double tx = c.t[0], ty = c.t[1], tz = c.t[2];
+  const double v00 = v[0] + (v[1] - v[0]) * tz;  // x0 y0
+  const double v01 = v[2] + (v[3] - v[2]) * tz;  // x0 y1
+  const double v10 = v[4] + (v[5] - v[4]) * tz;  // x1 y0
+  const double v11 = v[6] + (v[7] - v[6]) * tz;  // x1 y1
+  const double v0 = v00 + (v01 - v00) * ty;
+  const double v1 = v10 + (v11 - v10) * ty;
+  return v0 + (v1 - v0) * tx;
+}
+
+DistanceSample Esdf::distance_and_gradient(const Eigen::Vector3d& p) const {
+  const Corner c = locate(p);
+  double v[8];
+  for (int corner = 0; corner < 8; ++corner) v[corner] = sdf_[c.index[corner]];
+  const double tx = c.t[0], ty = c.t[1], tz = c.t[2];
+  const double v00 = v[0] + (v[1] - v[0]) * tz;
+  const double v01 = v[2] + (v[3] - v[2]) * tz;
+  const double v10 = v[4] + (v[5] - v[4]) * tz;
+  const double v11 = v[6] + (v[7] - v[6]) * tz;
+  const double v0 = v00 + (v01 - v00) * ty;
+  const double v1 = v10 + (v11 - v10) * ty;
+  DistanceSample s;
+  s.distance = v0 + (v1 - v0) * tx;
+  // Partial derivatives of the trilinear interpolant, per cell then per metre.
+  const double d_dx = v1 - v0;
+  const double d_dy = (1.0 - tx) * (v01 - v00) + tx * (v11 - v10);
+  const double d00 = v[1] - v[0], d01 = v[3] - v[2], d10 = v[5] - v[4], d11 = v[7] - v[6];
+  const double d_dz =
+      (1.0 - tx) * ((1.0 - ty) * d00 + ty * d01) + tx * ((1.0 - ty) * d10 + ty * d11);
+  const double inv_res = geometry_.inverse_resolution();
+  s.gradient =
+      Eigen::Vector3d(c.clamped[0] ? 0.0 : d_dx * inv_res, c.clamped[1] ? 0.0 : d_dy * inv_res,
+                      c.clamped[2] ? 0.0 : d_dz * inv_res);
+  s.in_window = !(c.clamped[0] || c.clamped[1] || c.clamped[2]);
+  return s;
+}
+
+}  // namespace swarm::perception

@@ -1,0 +1,205 @@
+// Depth frames -> occupancy: hits, free space, ranges, invalid pixels, stride,
+// log-odds arithmetic, pose convention, and the parameter loading.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "swarm/perception/local_map.hpp"
+#include "synthetic_scene.hpp"
+
+namespace swarm::perception {
+namespace {
+
+// A frame of a flat wall facing the camera at `depth_m` (every pixel the same
+// depth along the optical axis), camera at the origin looking along `yaw`.
+DepthImage wall_frame(double depth_m, double yaw_rad = 0.0) {
+  test::CameraModel camera;
+  DepthImage image = camera.blank();
+  image.camera_orientation = test::camera_orientation_for_yaw(yaw_rad);
+  const auto mm = static_cast<std::uint16_t>(std::lround(depth_m / kMetresPerDepthUnit));
+  std::fill(image.depth_mm.begin(), image.depth_mm.end(), mm);
+  return image;
+}
+
+LocalMapParams default_params() { return LocalMapParams{}; }
+
+TEST(DepthIntegration, WallIsOccupiedSpaceInFrontFreeBehindUnknown) {
+  LocalMap map(default_params());
+  // The wall at x = 3.02 lies in the voxel layer [3.0, 3.1).
+  const FrameUpdate update = map.integrate_frame(wall_frame(3.02));
+  ASSERT_TRUE(update.ok) << update.error;
+  EXPECT_GT(update.integration.hit_voxels, 1000u);
+  for (const double y : {-2.0, 0.0, 1.5}) {
+    for (const double z : {-1.5, 0.0, 1.2}) {
+      EXPECT_EQ(map.voxel_class({3.05, y, z}), VoxelClass::kOccupied) << y << " " << z;
+      EXPECT_EQ(map.voxel_class({3.5, y, z}), VoxelClass::kUnknown) << y << " " << z;
+    }
+  }
+  for (const double x : {0.5, 1.5, 2.85}) {
+    EXPECT_EQ(map.voxel_class({x, 0.0, 0.0}), VoxelClass::kFree) << x;
+  }
+  // A voxel whose centre is less than one voxel in front of the surface is
+  // not cleared (it may hold the surface).
+  EXPECT_NE(map.voxel_class({2.95, 0.0, 0.0}), VoxelClass::kFree);
+  EXPECT_EQ(map.voxel_class({0.05, 0.0, 0.0}), VoxelClass::kUnknown);  // below min range
+  EXPECT_EQ(map.voxel_class({1.0, 2.0, 0.0}), VoxelClass::kUnknown);   // outside the 90 deg FOV
+  EXPECT_EQ(map.voxel_class({-1.0, 0.0, 0.0}), VoxelClass::kUnknown);  // behind the camera
+  // The ESDF sees the wall: 1 m in front of its voxel centres (x = 3.05).
+  EXPECT_NEAR(map.distance({2.05, 0.0, 0.0}), 1.0, 1e-5);
+}
+
+TEST(DepthIntegration, YawedCameraSeesAlongItsOpticalAxis) {
+  LocalMap map(default_params());
+  ASSERT_TRUE(map.integrate_frame(wall_frame(2.05, M_PI / 2)).ok);
+  EXPECT_EQ(map.voxel_class({0.0, 2.05, 0.0}), VoxelClass::kOccupied);
+  EXPECT_EQ(map.voxel_class({0.0, 1.0, 0.0}), VoxelClass::kFree);
+  EXPECT_EQ(map.voxel_class({2.05, 0.0, 0.0}), VoxelClass::kUnknown);
+  // Image right (+u) is the camera's right: looking north (+y), that is east (+x).
+  DepthImage right_only = wall_frame(2.05, M_PI / 2);
+  for (int v = 0; v < right_only.height; ++v)
+    for (int u = 0; u < right_only.width / 2; ++u)
+      right_only.depth_mm[v * right_only.width + u] = 0;
+  LocalMap half(default_params());
+  ASSERT_TRUE(half.integrate_frame(right_only).ok);
+  EXPECT_EQ(half.voxel_class({1.0, 2.05, 0.0}), VoxelClass::kOccupied);
+  EXPECT_EQ(half.voxel_class({-1.0, 2.05, 0.0}), VoxelClass::kUnknown);
+  // Image down (+v) is world down for a level camera.
+  DepthImage lower_only = wall_frame(2.05, M_PI / 2);
+  for (int v = 0; v < lower_only.height / 2; ++v)
+    for (int u = 0; u < lower_only.width; ++u) lower_only.depth_mm[v * lower_only.width + u] = 0;
+  LocalMap low(default_params());
+  ASSERT_TRUE(low.integrate_frame(lower_only).ok);
+  EXPECT_EQ(low.voxel_class({0.0, 2.05, -1.0}), VoxelClass::kOccupied);
+  EXPECT_EQ(low.voxel_class({0.0, 2.05, 1.0}), VoxelClass::kUnknown);
+}
+
+TEST(DepthIntegration, BeyondMaxRangeClearsUpToMaxRangeOnly) {
+  LocalMapParams params = default_params();                 // max range 5 m
+  params.window.size_m = Eigen::Vector3d(14.0, 10.0, 4.0);  // x in [-7, 7)
+  LocalMap map(params);
+  const FrameUpdate update = map.integrate_frame(wall_frame(7.0));
+  ASSERT_TRUE(update.ok);
+  EXPECT_EQ(update.integration.hit_voxels, 0u);
+  EXPECT_EQ(map.voxel_class({4.85, 0.0, 0.0}), VoxelClass::kFree);
+  EXPECT_EQ(map.voxel_class({4.95, 0.0, 0.0}), VoxelClass::kFree);
+  EXPECT_EQ(map.voxel_class({5.15, 0.0, 0.0}), VoxelClass::kUnknown);
+  EXPECT_EQ(map.voxel_class({6.5, 0.0, 0.0}), VoxelClass::kUnknown);
+}
+
+TEST(DepthIntegration, InvalidPixelsCarryNoInformationUnlessConfigured) {
+  DepthImage blank = wall_frame(3.0);
+  std::fill(blank.depth_mm.begin(), blank.depth_mm.end(), 0);
+  LocalMap map(default_params());
+  const FrameUpdate update = map.integrate_frame(blank);
+  ASSERT_TRUE(update.ok);
+  EXPECT_EQ(update.integration.changed_voxels, 0u);
+  EXPECT_EQ(map.voxel_class({2.0, 0.0, 0.0}), VoxelClass::kUnknown);
+
+  LocalMapParams params = default_params();
+  params.integration.invalid_as_max_range = true;
+  LocalMap clearing(params);
+  ASSERT_TRUE(clearing.integrate_frame(blank).ok);
+  EXPECT_EQ(clearing.voxel_class({2.0, 0.0, 0.0}), VoxelClass::kFree);
+  EXPECT_EQ(clearing.voxel_class({4.85, 0.0, 0.0}), VoxelClass::kFree);
+}
+
+TEST(DepthIntegration, PixelStrideSubsamplesObstacleEndpoints) {
+  LocalMap dense(default_params());
+  LocalMapParams params = default_params();
+  params.integration.pixel_stride = 3;
+  LocalMap sparse(params);
+  const std::size_t dense_hits = dense.integrate_frame(wall_frame(3.02)).integration.hit_voxels;
+  const std::size_t sparse_hits = sparse.integrate_frame(wall_frame(3.02)).integration.hit_voxels;
+  // At 3 m a pixel covers 3.8 cm: every pixel hits every voxel of the 10 cm
+  // wall layer; stride 3 (11 cm between samples) misses some of them.
+  EXPECT_LT(sparse_hits, dense_hits);
+  EXPECT_GT(sparse_hits, dense_hits / 2);
+}
+
+TEST(DepthIntegration, LogOddsFollowTheSensorModel) {
+  LocalMap map(default_params());
+  const Eigen::Vector3d voxel(3.05, 0.0, 0.0);
+  ASSERT_TRUE(map.integrate_frame(wall_frame(3.02)).ok);
+  const WindowGeometry& g = map.window();
+  const std::size_t index = g.index(g.global_index(voxel));
+  const double hit = std::log(0.7 / 0.3), miss = std::log(0.4 / 0.6);
+  EXPECT_NEAR(map.occupancy().log_odds(index), hit, 1e-6);
+  // The wall disappears: beyond max range, each frame is one miss.
+  const VoxelClass expected[] = {VoxelClass::kOccupied, VoxelClass::kOccupied, VoxelClass::kFree};
+  for (int k = 1; k <= 3; ++k) {
+    ASSERT_TRUE(map.integrate_frame(wall_frame(7.0)).ok);
+    EXPECT_NEAR(map.occupancy().log_odds(index), hit + k * miss, 1e-5) << k;
+    EXPECT_EQ(map.voxel_class(voxel), expected[k - 1]) << k;
+  }
+  // Clamping at clamp_min.
+  for (int k = 0; k < 20; ++k) map.integrate_frame(wall_frame(7.0));
+  EXPECT_NEAR(map.occupancy().log_odds(index), std::log(0.12 / 0.88), 1e-5);
+}
+
+TEST(DepthIntegration, UnknownAsOccupiedMakesUnseenSpaceNegative) {
+  LocalMapParams params = default_params();
+  params.esdf.unknown_policy = UnknownPolicy::kOccupied;
+  LocalMap map(params);
+  EXPECT_LT(map.distance({1.0, 0.0, 0.0}), 0.0);
+  ASSERT_TRUE(map.integrate_frame(wall_frame(4.05)).ok);
+  EXPECT_GT(map.distance({2.0, 0.0, 0.0}), 0.5);   // carved free space
+  EXPECT_LT(map.distance({-1.0, 0.0, 0.0}), 0.0);  // still unknown behind the camera
+  EXPECT_LT(map.distance({1.0, 3.0, 0.0}), 0.0);   // outside the FOV
+}
+
+TEST(DepthIntegration, MalformedFramesAreRejectedWithoutChanges) {
+  LocalMap map(default_params());
+  DepthImage bad = wall_frame(2.0);
+  bad.depth_mm.pop_back();
+  FrameUpdate update = map.integrate_frame(bad);
+  EXPECT_FALSE(update.ok);
+  EXPECT_FALSE(update.error.empty());
+  bad = wall_frame(2.0);
+  bad.fx = 0.0;
+  EXPECT_FALSE(map.integrate_frame(bad).ok);
+  bad = wall_frame(2.0);
+  bad.camera_orientation.coeffs() << 0.0, 0.0, 0.0, 0.0;
+  EXPECT_FALSE(map.integrate_frame(bad).ok);
+  EXPECT_EQ(map.voxel_class({1.0, 0.0, 0.0}), VoxelClass::kUnknown);
+}
+
+TEST(PerceptionParams, LoadsEveryKeyAndRejectsMistakes) {
+  const std::string yaml = R"(
+window: {resolution_m: 0.2, size_m: [8, 6, 4], recenter_threshold_m: 0.5}
+integration: {prob_hit: 0.8, prob_miss: 0.35, clamp_min: 0.1, clamp_max: 0.95,
+              occupied_threshold: 0.6, min_range_m: 0.2, max_range_m: 6.0,
+              pixel_stride: 2, invalid_as_max_range: true}
+esdf: {unknown_policy: occupied, max_distance_m: 1.5}
+)";
+  LocalMapParams p;
+  p.load(ConfigNode::from_string(yaml, "test.yaml"));
+  EXPECT_EQ(p.window.size_cells(), Eigen::Vector3i(40, 30, 20));
+  EXPECT_DOUBLE_EQ(p.integration.prob_hit, 0.8);
+  EXPECT_EQ(p.integration.pixel_stride, 2);
+  EXPECT_TRUE(p.integration.invalid_as_max_range);
+  EXPECT_EQ(p.esdf.unknown_policy, UnknownPolicy::kOccupied);
+  EXPECT_DOUBLE_EQ(p.esdf.max_distance_m, 1.5);
+
+  auto load = [](const std::string& text) {
+    LocalMapParams q;
+    q.load(ConfigNode::from_string(text, "bad.yaml"));
+  };
+  EXPECT_THROW(load("window: {resolution: 0.1}"), ConfigError);     // typo
+  EXPECT_THROW(load("integration: {prob_hit: 1.5}"), ConfigError);  // out of bounds
+  EXPECT_THROW(load("integration: {prob_hit: 0.4}"), ConfigError);  // not a hit
+  EXPECT_THROW(load("integration: {min_range_m: 6, max_range_m: 5}"), ConfigError);
+  EXPECT_THROW(load("window: {size_m: [10, 10, 0.1]}"), ConfigError);      // 1 cell
+  EXPECT_THROW(load("window: {recenter_threshold_m: 3.0}"), ConfigError);  // >= half of 4 m
+  EXPECT_THROW(load("esdf: {unknown_policy: maybe}"), ConfigError);
+  EXPECT_THROW(load("extra: 1"), ConfigError);
+}
+
+TEST(PerceptionParams, ShippedConfigLoads) {
+  LocalMapParams p;
+  p.load(
+      ConfigNode::load_file(std::string(SWARM_SOURCE_DIR) + "/config/perception/local_map.yaml"));
+  EXPECT_EQ(p.window.size_cells(), Eigen::Vector3i(100, 100, 40));
+}
+
+}  // namespace
+}  // namespace swarm::perception
