@@ -24,7 +24,11 @@ void SwarmSpec::load(const ConfigNode& node) {
   central_id = static_cast<uint16_t>(central);
   node.read("spawn_radius_m", spawn_radius_m, Bounds<double>{0.5, 1000.0});
   node.read("min_spawn_spacing_m", min_spawn_spacing_m, Bounds<double>{0.5, 100.0});
-  node.read("spawn_start_angle_rad", spawn_start_angle_rad, Bounds<double>{-10.0, 10.0});
+  if (node.has("spawn_start_angle_rad")) {
+    double a = 0.0;
+    node.read("spawn_start_angle_rad", a, Bounds<double>{-10.0, 10.0});
+    spawn_start_angle_rad = a;
+  }
   node.reject_unknown_keys();
   if (central_id > count) node.fail("central_id", "must be one of the ids 1..count");
 }
@@ -49,7 +53,8 @@ std::vector<SpawnPose> ring_spawn_layout(const SwarmSpec& spec, const Eigen::Vec
       out.push_back({id, home, 0.0});
       continue;
     }
-    const double a = spec.spawn_start_angle_rad + 2.0 * std::numbers::pi * k / std::max(ring, 1);
+    const double start = spec.spawn_start_angle_rad.value_or(std::numbers::pi / std::max(ring, 1));
+    const double a = start + 2.0 * std::numbers::pi * k / std::max(ring, 1);
     out.push_back({id, home + Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), 0.0), 0.0});
     ++k;
   }

@@ -26,8 +26,10 @@ struct SwarmSpec {
   // m, least distance between neighbours on the ring; the ring grows for
   // large swarms so that neighbours keep this spacing.
   double min_spawn_spacing_m = 2.0;
-  // rad, angle of the first ring position from +x (45 deg: square corners).
-  double spawn_start_angle_rad = 0.785398163397448;
+  // rad, angle of the first ring position from +x; unset: pi / (count - 1),
+  // which puts the ring on the corners of the polygon formation (agent_core
+  // formation_shape), e.g. 45 deg for the paper's square.
+  std::optional<double> spawn_start_angle_rad;
 
   void load(const ConfigNode& node);
   std::vector<uint16_t> ids() const;

@@ -33,6 +33,8 @@ struct MissionPlan {
   uint16_t central_uav_id = 0;
   double cruise_speed = 0.0;        // m/s
   double flight_time_budget = 0.0;  // s
+  double takeoff_duration = 0.0;    // s, EXECUTE -> start of the central reference
+  double cruise_altitude = 0.0;     // m above home of the route's ends
 
   // The slot of `uav_id`, if the mission includes it.
   std::optional<MissionSlot> slot_of(uint16_t uav_id) const {
