@@ -22,7 +22,8 @@ Usage: deploy/launch_local.sh --agents N [options]
 
 Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
 pids (name pid per line), truth/ (ground-truth log), reference-<id>.csv
-(each agent's references, docs/logs.md), report.md.
+(each agent's references, docs/logs.md), explored-<id>.bt (each agent's
+explored-area map, OctoMap), report.md.
 USAGE
 }
 
@@ -88,7 +89,7 @@ sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
 start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
   start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
-    --reference-log "$run_dir/reference-$id.csv"
+    --reference-log "$run_dir/reference-$id.csv" --explored-map "$run_dir/explored-$id.bt"
 done
 start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
 echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode); logs in $run_dir"

@@ -74,12 +74,14 @@ void AgentNodeParams::load(const ConfigNode& node) {
   node.read_enum("estimation", estimation, {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
   if (auto c = node.optional_child("flight")) flight.load(*c);
   if (auto c = node.optional_child("flight_manager")) flight_manager.load(*c);
+  if (auto c = node.optional_child("local_map")) local_map.load(*c);
+  if (auto c = node.optional_child("explored_map")) explored_map.load(*c);
   node.reject_unknown_keys();
 }
 
 AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params,
                      bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown,
-                     const std::string& reference_log)
+                     const std::string& reference_log, std::string explored_map_file)
     : id_(uav_id),
       params_(params),
       lockstep_(lockstep),
@@ -116,7 +118,10 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()),
-      rotor_speeds_(static_cast<std::size_t>(vehicle_.rotor_count()), 0.0) {
+      rotor_speeds_(static_cast<std::size_t>(vehicle_.rotor_count()), 0.0),
+      local_map_(params_.local_map),
+      explored_(params_.explored_map),
+      explored_map_file_(std::move(explored_map_file)) {
   if (id_ < 1 || id_ > scenario.swarm().count) {
     throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
                       scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
@@ -166,7 +171,25 @@ void AgentNode::take_inputs() {
   }
   depth_reader_.take([&](const swarm_msgs_DepthImage& d, const dds_sample_info_t&) {
     if (d.uav_id != id_) return;
-    // Perception (issue 5) integrates the frame here.
+    perception::DepthImage img;
+    img.stamp_s = d.stamp;
+    img.width = d.width;
+    img.height = d.height;
+    img.fx = d.fx;
+    img.fy = d.fy;
+    img.cx = d.cx;
+    img.cy = d.cy;
+    img.camera_position = from_msg(d.camera_position);
+    img.camera_orientation = from_msg(d.camera_orientation);
+    img.depth_mm.assign(d.depth_mm._buffer, d.depth_mm._buffer + d.depth_mm._length);
+    const perception::FrameUpdate u = local_map_.integrate_frame(img);
+    if (u.ok) {
+      ++depth_frames_;
+      explored_.insert_scan(img.camera_position,
+                            perception::backproject_to_world(img, params_.explored_map.pixel_stride));
+    } else if (++depth_rejected_ <= 5) {
+      spdlog::warn("agent {}: depth frame {} rejected: {}", id_, d.seq, u.error);
+    }
     newest_depth_seq_ = std::max(newest_depth_seq_, d.seq);
   });
   trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
@@ -409,8 +432,18 @@ int AgentNode::run() {
       if (fsm_.on_tick(lost)) transition_log("input timeout");
     }
   }
-  spdlog::info("agent {}: {} in state {}", id_, sim_ended_ ? "simulation ended" : "stopping",
-               to_string(fsm_.state()));
+  spdlog::info("agent {}: {} in state {}; {} depth frames mapped, {} rejected", id_,
+               sim_ended_ ? "simulation ended" : "stopping", to_string(fsm_.state()), depth_frames_,
+               depth_rejected_);
+  if (!explored_map_file_.empty()) {
+    std::string error;
+    if (explored_.write_binary(explored_map_file_, &error)) {
+      spdlog::info("agent {}: explored map written to {}", id_, explored_map_file_);
+    } else {
+      spdlog::error("agent {}: cannot write the explored map: {}", id_, error);
+      return 1;
+    }
+  }
   return 0;
 }
 

@@ -19,6 +19,8 @@
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
+#include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/perception/local_map.hpp"
 #include "swarm/agent/mission_state.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
@@ -44,6 +46,8 @@ struct AgentNodeParams {
   enum class Estimation { kDirect, kEkf } estimation = Estimation::kDirect;
   AgentFlightParams flight;       // controller, time allocation, formation frame, EKF
   FlightManagerParams flight_manager;
+  perception::LocalMapParams local_map;      // ESDF window for the planner (issue 5)
+  exploredmap::ExploredMapParams explored_map;  // coarse map of the whole mission
 
   void load(const ConfigNode& node);
 };
@@ -51,8 +55,11 @@ struct AgentNodeParams {
 class AgentNode {
  public:
   // `reference_log`: CSV file for the per-tick references (empty: none).
+  // `explored_map_file`: the explored-area map is written there as .bt at
+  // the end of the run (empty: not written).
   AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params, bool lockstep,
-            uint32_t domain_id, ShutdownSignal& shutdown, const std::string& reference_log);
+            uint32_t domain_id, ShutdownSignal& shutdown, const std::string& reference_log,
+            std::string explored_map_file);
   // Runs until shutdown or the simulation ends; returns the process exit code.
   int run();
 
@@ -156,6 +163,11 @@ class AgentNode {
   double airborne_time_s_ = 0.0;  // s of simulated flight so far
   std::vector<double> rotor_speeds_;
   std::ofstream reference_log_;
+  perception::LocalMap local_map_;
+  exploredmap::ExploredMap explored_;
+  std::string explored_map_file_;
+  uint64_t depth_frames_ = 0;
+  uint64_t depth_rejected_ = 0;
 };
 
 }  // namespace swarm::agent

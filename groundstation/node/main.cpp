@@ -3,9 +3,11 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cstdio>
 #include <optional>
 
 #include "dispatch_node.hpp"
+#include "swarm/exploredmap/merge.hpp"
 #include "swarm/groundstation/commands.hpp"
 #include "swarm/common/logging.hpp"
 
@@ -38,6 +40,28 @@ int main(int argc, char** argv) {
   int command_exit_code = 0;
   swarm::groundstation::add_plan_command(app, command_exit_code);
   swarm::groundstation::add_fleet_command(app, command_exit_code);
+  // merge-maps: the swarm's explored-area maps into one (collective perception).
+  std::vector<std::string> map_inputs;
+  std::string map_output;
+  double map_resolution = swarm::exploredmap::ExploredMapParams{}.resolution_m;
+  CLI::App* merge = app.add_subcommand(
+      "merge-maps", "Merge the agents' explored-area maps (OctoMap .bt) into one map of the area");
+  merge->add_option("inputs", map_inputs, "Input .bt files (one per agent)")->required()->check(CLI::ExistingFile);
+  merge->add_option("-o,--output", map_output, "Merged .bt file to write")->required();
+  merge->add_option("--resolution", map_resolution, "Leaf size of the merged map, m")
+      ->check(CLI::Range(0.01, 10.0))->capture_default_str();
+  merge->callback([&] {
+    try {
+      swarm::exploredmap::ExploredMapParams p;
+      p.resolution_m = map_resolution;
+      const auto stats = swarm::exploredmap::merge_explored_map_files(map_inputs, map_output, p);
+      std::printf("merged %zu maps (%zu leaves) into %s (%zu leaves)\n", stats.input_maps,
+                  stats.input_leaves, map_output.c_str(), stats.output_leaves);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: merge-maps: %s\n", e.what());
+      command_exit_code = 1;
+    }
+  });
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
   if (!app.get_subcommands().empty()) return command_exit_code;

@@ -1,4 +1,5 @@
 add_subdirectory(simworld)
 add_subdirectory(agent)
 add_subdirectory(perception)
+add_subdirectory(planner)
 add_subdirectory(groundstation)

@@ -1,0 +1,131 @@
+// The agent's local planner (paper Sec. III-C): one call per replan.
+//
+//   LocalPlanner planner(params, formation);
+//   PlannerInputs in;  in.now_s = t;  in.current = &executing;  in.reference = &slot;
+//   in.field = &esdf_field;  in.peers = peers;            // latest broadcasts
+//   PlanResult r = planner.replan(in);                    // never throws
+//   executing = r.trajectory;  publish(to_message(executing, id, ++seq));
+//
+// replan(): the new spline starts at now_s; its first `degree` control points
+// reproduce the current state (C^(degree-1) continuity); the free points are
+// optimized by L-BFGS from a warm start (the current trajectory carried over
+// the horizon) and, if that result fails the check, once more from a cold
+// start (the global reference). A plan is returned only if it passes
+// check_trajectory; otherwise the result is the brake-to-hover fallback
+// along the current trajectory (status kFallbackBrake) and the next call
+// retries. The call reads no clock: a deadline goes in as stop_requested.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <map>
+#include <span>
+#include <vector>
+
+#include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/formation/laplacian_similarity.hpp"
+#include "swarm/planner/distance_field.hpp"
+#include "swarm/planner/lbfgs.hpp"
+#include "swarm/planner/peer_prediction.hpp"
+#include "swarm/planner/planner_params.hpp"
+#include "swarm/planner/planning_cost.hpp"
+#include "swarm/planner/reference_source.hpp"
+#include "swarm/planner/trajectory_check.hpp"
+
+namespace swarm::planner {
+
+// The desired formation: member ids and their slot offsets (any common
+// frame: the metric is invariant to translation, rotation and scale).
+// Empty member_ids: no formation term (a single UAV).
+struct FormationSpec {
+  std::uint16_t own_id = 0;
+  std::vector<std::uint16_t> member_ids;  // includes own_id, at most 64
+  Eigen::Matrix3Xd slot_offsets;          // 3 x members [m]
+};
+
+// Own state, used when there is no current trajectory (first plan).
+struct OwnState {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();      // m
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      // m/s
+  Eigen::Vector3d acceleration = Eigen::Vector3d::Zero();  // m/s^2 (higher orders: 0)
+};
+
+struct PlannerInputs {
+  double now_s = 0.0;  // sim time; the new spline starts here
+  // Trajectory being executed (null or empty: first plan, from `state`).
+  const bspline::UniformBSpline* current = nullptr;
+  OwnState state;
+  const ReferenceSource* reference = nullptr;  // required: own global reference
+  const DistanceField* field = nullptr;        // null: no obstacle information
+  std::span<const PeerTrajectory> peers;       // latest broadcast of every other UAV
+  // Checked between optimizer iterations (the caller's wall-clock deadline);
+  // returning true ends the optimization with the best point so far.
+  std::function<bool()> stop_requested;
+};
+
+enum class PlanStatus {
+  kOptimized,      // an optimized plan passed the check
+  kFallbackBrake,  // no acceptable plan: braking to hover along the current path
+  kInvalidInput,   // no reference or non-finite time/state: trajectory is empty
+};
+const char* to_string(PlanStatus status);
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::kInvalidInput;
+  bspline::UniformBSpline trajectory;  // to execute and broadcast
+  bool warm_started = false;           // the accepted plan came from the warm start
+  int attempts = 0;                    // optimizations run (1 or 2)
+  LbfgsResult optimizer;               // of the last attempt
+  CostBreakdown cost;                  // of the last optimized candidate
+  CheckReport check;                   // of the last optimized candidate
+  int formation_members = 0;           // members in L_fs (self included; 0 = term off)
+  int avoided_peers = 0;               // peers in L_fa and the check
+};
+
+// The endpoint target of L_ep: the global reference at t_f (Eq. 3), pulled
+// toward the current position when it is farther than
+// endpoint.max_goal_speed_fraction * max_speed * horizon. A UAV that fell
+// behind (a detour, a brake) would otherwise be asked for a plan beyond its
+// limits, fail the check, brake again and fall further behind; with the
+// clamp it catches up at a bounded speed.
+ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
+                               const Eigen::Vector3d& position, const PlannerParams& params);
+
+class LocalPlanner {
+ public:
+  // Throws ConfigError if params.validate() fails or the formation spec is
+  // inconsistent (own id missing, duplicate ids, coincident slots).
+  LocalPlanner(const PlannerParams& params, FormationSpec formation);
+
+  PlanResult replan(const PlannerInputs& inputs);
+
+  // On-demand trigger for the current trajectory (see trajectory_check.hpp).
+  ReplanTrigger needs_replan(const bspline::UniformBSpline& current, double now_s,
+                             const DistanceField* field,
+                             std::span<const PeerTrajectory> peers) const {
+    return check_replan_trigger(current, now_s, field, peers, params_);
+  }
+
+  const PlannerParams& params() const { return params_; }
+  const FormationSpec& formation() const { return formation_; }
+  // The cost of the last replan (for inspection and tests).
+  PlanningCost& cost() { return cost_; }
+
+ private:
+  // Fills the formation part of `setup` for the members present.
+  int prepare_formation(std::span<const PeerPrediction> peers, double t0, ProblemSetup& setup);
+  Eigen::VectorXd initial_guess(const std::function<Eigen::Vector3d(double)>& path,
+                                double t0) const;
+
+  PlannerParams params_;
+  FormationSpec formation_;
+  int own_member_index_ = -1;
+  PlanningCost cost_;
+  LbfgsSolver solver_;
+  // Metrics per set of present members (bit i = member_ids[i]), built on
+  // first use: a lost peer changes the set, and the metric allocates.
+  std::map<std::uint64_t, formation::LaplacianSimilarity> metrics_;
+};
+
+}  // namespace swarm::planner

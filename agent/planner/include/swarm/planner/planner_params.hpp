@@ -1,0 +1,132 @@
+// Parameters of the local B-spline planner (paper Sec. III-C, Eq. 1-6), read
+// from config/planner/local_planner.yaml. Every key is optional; the defaults
+// below are the documented values. Units are in the comments.
+#pragma once
+
+#include "swarm/common/config.hpp"
+
+namespace swarm::planner {
+
+struct SplineParams {
+  int degree = 3;                // cubic (paper); 3..5 supported (jerk must exist)
+  double knot_interval_s = 0.4;  // T: knot interval = the paper's segment time [s]
+  int segment_count = 8;         // K: segments in the horizon (horizon = K T = 3.2 s)
+  // Midpoint quadrature samples per segment for the integrals of L_c, L_s,
+  // the smoothness term and the samples of L_fa.
+  int samples_per_segment = 4;
+  void load(const ConfigNode& node);
+};
+
+struct CollisionParams {
+  double weight = 80.0;      // lambda_c [1/(m^2 s)]
+  double clearance_m = 1.0;  // tau: distances below it are penalized [m]
+  void load(const ConfigNode& node);
+};
+
+struct EndpointParams {
+  double position_weight = 4.0;  // lambda_p [1/m^2]
+  double velocity_weight = 1.0;  // lambda_v [s^2/m^2]
+  // The target is kept within this fraction of max_speed * horizon of the
+  // current position (see reachable_goal in local_planner.hpp) [-].
+  double max_goal_speed_fraction = 0.7;
+  void load(const ConfigNode& node);
+};
+
+// Soft limits (Eq. 4). The barrier is evaluated on the relative excess of the
+// squared magnitude, x = |p^(r)|^2 / max^2 - 1, as b(x) = e^x - 1 - x for
+// 0 < x <= exponent_cap and its second-order Taylor continuation beyond (see
+// cost_terms.hpp for why).
+struct LimitParams {
+  double max_speed_mps = 3.0;          // [m/s]
+  double max_acceleration_mps2 = 4.0;  // [m/s^2]
+  double max_jerk_mps3 = 12.0;         // [m/s^3]
+  double speed_weight = 30.0;          // [1/s]
+  double acceleration_weight = 30.0;   // [1/s]
+  double jerk_weight = 3.0;            // [1/s]
+  double exponent_cap = 4.0;           // x beyond which the barrier turns quadratic [-]
+  void load(const ConfigNode& node);
+};
+
+struct FormationTermParams {
+  double weight = 20.0;  // lambda_fs [-] (f is dimensionless)
+  void load(const ConfigNode& node);
+};
+
+struct AvoidanceParams {
+  double weight = 40.0;     // lambda_fa [1/m^6]
+  double distance_m = 1.5;  // D_r: clearance to the peers' trajectories [m]
+  void load(const ConfigNode& node);
+};
+
+struct SmoothnessParams {
+  // lambda_j [s^5/m^2] on the integral of |jerk|^2 (Fast-Planner family,
+  // Zhou et al. 2019; not in the paper's Eq. 1): without it the endpoint term
+  // alone leaves the interior of the horizon free and the optimum wiggles.
+  double jerk_weight = 0.02;
+  void load(const ConfigNode& node);
+};
+
+struct OptimizerParams {
+  int max_iterations = 60;                    // L-BFGS iterations per attempt
+  int max_evaluations = 200;                  // cost evaluations per attempt
+  int memory = 8;                             // L-BFGS correction pairs
+  double gradient_tolerance = 1e-5;           // stop when |grad|_inf below this [cost/m]
+  double relative_decrease_tolerance = 1e-7;  // stop when an iteration gains less [-]
+  void load(const ConfigNode& node);
+};
+
+struct CheckParams {
+  double min_obstacle_distance_m = 0.4;  // accepted plan keeps this centre distance [m]
+  double min_peer_distance_m = 0.7;      // centre distance to peers' trajectories [m]
+  double limit_factor = 1.25;            // accepted excess over max speed/acc/jerk [-]
+  int samples_per_segment = 10;          // dense check samples per segment
+  void load(const ConfigNode& node);
+};
+
+struct TriggerParams {
+  // Immediate replans when the current trajectory comes this close. The
+  // issue names tau and D_r; the optimum of the soft costs may rest slightly
+  // inside them, so triggering at tau / D_r themselves would replan on every
+  // tick. These defaults sit inside (<= tau, <= D_r; validate() checks).
+  double obstacle_distance_m = 0.7;  // [m]
+  double peer_distance_m = 1.0;      // [m]
+  void load(const ConfigNode& node);
+};
+
+struct PeerParams {
+  // Age = now - the peer trajectory's start time (its replan time).
+  double stale_age_s = 0.5;  // older: no longer trusted to move, held in place [s]
+  double drop_age_s = 3.0;   // older: ignored altogether [s]
+  void load(const ConfigNode& node);
+};
+
+struct FallbackParams {
+  double brake_deceleration_mps2 = 2.5;  // along the current trajectory [m/s^2]
+  void load(const ConfigNode& node);
+};
+
+struct PlannerParams {
+  SplineParams spline;
+  CollisionParams collision;
+  EndpointParams endpoint;
+  LimitParams limits;
+  FormationTermParams formation;
+  AvoidanceParams avoidance;
+  SmoothnessParams smoothness;
+  OptimizerParams optimizer;
+  CheckParams check;
+  TriggerParams trigger;
+  PeerParams peers;
+  FallbackParams fallback;
+
+  double horizon_s() const { return spline.knot_interval_s * spline.segment_count; }
+
+  void load(const ConfigNode& node);
+  // Cross-field checks; throws ConfigError naming the keys.
+  void validate() const;
+};
+
+// Loads and validates a planner YAML file; throws ConfigError.
+PlannerParams load_planner_params(const std::string& path);
+
+}  // namespace swarm::planner

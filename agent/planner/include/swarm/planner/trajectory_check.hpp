@@ -1,0 +1,53 @@
+// Checks on dense samples of a trajectory: the gate an optimized plan must
+// pass before it is executed, and the on-demand replan trigger.
+#pragma once
+
+#include <limits>
+#include <span>
+
+#include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/planner/distance_field.hpp"
+#include "swarm/planner/peer_prediction.hpp"
+#include "swarm/planner/planner_params.hpp"
+
+namespace swarm::planner {
+
+enum class CheckFailure { kNone, kNonFinite, kObstacle, kPeer, kLimits };
+const char* to_string(CheckFailure failure);
+
+struct CheckReport {
+  CheckFailure failure = CheckFailure::kNone;
+  double first_failure_time_s = std::numeric_limits<double>::quiet_NaN();
+  double min_obstacle_distance_m = std::numeric_limits<double>::infinity();
+  double min_peer_distance_m = std::numeric_limits<double>::infinity();
+  double max_speed_mps = 0.0;
+  double max_acceleration_mps2 = 0.0;
+  double max_jerk_mps3 = 0.0;
+  bool ok() const { return failure == CheckFailure::kNone; }
+};
+
+// Samples [from_s, spline end] at check.samples_per_segment per segment and
+// reports the first violated condition (obstacle distance below
+// check.min_obstacle_distance_m, peer distance below
+// check.min_peer_distance_m, speed / acceleration / jerk above
+// check.limit_factor times the limit). field may be null (no obstacles).
+// Recovery rule: where the trajectory's start is already closer than a
+// distance margin, that threshold becomes the start distance less 2 cm, so a
+// plan leading out of the margin is accepted (a plan getting closer is not).
+CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_s,
+                             const DistanceField* field, std::span<const PeerPrediction> peers,
+                             const PlannerParams& params);
+
+enum class ReplanTrigger { kNone, kObstacle, kPeer };
+const char* to_string(ReplanTrigger trigger);
+
+// Whether the trajectory being executed needs an immediate replan: some
+// sample of [now_s, end] comes within trigger.obstacle_distance_m of an
+// obstacle or within trigger.peer_distance_m of a non-dropped peer's
+// predicted position at the same time. Cheap: call it every control tick.
+ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, double now_s,
+                                   const DistanceField* field,
+                                   std::span<const PeerTrajectory> peers,
+                                   const PlannerParams& params);
+
+}  // namespace swarm::planner

@@ -1,0 +1,239 @@
+#include "swarm/planner/local_planner.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+#include <string>
+
+#include "swarm/bspline/fitting.hpp"
+#include "swarm/planner/brake_fallback.hpp"
+
+namespace swarm::planner {
+namespace {
+
+constexpr int kMaxFormationMembers = 64;  // bits of the member-set key
+
+const PlannerParams& validated(const PlannerParams& params) {
+  params.validate();
+  return params;
+}
+
+LbfgsParams solver_params(const OptimizerParams& p) {
+  LbfgsParams out;
+  out.memory = p.memory;
+  out.max_iterations = p.max_iterations;
+  out.max_evaluations = p.max_evaluations;
+  out.gradient_tolerance = p.gradient_tolerance;
+  out.relative_decrease_tolerance = p.relative_decrease_tolerance;
+  return out;
+}
+
+}  // namespace
+
+ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
+                               const Eigen::Vector3d& position, const PlannerParams& params) {
+  ReferenceSample goal = reference_goal;
+  const double reach =
+      params.endpoint.max_goal_speed_fraction * params.limits.max_speed_mps * params.horizon_s();
+  const Eigen::Vector3d offset = reference_goal.position - position;
+  const double distance = offset.norm();
+  if (distance > reach) goal.position = position + offset * (reach / distance);
+  return goal;
+}
+
+const char* to_string(PlanStatus status) {
+  switch (status) {
+    case PlanStatus::kOptimized:
+      return "optimized";
+    case PlanStatus::kFallbackBrake:
+      return "fallback brake";
+    case PlanStatus::kInvalidInput:
+      return "invalid input";
+  }
+  return "unknown";
+}
+
+LocalPlanner::LocalPlanner(const PlannerParams& params, FormationSpec formation)
+    : params_(params),
+      formation_(std::move(formation)),
+      cost_(validated(params)),
+      solver_(solver_params(params.optimizer)) {
+  const auto& ids = formation_.member_ids;
+  if (ids.empty()) return;
+  if (static_cast<int>(ids.size()) > kMaxFormationMembers) {
+    throw ConfigError("formation: at most 64 members");
+  }
+  if (formation_.slot_offsets.cols() != static_cast<Eigen::Index>(ids.size())) {
+    throw ConfigError("formation: " + std::to_string(ids.size()) + " member ids but " +
+                      std::to_string(formation_.slot_offsets.cols()) + " slot offsets");
+  }
+  if (std::set<std::uint16_t>(ids.begin(), ids.end()).size() != ids.size()) {
+    throw ConfigError("formation: duplicate member ids");
+  }
+  const auto own = std::find(ids.begin(), ids.end(), formation_.own_id);
+  if (own == ids.end()) {
+    throw ConfigError("formation: own id " + std::to_string(formation_.own_id) +
+                      " is not a member");
+  }
+  own_member_index_ = static_cast<int>(own - ids.begin());
+  try {
+    formation::LaplacianSimilarity check(formation_.slot_offsets);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("formation: ") + e.what());
+  }
+}
+
+int LocalPlanner::prepare_formation(std::span<const PeerPrediction> peers, double t0,
+                                    ProblemSetup& setup) {
+  if (own_member_index_ < 0 || params_.formation.weight <= 0.0) return 0;
+  // Members present: self and every fresh (live, recent) peer of the formation.
+  std::vector<int> members{own_member_index_};
+  std::vector<const PeerPrediction*> member_peers{nullptr};
+  for (const auto& peer : peers) {
+    if (peer.use != PeerUse::kFresh) continue;
+    const auto it =
+        std::find(formation_.member_ids.begin(), formation_.member_ids.end(), peer.uav_id);
+    if (it == formation_.member_ids.end()) continue;
+    members.push_back(static_cast<int>(it - formation_.member_ids.begin()));
+    member_peers.push_back(&peer);
+  }
+  if (members.size() < 2) return 0;
+  // Keep member order canonical (by formation index) so the key and the
+  // column layout agree.
+  std::vector<int> order(members.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return members[a] < members[b]; });
+  std::uint64_t key = 0;
+  Eigen::Matrix3Xd desired(3, members.size());
+  for (std::size_t c = 0; c < order.size(); ++c) {
+    key |= std::uint64_t{1} << members[order[c]];
+    desired.col(c) = formation_.slot_offsets.col(members[order[c]]);
+    if (order[c] == 0) setup.formation_own_column = static_cast<int>(c);
+  }
+  auto it = metrics_.find(key);
+  if (it == metrics_.end())
+    it = metrics_.emplace(key, formation::LaplacianSimilarity(desired)).first;
+  setup.formation_metric = &it->second;
+  const int knots = params_.spline.segment_count + 1;
+  setup.formation_positions.assign(knots, Eigen::Matrix3Xd::Zero(3, members.size()));
+  for (int j = 0; j < knots; ++j) {
+    const double t = t0 + j * params_.spline.knot_interval_s;
+    for (std::size_t c = 0; c < order.size(); ++c) {
+      if (order[c] != 0) setup.formation_positions[j].col(c) = member_peers[order[c]]->position(t);
+    }
+  }
+  return static_cast<int>(members.size());
+}
+
+Eigen::VectorXd LocalPlanner::initial_guess(const std::function<Eigen::Vector3d(double)>& path,
+                                            double t0) const {
+  const int degree = params_.spline.degree;
+  bspline::SplineLayout layout{degree, t0, params_.spline.knot_interval_s,
+                               params_.spline.segment_count + degree};
+  // degree + 1 samples per segment determine the free points
+  // (Schoenberg-Whitney); both ends of each segment included.
+  auto spline = bspline::fit_spline(layout, path, degree + 2, cost_.problem().fixed_points);
+  if (!spline) {
+    Eigen::Matrix3Xd points(3, layout.control_point_count);
+    points.colwise() = path(t0);
+    return cost_.variables(points);
+  }
+  return cost_.variables(spline->control_points());
+}
+
+PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
+  PlanResult result;
+  const int degree = params_.spline.degree;
+  const double t0 = inputs.now_s;
+  const double dt = params_.spline.knot_interval_s;
+  if (!inputs.reference || !std::isfinite(t0)) return result;
+
+  // Current state (orders 0..degree-1) at t0.
+  const bool has_current = inputs.current && !inputs.current->empty();
+  std::vector<Eigen::Vector3d> state(degree, Eigen::Vector3d::Zero());
+  if (has_current && t0 <= inputs.current->end_time()) {
+    for (int r = 0; r < degree; ++r) state[r] = inputs.current->evaluate(t0, r);
+  } else if (has_current) {
+    state[0] = inputs.current->evaluate(t0, 0);  // past its end: holding at rest
+  } else {
+    state[0] = inputs.state.position;
+    state[1] = inputs.state.velocity;
+    if (degree > 2) state[2] = inputs.state.acceleration;
+  }
+  for (const auto& s : state) {
+    if (!s.allFinite()) return result;
+  }
+
+  ProblemSetup setup;
+  setup.start_time_s = t0;
+  setup.fixed_points = bspline::control_points_from_state(degree, dt, state);
+  const double t_final = t0 + params_.horizon_s();
+  setup.goal = reachable_goal(inputs.reference->sample(t_final), state[0], params_);
+  setup.field = inputs.field;
+  const std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
+  result.avoided_peers = static_cast<int>(peers.size());
+  result.formation_members = prepare_formation(peers, t0, setup);
+  cost_.set_problem(std::move(setup));
+  {
+    ProblemSetup& problem = cost_.mutable_problem();
+    problem.peer_positions.assign(peers.size(), Eigen::Matrix3Xd(3, cost_.sample_count()));
+    for (std::size_t i = 0; i < peers.size(); ++i) {
+      for (int k = 0; k < cost_.sample_count(); ++k) {
+        problem.peer_positions[i].col(k) = peers[i].position(cost_.sample_time(k));
+      }
+    }
+  }
+
+  // Warm start: the current trajectory carried over the horizon, continued
+  // past its end by the reference's displacement. Cold start: the reference,
+  // shifted to the current position with an offset fading over the horizon.
+  const ReferenceSource& reference = *inputs.reference;
+  const Eigen::Vector3d reference_offset = state[0] - reference.sample(t0).position;
+  const double horizon = params_.horizon_s();
+  auto cold_path = [&](double t) -> Eigen::Vector3d {
+    const double fade = std::max(0.0, 1.0 - (t - t0) / horizon);
+    return reference.sample(t).position + fade * reference_offset;
+  };
+  std::vector<Eigen::VectorXd> guesses;
+  if (has_current) {
+    const bspline::UniformBSpline& current = *inputs.current;
+    const double current_end = current.end_time();
+    const Eigen::Vector3d end_position = current.evaluate(current_end);
+    const Eigen::Vector3d end_reference = reference.sample(current_end).position;
+    guesses.push_back(initial_guess(
+        [&](double t) -> Eigen::Vector3d {
+          if (t <= current_end) return current.evaluate(t);
+          return end_position + reference.sample(t).position - end_reference;
+        },
+        t0));
+  }
+  guesses.push_back(initial_guess(cold_path, t0));
+
+  const auto on_iteration = [&inputs](int, double) {
+    return !(inputs.stop_requested && inputs.stop_requested());
+  };
+  for (std::size_t g = 0; g < guesses.size(); ++g) {
+    Eigen::VectorXd x = guesses[g];
+    result.optimizer = solver_.minimize(cost_, x, on_iteration);
+    ++result.attempts;
+    Eigen::VectorXd gradient(cost_.variable_count());
+    cost_.evaluate_terms(x, gradient, result.cost);
+    if (!x.allFinite()) continue;
+    bspline::UniformBSpline candidate(degree, t0, dt, cost_.control_points(x));
+    result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
+    if (result.check.ok()) {
+      result.status = PlanStatus::kOptimized;
+      result.warm_started = has_current && g == 0;
+      result.trajectory = std::move(candidate);
+      return result;
+    }
+    if (inputs.stop_requested && inputs.stop_requested()) break;
+  }
+
+  result.status = PlanStatus::kFallbackBrake;
+  result.trajectory = brake_trajectory(has_current ? inputs.current : nullptr, t0, state[0],
+                                       state[1], cost_.problem().fixed_points, params_);
+  return result;
+}
+
+}  // namespace swarm::planner

@@ -1,0 +1,146 @@
+#include "swarm/planner/trajectory_check.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace swarm::planner {
+
+const char* to_string(CheckFailure failure) {
+  switch (failure) {
+    case CheckFailure::kNone:
+      return "ok";
+    case CheckFailure::kNonFinite:
+      return "non-finite";
+    case CheckFailure::kObstacle:
+      return "obstacle";
+    case CheckFailure::kPeer:
+      return "peer";
+    case CheckFailure::kLimits:
+      return "limits";
+  }
+  return "unknown";
+}
+
+const char* to_string(ReplanTrigger trigger) {
+  switch (trigger) {
+    case ReplanTrigger::kNone:
+      return "none";
+    case ReplanTrigger::kObstacle:
+      return "obstacle";
+    case ReplanTrigger::kPeer:
+      return "peer";
+  }
+  return "unknown";
+}
+
+namespace {
+
+// How much closer than its starting distance a recovering plan may get [m]:
+// room for the sampling of a plan that moves away tangentially.
+constexpr double kRecoveryTolerance = 0.02;
+
+// Sample times of [from_s, end]: `per_segment` per knot interval, end included.
+template <class Fn>
+void for_each_sample(const bspline::UniformBSpline& spline, double from_s, int per_segment,
+                     Fn&& fn) {
+  const double start = std::max(from_s, spline.start_time());
+  const double end = spline.end_time();
+  if (start > end) return;
+  const double step = spline.knot_interval() / per_segment;
+  const int count = static_cast<int>(std::ceil((end - start) / step));
+  for (int k = 0; k <= count; ++k) {
+    if (!fn(std::min(start + k * step, end))) return;
+  }
+}
+
+}  // namespace
+
+CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_s,
+                             const DistanceField* field, std::span<const PeerPrediction> peers,
+                             const PlannerParams& params) {
+  CheckReport report;
+  if (spline.empty() || !spline.control_points().allFinite()) {
+    report.failure = CheckFailure::kNonFinite;
+    return report;
+  }
+  const CheckParams& check = params.check;
+  const LimitParams& lim = params.limits;
+  // Recovery rule: a UAV already inside a margin (pushed by a disturbance,
+  // or a peer that came close) must be able to accept a plan that leads out.
+  // The threshold is therefore the smaller of the margin and the current
+  // distance less kRecoveryTolerance: such a plan may not get any closer.
+  const double start = std::max(from_s, spline.start_time());
+  const Eigen::Vector3d start_position = spline.evaluate(start);
+  double obstacle_threshold = check.min_obstacle_distance_m;
+  if (field) {
+    obstacle_threshold =
+        std::min(obstacle_threshold, field->query(start_position).distance - kRecoveryTolerance);
+  }
+  std::vector<double> peer_threshold(peers.size(), check.min_peer_distance_m);
+  for (std::size_t i = 0; i < peers.size(); ++i) {
+    peer_threshold[i] = std::min(
+        peer_threshold[i], (start_position - peers[i].position(start)).norm() - kRecoveryTolerance);
+  }
+  auto fail = [&report](CheckFailure f, double t) {
+    if (report.ok()) {
+      report.failure = f;
+      report.first_failure_time_s = t;
+    }
+  };
+  // Every sample is visited (no early exit) so the report's extremes describe
+  // the whole trajectory.
+  for_each_sample(spline, from_s, check.samples_per_segment, [&](double t) {
+    const Eigen::Vector3d p = spline.evaluate(t, 0);
+    if (field) {
+      const double d = field->query(p).distance;
+      report.min_obstacle_distance_m = std::min(report.min_obstacle_distance_m, d);
+      if (d < obstacle_threshold) fail(CheckFailure::kObstacle, t);
+    }
+    for (std::size_t i = 0; i < peers.size(); ++i) {
+      const double d = (p - peers[i].position(t)).norm();
+      report.min_peer_distance_m = std::min(report.min_peer_distance_m, d);
+      if (d < peer_threshold[i]) fail(CheckFailure::kPeer, t);
+    }
+    const double v = spline.evaluate(t, 1).norm();
+    const double a = spline.evaluate(t, 2).norm();
+    const double j = spline.evaluate(t, 3).norm();
+    report.max_speed_mps = std::max(report.max_speed_mps, v);
+    report.max_acceleration_mps2 = std::max(report.max_acceleration_mps2, a);
+    report.max_jerk_mps3 = std::max(report.max_jerk_mps3, j);
+    if (v > check.limit_factor * lim.max_speed_mps ||
+        a > check.limit_factor * lim.max_acceleration_mps2 ||
+        j > check.limit_factor * lim.max_jerk_mps3) {
+      fail(CheckFailure::kLimits, t);
+    }
+    return true;
+  });
+  return report;
+}
+
+ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, double now_s,
+                                   const DistanceField* field,
+                                   std::span<const PeerTrajectory> peers,
+                                   const PlannerParams& params) {
+  if (current.empty()) return ReplanTrigger::kNone;
+  const std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
+  ReplanTrigger trigger = ReplanTrigger::kNone;
+  // The check's density is enough: a trigger is a coarser question.
+  for_each_sample(current, now_s, params.check.samples_per_segment, [&](double t) {
+    const Eigen::Vector3d p = current.evaluate(t, 0);
+    if (field && field->query(p).distance < params.trigger.obstacle_distance_m) {
+      trigger = ReplanTrigger::kObstacle;
+      return false;
+    }
+    for (const auto& peer : predictions) {
+      if ((p - peer.position(t)).norm() < params.trigger.peer_distance_m) {
+        trigger = ReplanTrigger::kPeer;
+        return false;
+      }
+    }
+    return true;
+  });
+  return trigger;
+}
+
+}  // namespace swarm::planner

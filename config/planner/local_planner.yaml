@@ -1,0 +1,49 @@
+# Local B-spline planner (agent/planner, swarm::planner::PlannerParams),
+# paper Sec. III-C, Eq. (1)-(6). Every key is optional; the values below are
+# the defaults. validate() checks the cross-field rules (see planner_params.hpp).
+spline:
+  degree: 3                  # cubic uniform B-spline (3..5)
+  knot_interval_s: 0.4       # T: knot interval = the paper's segment time [s]
+  segment_count: 8           # K: segments per horizon (horizon K*T = 3.2 s)
+  samples_per_segment: 4     # midpoint quadrature samples per segment (L_c, L_s, L_fa, smoothness)
+collision:                   # L_c = lambda_c * integral of (d - tau)^2 where d < tau (Eq. 2)
+  weight: 80.0               # lambda_c [1/(m^2 s)]
+  clearance_m: 1.0           # tau [m]
+endpoint:                    # L_ep (Eq. 3) against the global reference at t_f
+  position_weight: 4.0       # lambda_p [1/m^2]
+  velocity_weight: 1.0       # lambda_v [s^2/m^2]
+  max_goal_speed_fraction: 0.7  # target kept within 0.7 * max_speed * horizon of the UAV [-]
+limits:                      # L_s soft limits (Eq. 4), barrier e^x - 1 - x on x = |p^(r)|^2/max^2 - 1
+  max_speed_mps: 3.0         # [m/s]
+  max_acceleration_mps2: 4.0 # [m/s^2]
+  max_jerk_mps3: 12.0        # [m/s^3]
+  speed_weight: 30.0         # [1/s]
+  acceleration_weight: 30.0  # [1/s]
+  jerk_weight: 3.0           # [1/s]
+  exponent_cap: 4.0          # x past which the barrier continues quadratically [-]
+formation:                   # L_fs = lambda_fs * sum_j f(knot j) (Eq. 5), f of common/formation
+  weight: 20.0               # lambda_fs [-]
+avoidance:                   # L_fa = lambda_fa * sum max(D_r^2 - |p - p_peer|^2, 0)^3 (Eq. 6)
+  weight: 40.0               # lambda_fa [1/m^6]
+  distance_m: 1.5            # D_r [m]
+smoothness:                  # integral of |jerk|^2 (Fast-Planner family; not in Eq. 1)
+  jerk_weight: 0.02          # lambda_j [s^5/m^2]
+optimizer:                   # L-BFGS with strong-Wolfe line search
+  max_iterations: 60         # per attempt (warm start, then cold start if rejected)
+  max_evaluations: 200       # cost evaluations per attempt
+  memory: 8                  # correction pairs
+  gradient_tolerance: 1.0e-5 # |grad|_inf to stop [cost/m]
+  relative_decrease_tolerance: 1.0e-7
+check:                       # an optimized plan is used only if it passes these
+  min_obstacle_distance_m: 0.4  # centre to obstacle surface [m] (UAV radius 0.3 + margin)
+  min_peer_distance_m: 0.7      # centre to centre [m] (2 x radius 0.3 + margin)
+  limit_factor: 1.25            # tolerated excess over the limits above [-]
+  samples_per_segment: 10
+trigger:                     # immediate replan when the executed trajectory comes this close
+  obstacle_distance_m: 0.7   # [m], <= tau
+  peer_distance_m: 1.0       # [m], <= D_r
+peers:                       # stale-peer rule (peer_prediction.hpp)
+  stale_age_s: 0.5           # older (or heartbeat lost): held at its current position [s]
+  drop_age_s: 3.0            # older: ignored [s]
+fallback:
+  brake_deceleration_mps2: 2.5  # brake to hover along the current trajectory [m/s^2]

@@ -1,0 +1,326 @@
+// LocalPlanner behaviour: parameters, stale-peer rule, result check, trigger,
+// brake fallback, continuity, monotone optimization, formation membership.
+#include <gtest/gtest.h>
+
+#include "scenario_harness.hpp"
+#include "swarm/bspline/fitting.hpp"
+#include "swarm/planner/brake_fallback.hpp"
+#include "swarm/planner/executed_reference.hpp"
+#include "swarm/planner/local_planner.hpp"
+
+namespace swarm::planner {
+namespace {
+
+const std::string kConfig = std::string(SWARM_PLANNER_CONFIG_DIR) + "/local_planner.yaml";
+
+bspline::UniformBSpline straight_spline(const Eigen::Vector3d& start, const Eigen::Vector3d& v,
+                                        double t0, int segments = 8, double dt = 0.4) {
+  // A constant-velocity line is a cubic spline with equally spaced points.
+  Eigen::Matrix3Xd points(3, segments + 3);
+  for (int i = 0; i < segments + 3; ++i) points.col(i) = start + v * (i - 1) * dt;
+  return bspline::UniformBSpline(3, t0, dt, points);
+}
+
+TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
+  const PlannerParams file = load_planner_params(kConfig);
+  const PlannerParams compiled;
+  EXPECT_EQ(file.spline.segment_count, compiled.spline.segment_count);
+  EXPECT_EQ(file.spline.knot_interval_s, compiled.spline.knot_interval_s);
+  EXPECT_EQ(file.collision.weight, compiled.collision.weight);
+  EXPECT_EQ(file.collision.clearance_m, compiled.collision.clearance_m);
+  EXPECT_EQ(file.avoidance.distance_m, compiled.avoidance.distance_m);
+  EXPECT_EQ(file.formation.weight, compiled.formation.weight);
+  EXPECT_EQ(file.limits.max_jerk_mps3, compiled.limits.max_jerk_mps3);
+  EXPECT_EQ(file.check.min_obstacle_distance_m, compiled.check.min_obstacle_distance_m);
+  EXPECT_EQ(file.peers.drop_age_s, compiled.peers.drop_age_s);
+  EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
+}
+
+TEST(PlannerParams, RejectsUnknownKeysBadValuesAndInconsistency) {
+  PlannerParams p;
+  EXPECT_THROW(p.load(ConfigNode::from_string("collision: {wieght: 3}", "t")), ConfigError);
+  EXPECT_THROW(p.load(ConfigNode::from_string("spline: {degree: 2}", "t")), ConfigError);
+  EXPECT_THROW(p.load(ConfigNode::from_string("avoidance: {distance_m: -1}", "t")), ConfigError);
+  PlannerParams q;
+  q.load(ConfigNode::from_string("collision: {clearance_m: 0.3}", "t"));
+  EXPECT_THROW(q.validate(), ConfigError);  // check distance 0.4 > tau
+  PlannerParams r;
+  r.load(ConfigNode::from_string("peers: {stale_age_s: 2.0, drop_age_s: 1.0}", "t"));
+  EXPECT_THROW(r.validate(), ConfigError);
+  PlannerParams s;  // 61 + 3 > 64 control points (swarm/trajectory bound)
+  EXPECT_THROW(s.load(ConfigNode::from_string("spline: {segment_count: 61}", "t")), ConfigError);
+}
+
+TEST(PeerRule, FreshHeldDropped) {
+  PeerParams params;  // stale 0.5 s, drop 3 s
+  PeerTrajectory peer{7, straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, 0), 10.0),
+                      true};
+  EXPECT_EQ(classify_peer(peer, 10.3, params), PeerUse::kFresh);
+  EXPECT_EQ(classify_peer(peer, 11.0, params), PeerUse::kHeld);
+  EXPECT_EQ(classify_peer(peer, 13.5, params), PeerUse::kDropped);
+  peer.live = false;
+  EXPECT_EQ(classify_peer(peer, 10.1, params), PeerUse::kHeld);
+  // Held peers stay where their spline puts them now.
+  const std::vector<PeerTrajectory> peers{peer};
+  const auto predictions = predict_peers(peers, 11.0, params);
+  ASSERT_EQ(predictions.size(), 1u);
+  EXPECT_LT((predictions[0].position(12.0) - Eigen::Vector3d(1, 0, 1)).norm(), 1e-9);
+  peer.live = true;
+  const std::vector<PeerTrajectory> fresh_peers{peer};
+  const auto fresh = predict_peers(fresh_peers, 10.2, params);
+  EXPECT_LT((fresh[0].position(12.0) - Eigen::Vector3d(2, 0, 1)).norm(), 1e-9);
+}
+
+TEST(TrajectoryCheck, DetectsObstaclePeerAndLimitViolations) {
+  const PlannerParams params;
+  const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
+  EXPECT_TRUE(check_trajectory(line, 0.0, nullptr, {}, params).ok());
+  const AnalyticDistanceField wall({}, {{Eigen::Vector3d(3, -5, 0), Eigen::Vector3d(3.5, 5, 5)}});
+  const CheckReport hit = check_trajectory(line, 0.0, &wall, {}, params);
+  EXPECT_EQ(hit.failure, CheckFailure::kObstacle);
+  EXPECT_NEAR(hit.first_failure_time_s, (3.0 - params.check.min_obstacle_distance_m) / 2.0, 0.05);
+  EXPECT_LT(hit.min_obstacle_distance_m, 0.0);
+  // A peer crossing the path: both reach (3, 0, 1) at t = 1.5 s.
+  const std::vector<PeerTrajectory> peers{
+      {2, straight_spline(Eigen::Vector3d(3, -3, 1), Eigen::Vector3d(0, 2, 0), 0.0), true}};
+  const auto predictions = predict_peers(peers, 0.0, params.peers);
+  const CheckReport close = check_trajectory(line, 0.0, nullptr, predictions, params);
+  EXPECT_EQ(close.failure, CheckFailure::kPeer);
+  EXPECT_LT(close.min_peer_distance_m, 0.1);  // samples every 0.04 s
+  // Recovery rule: a peer flying alongside 0.5 m away (inside the 0.7 m
+  // margin already at the start) is accepted while it gets no closer.
+  const std::vector<PeerTrajectory> alongside{
+      {3, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, 0, 0), 0.0), true}};
+  const auto beside = predict_peers(alongside, 0.0, params.peers);
+  const CheckReport parallel = check_trajectory(line, 0.0, nullptr, beside, params);
+  EXPECT_TRUE(parallel.ok());
+  EXPECT_NEAR(parallel.min_peer_distance_m, 0.5, 1e-9);
+  const std::vector<PeerTrajectory> converging{
+      {4, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, -0.2, 0), 0.0), true}};
+  const auto closer = predict_peers(converging, 0.0, params.peers);
+  EXPECT_EQ(check_trajectory(line, 0.0, nullptr, closer, params).failure, CheckFailure::kPeer);
+  const auto fast = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(5, 0, 0), 0.0);
+  EXPECT_EQ(check_trajectory(fast, 0.0, nullptr, {}, params).failure, CheckFailure::kLimits);
+}
+
+TEST(ReplanTrigger, FiresForObstaclesAndPeersOnly) {
+  const PlannerParams params;
+  const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
+  const AnalyticDistanceField far({{Eigen::Vector2d(3, 3), 0.5, 0, 5}}, {});
+  const AnalyticDistanceField near({{Eigen::Vector2d(3, 0.9), 0.5, 0, 5}}, {});  // 0.4 m away
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &far, {}, params), ReplanTrigger::kNone);
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &near, {}, params), ReplanTrigger::kObstacle);
+  // Already past the obstacle: no trigger.
+  EXPECT_EQ(check_replan_trigger(line, 2.5, &near, {}, params), ReplanTrigger::kNone);
+  const std::vector<PeerTrajectory> crossing{
+      {3, straight_spline(Eigen::Vector3d(4, -3, 1), Eigen::Vector3d(0, 2, 0), 0.0), true}};
+  EXPECT_EQ(check_replan_trigger(line, 0.0, nullptr, crossing, params), ReplanTrigger::kPeer);
+}
+
+TEST(BrakeFallback, StaysOnCurrentPathAndEndsAtRest) {
+  const PlannerParams params;
+  const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
+  const double now = 0.35;
+  std::vector<Eigen::Vector3d> state{line.evaluate(now, 0), line.evaluate(now, 1),
+                                     line.evaluate(now, 2)};
+  const Eigen::Matrix3Xd fixed = bspline::control_points_from_state(3, 0.4, state);
+  const auto brake = brake_trajectory(&line, now, state[0], state[1], fixed, params);
+  // Continuity with the current trajectory.
+  for (int r = 0; r < 3; ++r) {
+    EXPECT_LT((brake.evaluate(now, r) - state[r]).norm(), 1e-9) << "order " << r;
+  }
+  // On the line, stopping at v^2 / (2 a) ahead, at rest at the end.
+  const double stop = 4.0 / (2.0 * params.fallback.brake_deceleration_mps2);
+  for (double t = now; t <= brake.end_time(); t += 0.05) {
+    EXPECT_LT(std::abs(brake.evaluate(t).y()), 1e-9);
+    EXPECT_LT(brake.evaluate(t).x(), state[0].x() + stop + 0.05);
+  }
+  EXPECT_NEAR(brake.evaluate(brake.end_time()).x(), state[0].x() + stop, 1e-6);
+  EXPECT_LT(brake.evaluate(brake.end_time(), 1).norm(), 1e-9);
+}
+
+class PlannerTest : public ::testing::Test {
+ protected:
+  PlannerParams params_ = load_planner_params(kConfig);
+  testing::LineReference reference_{Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(30, 0, 1.5), 2.0,
+                                    1.0};
+  AnalyticDistanceField field_{{{Eigen::Vector2d(6, 0.1), 0.6, 0, 6}}, {}};
+};
+
+TEST_F(PlannerTest, OptimizerDecreasesCostMonotonically) {
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 2.0;
+  in.state.position = reference_.sample(2.0).position + Eigen::Vector3d(0, 0.3, 0);
+  in.state.velocity = reference_.sample(2.0).velocity;
+  in.reference = &reference_;
+  in.field = &field_;
+  const PlanResult first = planner.replan(in);
+  ASSERT_EQ(first.status, PlanStatus::kOptimized);
+  // Re-run the optimizer from the cold guess (a straight line through the
+  // cylinder) and record every accepted cost.
+  PlanningCost& cost = planner.cost();
+  LbfgsSolver solver(LbfgsParams{});
+  bspline::SplineLayout layout{3, 2.0, 0.4, 11};
+  const auto guess = bspline::fit_spline(
+      layout, [&](double t) { return reference_.sample(t).position; }, 5,
+      cost.problem().fixed_points);
+  ASSERT_TRUE(guess.has_value());
+  Eigen::VectorXd x = cost.variables(guess->control_points());
+  std::vector<double> history;
+  const LbfgsResult r = solver.minimize(cost, x, [&](int, double c) {
+    history.push_back(c);
+    return true;
+  });
+  ASSERT_GE(history.size(), 5u);
+  double previous = r.initial_cost;
+  for (double c : history) {
+    EXPECT_LT(c, previous);
+    previous = c;
+  }
+  EXPECT_LT(r.cost, 0.2 * r.initial_cost);  // the collision dominated the initial cost
+}
+
+TEST_F(PlannerTest, ReplanContinuesCurrentTrajectoryC2) {
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.state.position = reference_.sample(0.0).position;
+  in.reference = &reference_;
+  in.field = &field_;
+  PlanResult r = planner.replan(in);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized);
+  EXPECT_FALSE(r.warm_started);
+  for (int k = 1; k <= 30; ++k) {
+    const bspline::UniformBSpline current = r.trajectory;
+    in.now_s = 0.1 * k;
+    in.current = &current;
+    r = planner.replan(in);
+    ASSERT_EQ(r.status, PlanStatus::kOptimized) << "tick " << k;
+    for (int order = 0; order < 3; ++order) {
+      EXPECT_LT((r.trajectory.evaluate(in.now_s, order) - current.evaluate(in.now_s, order)).norm(),
+                1e-8)
+          << "order " << order << " tick " << k;
+    }
+    EXPECT_DOUBLE_EQ(r.trajectory.start_time(), in.now_s);
+    EXPECT_EQ(r.trajectory.control_point_count(), 11);
+  }
+}
+
+TEST_F(PlannerTest, FallsBackToBrakeWhenNoSafePlanExists) {
+  // Flying at 2 m/s 0.5 m in front of a wide wall: no plan can keep 0.4 m.
+  const AnalyticDistanceField wall({},
+                                   {{Eigen::Vector3d(1.0, -20, -5), Eigen::Vector3d(2, 20, 20)}});
+  LocalPlanner planner(params_, FormationSpec{});
+  const auto current = straight_spline(Eigen::Vector3d(0.5, 0, 1.5), Eigen::Vector3d(2, 0, 0), 0.0);
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.current = &current;
+  in.reference = &reference_;
+  in.field = &wall;
+  const PlanResult r = planner.replan(in);
+  EXPECT_EQ(r.status, PlanStatus::kFallbackBrake);
+  EXPECT_EQ(r.attempts, 2);  // warm start, then cold start
+  EXPECT_FALSE(r.check.ok());
+  EXPECT_LT(r.trajectory.evaluate(r.trajectory.end_time(), 1).norm(), 1e-9);
+  EXPECT_LT((r.trajectory.evaluate(0.0, 1) - Eigen::Vector3d(2, 0, 0)).norm(), 1e-9);
+}
+
+TEST_F(PlannerTest, InvalidInputsAreReportedNotThrown) {
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  EXPECT_EQ(planner.replan(in).status, PlanStatus::kInvalidInput);  // no reference
+  in.reference = &reference_;
+  in.state.position = Eigen::Vector3d(std::nan(""), 0, 0);
+  EXPECT_EQ(planner.replan(in).status, PlanStatus::kInvalidInput);
+  EXPECT_TRUE(planner.replan(in).trajectory.empty());
+}
+
+TEST_F(PlannerTest, FormationCountsOnlyFreshLivePeers) {
+  Eigen::Matrix3Xd offsets(3, 3);
+  offsets << 0, -2, -2, 0, 2, -2, 0, 0, 0;
+  const std::vector<std::uint16_t> ids{1, 2, 3};
+  LocalPlanner planner(params_, FormationSpec{1, ids, offsets});
+  std::vector<PeerTrajectory> peers{
+      {2, straight_spline(Eigen::Vector3d(-2, 2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
+      {3, straight_spline(Eigen::Vector3d(-2, -2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
+      {9, straight_spline(Eigen::Vector3d(5, 5, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true}};
+  PlannerInputs in;
+  in.now_s = 1.0;
+  in.state.position = reference_.sample(1.0).position;
+  in.reference = &reference_;
+  in.peers = peers;
+  PlanResult r = planner.replan(in);
+  EXPECT_EQ(r.formation_members, 3);  // id 9 is not a member, but is avoided
+  EXPECT_EQ(r.avoided_peers, 3);
+  peers[1].live = false;  // heartbeat lost: formation shrinks, still avoided
+  r = planner.replan(in);
+  EXPECT_EQ(r.formation_members, 2);
+  EXPECT_EQ(r.avoided_peers, 3);
+  peers[0].live = false;
+  r = planner.replan(in);
+  EXPECT_EQ(r.formation_members, 0);  // alone: the term is off
+  in.now_s = 5.0;                     // every broadcast older than drop_age_s
+  r = planner.replan(in);
+  EXPECT_EQ(r.avoided_peers, 0);
+}
+
+TEST_F(PlannerTest, RecoversFromInsideTheClearanceMargin) {
+  // Hovering 0.3 m from a wall (inside the 0.4 m check margin): braking in
+  // place forever would be the only option without the recovery rule.
+  const AnalyticDistanceField wall({},
+                                   {{Eigen::Vector3d(-5, 0.3, -5), Eigen::Vector3d(40, 1, 20)}});
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 1.0;
+  in.state.position = reference_.sample(1.0).position;
+  in.state.velocity = reference_.sample(1.0).velocity;
+  in.reference = &reference_;
+  in.field = &wall;
+  const PlanResult r = planner.replan(in);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized)
+      << to_string(r.check.failure) << " v " << r.check.max_speed_mps << " a "
+      << r.check.max_acceleration_mps2 << " j " << r.check.max_jerk_mps3;
+  EXPECT_GE(r.check.min_obstacle_distance_m, 0.3 - 0.02);
+  EXPECT_GT(wall.query(r.trajectory.evaluate(r.trajectory.end_time())).distance, 0.6);
+}
+
+TEST_F(PlannerTest, StopRequestEndsTheOptimizationEarly) {
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 2.0;
+  in.state.position = reference_.sample(2.0).position;
+  in.reference = &reference_;
+  in.field = &field_;
+  in.stop_requested = [] { return true; };
+  const PlanResult r = planner.replan(in);
+  EXPECT_EQ(r.optimizer.status, LbfgsStatus::kStopRequested);
+  EXPECT_EQ(r.optimizer.iterations, 1);
+  EXPECT_EQ(r.attempts, 1);
+  EXPECT_FALSE(r.trajectory.empty());
+}
+
+TEST(ExecutedReference, DerivativesOfTheSplineAndRestPastTheEnd) {
+  const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
+  const agent::FlatState s = executed_reference(line, 1.0);
+  EXPECT_LT((s.position - Eigen::Vector3d(2, 0, 1)).norm(), 1e-12);
+  EXPECT_LT((s.velocity - Eigen::Vector3d(2, 0, 0)).norm(), 1e-12);
+  EXPECT_LT(s.acceleration.norm(), 1e-9);
+  const agent::FlatState after = executed_reference(line, line.end_time() + 1.0);
+  EXPECT_LT((after.position - line.evaluate(line.end_time())).norm(), 1e-12);
+  EXPECT_EQ(after.velocity, Eigen::Vector3d::Zero());
+}
+
+TEST(LocalPlannerSpec, RejectsInconsistentFormations) {
+  const PlannerParams params;
+  Eigen::Matrix3Xd offsets = Eigen::Matrix3Xd::Zero(3, 2);
+  offsets(0, 1) = 1.0;
+  EXPECT_THROW(LocalPlanner(params, FormationSpec{5, {1, 2}, offsets}), ConfigError);
+  EXPECT_THROW(LocalPlanner(params, FormationSpec{1, {1, 1}, offsets}), ConfigError);
+  EXPECT_THROW(LocalPlanner(params, FormationSpec{1, {1, 2}, Eigen::Matrix3Xd::Zero(3, 2)}),
+               ConfigError);
+  EXPECT_NO_THROW(LocalPlanner(params, FormationSpec{1, {1, 2}, offsets}));
+}
+
+}  // namespace
+}  // namespace swarm::planner
