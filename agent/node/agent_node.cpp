@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "swarm/dds/convert.hpp"
+#include "swarm/perception/peer_mask.hpp"
 
 namespace swarm::agent {
 namespace {
@@ -71,10 +72,12 @@ void AgentNodeParams::load(const ConfigNode& node) {
   node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.05, 600.0});
   node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
   node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
+  node.read("peer_mask_radius_m", peer_mask_radius_m, Bounds<double>{0.0, 10.0});
   node.read_enum("estimation", estimation, {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
   if (auto c = node.optional_child("flight")) flight.load(*c);
   if (auto c = node.optional_child("flight_manager")) flight_manager.load(*c);
   if (auto c = node.optional_child("local_map")) local_map.load(*c);
+  if (auto c = node.optional_child("planner")) planner.load(*c);
   if (auto c = node.optional_child("explored_map")) explored_map.load(*c);
   node.reject_unknown_keys();
 }
@@ -87,7 +90,7 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       lockstep_(lockstep),
       shutdown_(shutdown),
       vehicle_(vehicle::VehicleParams::load_file(scenario.vehicle_file())),
-      flight_(vehicle_, params_.flight, params_.flight_manager),
+      flight_(uav_id, vehicle_, params_.flight, params_.flight_manager, params_.planner),
       ekf_(params_.flight.estimator),
       participant_(domain_id),
       clock_topic_(participant_),
@@ -120,6 +123,7 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       wall_origin_(std::chrono::steady_clock::now()),
       rotor_speeds_(static_cast<std::size_t>(vehicle_.rotor_count()), 0.0),
       local_map_(params_.local_map),
+      esdf_field_(local_map_.esdf()),
       explored_(params_.explored_map),
       explored_map_file_(std::move(explored_map_file)) {
   if (id_ < 1 || id_ > scenario.swarm().count) {
@@ -182,18 +186,31 @@ void AgentNode::take_inputs() {
     img.camera_position = from_msg(d.camera_position);
     img.camera_orientation = from_msg(d.camera_orientation);
     img.depth_mm.assign(d.depth_mm._buffer, d.depth_mm._buffer + d.depth_mm._length);
-    const perception::FrameUpdate u = local_map_.integrate_frame(img);
-    if (u.ok) {
-      ++depth_frames_;
-      explored_.insert_scan(img.camera_position,
-                            perception::backproject_to_world(img, params_.explored_map.pixel_stride));
-    } else if (++depth_rejected_ <= 5) {
-      spdlog::warn("agent {}: depth frame {} rejected: {}", id_, d.seq, u.error);
-    }
+    pending_depth_ = std::move(img);
     newest_depth_seq_ = std::max(newest_depth_seq_, d.seq);
   });
   trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
     if (t.uav_id == id_) return;
+    bspline::TrajectoryMessage msg;
+    msg.uav_id = t.uav_id;
+    msg.seq = t.seq;
+    msg.start_time_s = t.start_time;
+    msg.knot_interval_s = t.knot_interval;
+    msg.degree = t.degree;
+    for (uint32_t i = 0; i < t.control_points._length; ++i) {
+      msg.control_points.push_back(from_msg(t.control_points._buffer[i]));
+    }
+    std::string error;
+    auto spline = bspline::from_message(msg, &error);
+    if (!spline) {
+      spdlog::warn("agent {}: trajectory {} of UAV {} rejected: {}", id_, t.seq, t.uav_id, error);
+      return;
+    }
+    auto& history = peer_history_[t.uav_id];
+    history[t.seq] = std::move(*spline);
+    // Keep the newest few: a lockstep tick needs at most the previous one.
+    constexpr std::size_t kPeerHistory = 4;
+    while (history.size() > kPeerHistory) history.erase(history.begin());
     uint32_t& seq = peer_trajectory_seq_[t.uav_id];
     seq = std::max(seq, t.seq);
   });
@@ -254,6 +271,66 @@ bool AgentNode::tick_ready(const Tick& tick) {
     return true;
   }
   return false;
+}
+
+std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick) const {
+  std::vector<planner::PeerTrajectory> out;
+  std::map<uint16_t, uint32_t> announced;
+  for (const auto& [id, seq] : tick.live) announced[id] = seq;
+  for (const auto& [id, history] : peer_history_) {
+    if (history.empty()) continue;
+    auto live = announced.find(id);
+    // In lockstep, the plan the clock announces (the newest at or below
+    // it); in real time, the newest.
+    auto it = history.end();
+    if (tick.lockstep && live != announced.end()) {
+      it = history.upper_bound(live->second);
+      if (it == history.begin()) continue;
+    }
+    --it;
+    out.push_back({id, it->second, !tick.lockstep || live != announced.end()});
+  }
+  return out;
+}
+
+void AgentNode::integrate_depth(const Tick& tick, const std::vector<planner::PeerTrajectory>& peers) {
+  if (!pending_depth_) return;
+  perception::DepthImage img = std::move(*pending_depth_);
+  pending_depth_.reset();
+  // Before the route the peers have no broadcast plans to mask them with,
+  // and the area around home is kept free of obstacles; map from EXECUTING on.
+  const MissionState st = fsm_.state();
+  if (st == MissionState::kBoot || st == MissionState::kReady || st == MissionState::kMissionReceived ||
+      st == MissionState::kTakeoff || st == MissionState::kLanded) {
+    return;
+  }
+  std::vector<Eigen::Vector3d> centres;
+  for (const planner::PeerTrajectory& p : peers) centres.push_back(p.spline.evaluate(img.stamp_s, 0));
+  perception::mask_spheres(img, centres, params_.peer_mask_radius_m);
+  const perception::FrameUpdate u = local_map_.integrate_frame(img);
+  if (u.ok) {
+    ++depth_frames_;
+    explored_.insert_scan(img.camera_position,
+                          perception::backproject_to_world(img, params_.explored_map.pixel_stride));
+  } else if (++depth_rejected_ <= 5) {
+    spdlog::warn("agent {}: tick {}: depth frame rejected: {}", id_, tick.tick, u.error);
+  }
+}
+
+void AgentNode::publish_trajectory(const bspline::UniformBSpline& spline) {
+  const bspline::TrajectoryMessage msg = bspline::to_message(spline, id_, ++trajectory_seq_);
+  std::vector<swarm_msgs_Vec3> cps;
+  for (const Eigen::Vector3d& p : msg.control_points) cps.push_back(to_msg(p));
+  swarm_msgs_Trajectory t{};
+  t.uav_id = id_;
+  t.seq = msg.seq;
+  t.start_time = msg.start_time_s;
+  t.knot_interval = msg.knot_interval_s;
+  t.degree = msg.degree;
+  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()), cps.data(), false};
+  if (const dds_return_t rc = trajectory_writer_.write(t); rc < 0) {
+    spdlog::error("agent {}: writing swarm/trajectory failed: {}", id_, dds::retcode_text(rc));
+  }
 }
 
 void AgentNode::handle_mission_preparation() {
@@ -346,8 +423,28 @@ void AgentNode::run_tick(const Tick& tick) {
   progress.have_state = have_state_;
   progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
   const ControllerState est = estimate(tick.dt);
-  const FlightOutput out = flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress);
+  const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
+  integrate_depth(tick, peers);
+  FlightWorld world;
+  world.field = &esdf_field_;
+  world.peers = peers;
+  const FlightOutput out =
+      flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress, world);
   rotor_speeds_ = out.rotor_speeds;
+  // Broadcast before answering the tick, so that the answer's
+  // trajectory_seq covers it.
+  if (out.new_plan) publish_trajectory(*out.new_plan);
+  if (out.plan_status && *out.plan_status != planner::PlanStatus::kOptimized) {
+    ++plan_fallbacks_;
+    if (plan_fallbacks_ <= 5 || plan_fallbacks_ % 100 == 0) {
+      spdlog::warn("agent {}: t={:.2f} s replan #{} not optimized: {} (check: {} at t={:.2f} s, "
+                   "obstacle {:.2f} m, peer {:.2f} m, speed {:.2f} m/s, acc {:.2f} m/s2)",
+                   id_, tick.sim_time, plan_fallbacks_, planner::to_string(*out.plan_status),
+                   planner::to_string(out.plan_check.failure), out.plan_check.first_failure_time_s,
+                   out.plan_check.min_obstacle_distance_m, out.plan_check.min_peer_distance_m,
+                   out.plan_check.max_speed_mps, out.plan_check.max_acceleration_mps2);
+    }
+  }
   if (reference_log_.is_open()) {
     const auto g = flight_.global_reference(tick.sim_time);
     const Eigen::Vector3d r = out.motors_on ? out.reference.position : est.position;

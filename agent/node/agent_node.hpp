@@ -16,11 +16,14 @@
 #include <variant>
 
 #include "swarm/agent/flight_manager.hpp"
+#include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/perception/local_map.hpp"
+#include "swarm/planner/esdf_distance_field.hpp"
+#include "swarm/planner/planner_params.hpp"
 #include "swarm/agent/mission_state.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
@@ -40,6 +43,10 @@ struct AgentNodeParams {
   double peer_sync_timeout_s = 0.5;
   // s: flight-time estimate at start (the fleet database refines it later).
   double endurance_s = 1200.0;
+  // m: depth pixels this close to a peer's planned position are dropped
+  // (peers are avoided through their trajectories, not mapped): body radius
+  // 0.3 m plus tracking error and stereo noise.
+  double peer_mask_radius_m = 0.6;
   // Where the state estimate comes from: "direct" uses sim/state as it is
   // (ground truth when simworld's noise is off), "ekf" fuses its GPS-like
   // position/velocity/attitude and IMU-like readings (issue 4).
@@ -47,6 +54,7 @@ struct AgentNodeParams {
   AgentFlightParams flight;       // controller, time allocation, formation frame, EKF
   FlightManagerParams flight_manager;
   perception::LocalMapParams local_map;      // ESDF window for the planner (issue 5)
+  planner::PlannerParams planner;            // local replanning (issue 6)
   exploredmap::ExploredMapParams explored_map;  // coarse map of the whole mission
 
   void load(const ConfigNode& node);
@@ -146,6 +154,12 @@ class AgentNode {
   bool have_state_ = false;
   uint32_t newest_depth_seq_ = 0;
   std::map<uint16_t, uint32_t> peer_trajectory_seq_;
+  // The last few trajectories of every peer, by seq: in lockstep tick k uses
+  // exactly the one the clock announces, even if a faster peer has already
+  // sent its next plan.
+  std::map<uint16_t, std::map<uint32_t, bspline::UniformBSpline>> peer_history_;
+  std::vector<planner::PeerTrajectory> peers_for_tick(const Tick& tick) const;
+  void publish_trajectory(const bspline::UniformBSpline& spline);
   uint32_t trajectory_seq_ = 0;
   uint32_t heartbeat_seq_ = 0;
   double last_heartbeat_wall_ = -1e9;
@@ -164,10 +178,16 @@ class AgentNode {
   std::vector<double> rotor_speeds_;
   std::ofstream reference_log_;
   perception::LocalMap local_map_;
+  planner::EsdfDistanceField esdf_field_;
   exploredmap::ExploredMap explored_;
   std::string explored_map_file_;
   uint64_t depth_frames_ = 0;
   uint64_t depth_rejected_ = 0;
+  uint64_t plan_fallbacks_ = 0;
+  // The newest own depth frame, integrated at the next tick (with the peers
+  // that tick announces masked out, so the map is the same in every run).
+  std::optional<perception::DepthImage> pending_depth_;
+  void integrate_depth(const Tick& tick, const std::vector<planner::PeerTrajectory>& peers);
 };
 
 }  // namespace swarm::agent

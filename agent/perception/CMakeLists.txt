@@ -9,6 +9,7 @@ add_library(agent_perception STATIC
   src/distance_transform_1d.cpp
   src/esdf.cpp
   src/local_map.cpp
+  src/peer_mask.cpp
 )
 target_include_directories(agent_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(agent_perception PUBLIC swarm_common Eigen3::Eigen)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "swarm/planner/executed_reference.hpp"
+
 namespace swarm::agent {
 namespace {
 
@@ -23,6 +25,8 @@ void FlightManagerParams::load(const ConfigNode& node) {
   node.read("landing_speed_mps", landing_speed_mps, Bounds<double>{0.05, 5.0});
   node.read("transfer_limit_fraction", transfer_limit_fraction, Bounds<double>{0.1, 1.0});
   node.read("min_transfer_time_s", min_transfer_time_s, Bounds<double>{0.1, 600.0});
+  node.read("local_planning", local_planning);
+  node.read("replan_period_s", replan_period_s, Bounds<double>{0.01, 10.0});
   node.reject_unknown_keys();
 }
 
@@ -77,9 +81,49 @@ std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& pl
   return out;
 }
 
-FlightManager::FlightManager(const vehicle::VehicleParams& vehicle, const AgentFlightParams& flight,
-                             FlightManagerParams params)
-    : vehicle_(vehicle), flight_(flight), params_(params), controller_(vehicle, flight.controller) {}
+// The slot reference in simulation time: the formation frame runs on
+// mission time, which starts when EXECUTE took effect.
+class SimTimeSlotReference final : public planner::ReferenceSource {
+ public:
+  SimTimeSlotReference(std::shared_ptr<const FormationFrame> frame, Eigen::Vector3d offset,
+                       double execute_time)
+      : frame_(std::move(frame)), offset_(offset), execute_time_(execute_time) {}
+  planner::ReferenceSample sample(double t) const override {
+    const SlotReference s = frame_->slot_reference(t - execute_time_, offset_);
+    return {s.position, s.velocity};
+  }
+
+ private:
+  std::shared_ptr<const FormationFrame> frame_;
+  Eigen::Vector3d offset_;
+  double execute_time_;
+};
+
+FlightManager::FlightManager(uint16_t uav_id, const vehicle::VehicleParams& vehicle,
+                             const AgentFlightParams& flight, FlightManagerParams params,
+                             planner::PlannerParams planner_params)
+    : vehicle_(vehicle),
+      flight_(flight),
+      params_(params),
+      controller_(vehicle, flight.controller),
+      uav_id_(uav_id),
+      planner_params_(std::move(planner_params)) {}
+
+void FlightManager::set_mission(PreparedMission mission) {
+  mission_ = std::move(mission);
+  planner_.reset();
+  if (!params_.local_planning) return;
+  planner::FormationSpec f;
+  f.own_id = uav_id_;
+  f.slot_offsets.resize(3, static_cast<Eigen::Index>(mission_->plan.slots.size()));
+  for (std::size_t i = 0; i < mission_->plan.slots.size(); ++i) {
+    f.member_ids.push_back(mission_->plan.slots[i].uav_id);
+    f.slot_offsets.col(static_cast<Eigen::Index>(i)) = mission_->plan.slots[i].offset;
+  }
+  planner_params_.limits.max_speed_mps = std::max(planner_params_.limits.max_speed_mps,
+                                                  mission_->plan.cruise_speed);
+  planner_.emplace(planner_params_, std::move(f));
+}
 
 ControlReference FlightManager::Transfer::at(double t, double yaw) const {
   const double s = std::clamp((t - t0) / duration, 0.0, 1.0);
@@ -118,6 +162,10 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
     const double start = m.plan.takeoff_duration;
     transfer_ = {estimate.position, m.frame->slot_reference(start, m.slot_offset).position,
                  execute_time_, start};
+  } else if (state == MissionState::kExecuting) {
+    slot_source_ = std::make_unique<SimTimeSlotReference>(m.frame, m.slot_offset, execute_time_);
+    executing_ = bspline::UniformBSpline();
+    next_replan_ = t;
   } else if (state == MissionState::kReturnHome) {
     const double end = m.central.trajectory.end_time();
     const Eigen::Vector3d home_slot = m.frame->slot_reference(end, m.slot_offset).position;
@@ -133,8 +181,47 @@ std::optional<Eigen::Vector3d> FlightManager::global_reference(double t) const {
   return mission_->frame->slot_reference(tau, mission_->slot_offset).position;
 }
 
+ControlReference FlightManager::plan_and_follow(double t, const ControllerState& s,
+                                                const FlightWorld& world, FlightOutput& out) {
+  bool replan = executing_.empty() || t >= next_replan_ - 1e-9;
+  if (!replan) {
+    replan = planner_->needs_replan(executing_, t, world.field, world.peers) != planner::ReplanTrigger::kNone;
+  }
+  if (replan) {
+    planner::PlannerInputs in;
+    in.now_s = t;
+    in.current = executing_.empty() ? nullptr : &executing_;
+    in.state.position = s.position;
+    in.state.velocity = s.velocity;
+    in.reference = slot_source_.get();
+    in.field = world.field;
+    in.peers = world.peers;
+    // No deadline: in lockstep the result must not depend on the machine;
+    // the optimizer's iteration cap bounds the work.
+    planner::PlanResult r = planner_->replan(in);
+    out.plan_status = r.status;
+    out.plan_check = r.check;
+    if (!r.trajectory.empty()) {
+      executing_ = std::move(r.trajectory);
+      out.new_plan = executing_;
+    }
+    next_replan_ = t + params_.replan_period_s;
+  }
+  ControlReference ref;
+  if (executing_.empty()) {
+    ref.position = s.position;
+    return ref;
+  }
+  const FlatState f = planner::executed_reference(executing_, t);
+  ref.position = f.position;
+  ref.velocity = f.velocity;
+  ref.acceleration = f.acceleration;
+  ref.jerk = f.jerk;
+  return ref;
+}
+
 FlightOutput FlightManager::step(MissionState state, double t, double dt, const ControllerState& s,
-                                 bool landed, FlightProgress& progress) {
+                                 bool landed, FlightProgress& progress, const FlightWorld& world) {
   const bool needs_route = state == MissionState::kTakeoff || state == MissionState::kExecuting ||
                            state == MissionState::kReturnHome;
   // Without a prepared mission a route state can only hold position (the
@@ -159,6 +246,13 @@ FlightOutput FlightManager::step(MissionState state, double t, double dt, const 
       ref.jerk = r.jerk;
       ref.yaw_rad = r.yaw_rad;
       ref.yaw_rate_radps = r.yaw_rate_radps;
+      if (planner_) {
+        const ControlReference local = plan_and_follow(t, s, world, out);
+        ref.position = local.position;
+        ref.velocity = local.velocity;
+        ref.acceleration = local.acceleration;
+        ref.jerk = local.jerk;
+      }
       // The route ends above home, so RETURN_HOME then only settles there.
       progress.route_done = tau >= mission_->central.trajectory.end_time();
       break;

@@ -7,7 +7,10 @@
 // current state and the controller's rotor speeds:
 //
 //   TAKEOFF      rest-to-rest quintic from the spawn to the slot's start
-//   EXECUTING    slot reference: central reference + rotated slot offset
+//   EXECUTING    the local planner's B-spline (paper Sec. III-C), replanned
+//                at a fixed rate and on triggers, around the slot reference:
+//                central reference + rotated slot offset (or the slot
+//                reference itself when local planning is off)
 //   RETURN_HOME  rest-to-rest quintic to the slot above home (after a command)
 //   ABORTED, FAILSAFE  hold the position of entry, then land
 //   LANDING      straight down at the landing speed until touchdown
@@ -22,6 +25,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <span>
 #include <variant>
 #include <vector>
 
@@ -31,6 +35,12 @@
 #include "swarm/agent/global_reference.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
+#include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/planner/distance_field.hpp"
+#include "swarm/planner/local_planner.hpp"
+#include "swarm/planner/peer_prediction.hpp"
+#include "swarm/planner/planner_params.hpp"
+#include "swarm/planner/reference_source.hpp"
 #include "swarm/vehicle/vehicle_params.hpp"
 
 namespace swarm::agent {
@@ -42,6 +52,10 @@ struct FlightManagerParams {
   // 5.77 d/T^2; they are timed to stay under this fraction of the limits.
   double transfer_limit_fraction = 0.8;
   double min_transfer_time_s = 2.0;  // s, shortest return-home move
+  // Local replanning (paper Sec. III-C). Off: the UAV tracks its slot
+  // reference directly (obstacle-free worlds, controller tests).
+  bool local_planning = true;
+  double replan_period_s = 0.1;      // s (simulated), the paper's 10 Hz
 
   void load(const ConfigNode& node);
 };
@@ -67,14 +81,26 @@ struct FlightOutput {
   std::vector<double> rotor_speeds;  // rad/s, vehicle rotor order
   ControlReference reference;
   bool motors_on = false;
+  // A new local plan to broadcast on swarm/trajectory (empty: none this tick).
+  std::optional<bspline::UniformBSpline> new_plan;
+  std::optional<planner::PlanStatus> plan_status;
+  planner::CheckReport plan_check;  // of the last optimized candidate
+};
+
+// What the local planner sees of the world this tick.
+struct FlightWorld {
+  const planner::DistanceField* field = nullptr;  // the ESDF (null: none)
+  std::span<const planner::PeerTrajectory> peers;  // other UAVs' latest plans
 };
 
 class FlightManager {
  public:
-  FlightManager(const vehicle::VehicleParams& vehicle, const AgentFlightParams& flight,
-                FlightManagerParams params);
+  FlightManager(uint16_t uav_id, const vehicle::VehicleParams& vehicle,
+                const AgentFlightParams& flight, FlightManagerParams params,
+                planner::PlannerParams planner_params);
 
-  void set_mission(PreparedMission mission) { mission_ = std::move(mission); }
+  // Installs a prepared mission (and the local planner for its formation).
+  void set_mission(PreparedMission mission);
   const std::optional<PreparedMission>& mission() const { return mission_; }
   // Simulation time at which EXECUTE took effect (mission time zero).
   void set_execute_time(double sim_time) { execute_time_ = sim_time; }
@@ -83,7 +109,7 @@ class FlightManager {
   // One control tick in `state` at simulation time `t` (dt since the last
   // tick). Fills `progress` with what the state machine needs to know.
   FlightOutput step(MissionState state, double t, double dt, const ControllerState& estimate,
-                    bool landed, FlightProgress& progress);
+                    bool landed, FlightProgress& progress, const FlightWorld& world = {});
 
   // This UAV's initial (pre-replanning) global reference at simulation time
   // t: the slot reference while the route runs, nullopt outside it. The
@@ -97,6 +123,8 @@ class FlightManager {
     ControlReference at(double t, double yaw) const;
   };
   void enter(MissionState state, double t, const ControllerState& estimate);
+  ControlReference plan_and_follow(double t, const ControllerState& s, const FlightWorld& world,
+                                   FlightOutput& out);
   double transfer_time(double distance) const;
 
   vehicle::VehicleParams vehicle_;
@@ -110,6 +138,14 @@ class FlightManager {
   Eigen::Vector3d entry_position_ = Eigen::Vector3d::Zero();
   double entry_yaw_ = 0.0;
   Transfer transfer_;
+
+  // Local planning.
+  uint16_t uav_id_;
+  planner::PlannerParams planner_params_;
+  std::optional<planner::LocalPlanner> planner_;
+  std::unique_ptr<planner::ReferenceSource> slot_source_;  // sim time -> slot reference
+  bspline::UniformBSpline executing_;
+  double next_replan_ = 0.0;
 };
 
 }  // namespace swarm::agent
