@@ -306,7 +306,14 @@ void AgentNode::integrate_depth(const Tick& tick, const std::vector<planner::Pee
   }
   std::vector<Eigen::Vector3d> centres;
   for (const planner::PeerTrajectory& p : peers) centres.push_back(p.spline.evaluate(img.stamp_s, 0));
-  perception::mask_spheres(img, centres, params_.peer_mask_radius_m);
+  const int masked = perception::mask_spheres(img, centres, params_.peer_mask_radius_m);
+  if (spdlog::should_log(spdlog::level::debug)) {
+    // Diagnostics for lockstep reproducibility: what entered the map.
+    uint64_t sum = 0;
+    for (uint16_t d : img.depth_mm) sum = sum * 31 + d;
+    spdlog::debug("agent {}: tick {} depth stamp {:.3f} hash {} masked {}", id_, tick.tick, img.stamp_s,
+                  sum, masked);
+  }
   const perception::FrameUpdate u = local_map_.integrate_frame(img);
   if (u.ok) {
     ++depth_frames_;
@@ -424,6 +431,14 @@ void AgentNode::run_tick(const Tick& tick) {
   progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
   const ControllerState est = estimate(tick.dt);
   const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
+  if (spdlog::should_log(spdlog::level::debug)) {
+    for (const planner::PeerTrajectory& p : peers) {
+      spdlog::debug("agent {}: tick {} peer {} start {:.17g} cp0 {:.17g} {:.17g}", id_, tick.tick, p.uav_id,
+                    p.spline.start_time(), p.spline.control_points()(0, 0), p.spline.control_points()(1, 0));
+    }
+    spdlog::debug("agent {}: tick {} state {:.17g} {:.17g} {:.17g}", id_, tick.tick, own_.position.x(),
+                  own_.position.y(), own_.position.z());
+  }
   integrate_depth(tick, peers);
   FlightWorld world;
   world.field = &esdf_field_;

@@ -322,5 +322,24 @@ TEST(LocalPlannerSpec, RejectsInconsistentFormations) {
   EXPECT_NO_THROW(LocalPlanner(params, FormationSpec{1, {1, 2}, offsets}));
 }
 
+
+// The endpoint target is moved out of a tree the global reference crosses.
+TEST(GoalOutOfObstacles, PushesTheGoalClearOfACylinder) {
+  const AnalyticDistanceField field({CylinderObstacle{Eigen::Vector2d(0, 0), 0.6, 0.0, 10.0}}, {});
+  constexpr double kTau = 1.0;
+  // 0.2 m off the cylinder's surface, off its axis so the gradient has a direction.
+  const Eigen::Vector3d inside(0.8, 0.1, 2.0);
+  const Eigen::Vector3d out = goal_out_of_obstacles(inside, &field, kTau, 8);
+  EXPECT_NEAR(field.query(out).distance, kTau, 1e-6);
+  // Pushed radially: the direction from the axis is kept.
+  EXPECT_NEAR(std::atan2(out.y(), out.x()), std::atan2(inside.y(), inside.x()), 1e-9);
+  EXPECT_DOUBLE_EQ(out.z(), inside.z());
+  // Already clear, no field, or no steps: unchanged.
+  const Eigen::Vector3d clear(3.0, 0.0, 2.0);
+  EXPECT_EQ(goal_out_of_obstacles(clear, &field, kTau, 8), clear);
+  EXPECT_EQ(goal_out_of_obstacles(inside, nullptr, kTau, 8), inside);
+  EXPECT_EQ(goal_out_of_obstacles(inside, &field, kTau, 0), inside);
+}
+
 }  // namespace
 }  // namespace swarm::planner

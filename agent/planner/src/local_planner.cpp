@@ -41,6 +41,21 @@ ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
   return goal;
 }
 
+Eigen::Vector3d goal_out_of_obstacles(const Eigen::Vector3d& goal, const DistanceField* field,
+                                      double clearance_m, int steps) {
+  Eigen::Vector3d g = goal;
+  if (field == nullptr) return g;
+  for (int i = 0; i < steps; ++i) {
+    const DistanceQuery q = field->query(g);
+    const double missing = clearance_m - q.distance;
+    const double grad_norm = q.gradient.norm();
+    // A flat gradient (deep inside, or outside the map) gives no direction.
+    if (missing <= 0.0 || grad_norm < 1e-6) break;
+    g += q.gradient / grad_norm * missing;
+  }
+  return g;
+}
+
 const char* to_string(PlanStatus status) {
   switch (status) {
     case PlanStatus::kOptimized:
@@ -169,6 +184,9 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   setup.fixed_points = bspline::control_points_from_state(degree, dt, state);
   const double t_final = t0 + params_.horizon_s();
   setup.goal = reachable_goal(inputs.reference->sample(t_final), state[0], params_);
+  setup.goal.position = goal_out_of_obstacles(setup.goal.position, inputs.field,
+                                              params_.collision.clearance_m,
+                                              params_.endpoint.goal_push_steps);
   setup.field = inputs.field;
   const std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
   result.avoided_peers = static_cast<int>(peers.size());

@@ -35,6 +35,7 @@ void EndpointParams::load(const ConfigNode& node) {
   node.read("position_weight", position_weight, kNonNegative);
   node.read("velocity_weight", velocity_weight, kNonNegative);
   node.read("max_goal_speed_fraction", max_goal_speed_fraction, Bounds<double>{0.05, 1.0});
+  node.read("goal_push_steps", goal_push_steps, Bounds<int>{0, 100});
   node.reject_unknown_keys();
 }
 

@@ -55,6 +55,13 @@ QosPtr make_qos(QosProfile profile, const HeartbeatTiming& timing) {
       keep_last(q.get(), 1);
       break;
     case QosProfile::kTrajectory:
+      // DESIGN.md says keep-last 1; a depth of kTrajectoryDepth keeps a
+      // fast peer's next plan from replacing, in the writer's or a reader's
+      // cache, the one a lockstep tick announces (tick k uses exactly the
+      // plan of tick k-1). Lockstep bounds the lag to one tick.
+      reliable(q.get());
+      keep_last(q.get(), kTrajectoryDepth);
+      break;
     case QosProfile::kClock:
     case QosProfile::kSimStateLockstep:
     case QosProfile::kDepthLockstep:

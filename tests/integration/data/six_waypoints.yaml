@@ -19,3 +19,7 @@ mission:
     - {position: [0.0, 16.0, 2.0], service_time_s: 3.0}
     - {position: [-8.0, 8.0, 2.0]}
     - {position: [-4.0, 2.0, 2.0], service_time_s: 2.0}
+agent:
+  # The flight stack alone (issue 4): the UAVs track their formation slots
+  # on the min-snap reference without local replanning.
+  flight_manager: {local_planning: false}

@@ -92,6 +92,12 @@ struct PlanResult {
 ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
                                const Eigen::Vector3d& position, const PlannerParams& params);
 
+// Moves `goal` out of obstacles: up to `steps` steps along the distance
+// gradient, each by the missing clearance, until it is `clearance_m` clear.
+// Returns the goal unchanged without a field or with steps = 0.
+Eigen::Vector3d goal_out_of_obstacles(const Eigen::Vector3d& goal, const DistanceField* field,
+                                      double clearance_m, int steps);
+
 class LocalPlanner {
  public:
   // Throws ConfigError if params.validate() fails or the formation spec is

@@ -29,6 +29,12 @@ struct EndpointParams {
   // The target is kept within this fraction of max_speed * horizon of the
   // current position (see reachable_goal in local_planner.hpp) [-].
   double max_goal_speed_fraction = 0.7;
+  // When the reference's endpoint lies closer than tau to an obstacle (the
+  // global reference is planned without obstacles and may cross a tree),
+  // it is moved along the distance gradient until it is tau clear, so that
+  // the optimizer is not pulled into the obstacle; at most this many steps
+  // (0: off).
+  int goal_push_steps = 8;
   void load(const ConfigNode& node);
 };
 

@@ -9,7 +9,7 @@ namespace swarm::dds {
 
 enum class QosProfile {
   kOdometry,         // swarm/odometry: best-effort, keep-last 1, volatile
-  kTrajectory,       // swarm/trajectory: reliable, keep-last 1
+  kTrajectory,       // swarm/trajectory: reliable, keep-last kTrajectoryDepth
   kHeartbeat,        // swarm/heartbeat: reliable, keep-last 1, liveliness + deadline
   kMission,          // gs/mission: reliable, transient-local, keep-last 1
   kCommand,          // gs/command: reliable, transient-local, keep-last 1
@@ -29,6 +29,9 @@ struct HeartbeatTiming {
   double liveliness_lease_s = 1.0;  // automatic liveliness lease
   double deadline_s = 1.0;          // max period between heartbeats per instance
 };
+
+// History depth per UAV of swarm/trajectory (see qos.cpp for why not 1).
+inline constexpr int32_t kTrajectoryDepth = 4;
 
 // Most sim/events samples a reader buffers before the writer blocks
 // (reliable keep-all needs a bound; one mission produces far fewer).
