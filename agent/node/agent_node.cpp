@@ -483,22 +483,22 @@ void AgentNode::run_tick(const Tick& tick) {
   a.rotor_speeds._length = static_cast<uint32_t>(rotor_speeds_.size());
   a.rotor_speeds._maximum = a.rotor_speeds._length;
   a.rotor_speeds._release = false;
-  publish_odometry();
+  publish_odometry(est);
   if (const dds_return_t rc = actuators_writer_.write(a); rc < 0) {
     spdlog::error("agent {}: writing sim/actuators failed: {}", id_, dds::retcode_text(rc));
   }
   answered_tick_ = tick.tick;
 }
 
-void AgentNode::publish_odometry() {
+void AgentNode::publish_odometry(const ControllerState& estimate) {
+  // The state estimate (EKF or direct), as the controller uses it.
   swarm_msgs_Odometry o{};
   o.uav_id = id_;
   o.stamp = own_.stamp;
-  o.position = to_msg(own_.position);
-  o.velocity = to_msg(own_.velocity);
-  o.orientation = {own_.orientation_wxyz[0], own_.orientation_wxyz[1], own_.orientation_wxyz[2],
-                   own_.orientation_wxyz[3]};
-  o.angular_velocity = to_msg(own_.angular_velocity);
+  o.position = to_msg(estimate.position);
+  o.velocity = to_msg(estimate.velocity);
+  o.orientation = to_msg(estimate.orientation.normalized());
+  o.angular_velocity = to_msg(estimate.angular_velocity_body);
   if (const dds_return_t rc = odometry_writer_.write(o); rc < 0) {
     spdlog::error("agent {}: writing swarm/odometry failed: {}", id_, dds::retcode_text(rc));
   }

@@ -100,7 +100,7 @@ class AgentNode {
   void handle_mission_preparation();
   ControllerState estimate(double dt);
   void publish_heartbeat();
-  void publish_odometry();
+  void publish_odometry(const ControllerState& estimate);
   void transition_log(const char* cause);
   double wall_now() const;
 

@@ -62,6 +62,32 @@ int main(int argc, char** argv) {
       command_exit_code = 1;
     }
   });
+  // map-query: what a (merged) explored map says about given points.
+  std::string query_map;
+  std::vector<double> query_points;
+  CLI::App* query = app.add_subcommand(
+      "map-query", "Print occupied, free or unknown for each point of an explored map (.bt)");
+  query->add_option("map", query_map, "Explored map (.bt)")->required()->check(CLI::ExistingFile);
+  query->add_option("--points", query_points, "Points as x y z triples, m (world)")->required();
+  query->callback([&] {
+    if (query_points.size() % 3 != 0) {
+      std::fprintf(stderr, "error: map-query: --points needs x y z triples, got %zu numbers\n",
+                   query_points.size());
+      command_exit_code = 1;
+      return;
+    }
+    try {
+      const auto tree = swarm::exploredmap::read_explored_map(query_map);
+      for (std::size_t i = 0; i < query_points.size(); i += 3) {
+        const octomap::OcTreeNode* n =
+            tree->search(query_points[i], query_points[i + 1], query_points[i + 2]);
+        std::printf("%s\n", n == nullptr ? "unknown" : tree->isNodeOccupied(n) ? "occupied" : "free");
+      }
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: map-query: %s\n", e.what());
+      command_exit_code = 1;
+    }
+  });
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
   if (!app.get_subcommands().empty()) return command_exit_code;

@@ -17,3 +17,4 @@ swarm_add_process_test(integration.loopback test_loopback.py 151 120 integration
 swarm_add_process_test(integration.launch_kill test_launch_kill.py 150 240 integration --domain-id 150)
 swarm_add_process_test(integration.formation_flight test_formation_flight.py 153 600 integration --domain-id 153)
 swarm_add_process_test(integration.determinism test_determinism.py 154 900 integration --domain-id 154)
+swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 integration --domain-id 155)

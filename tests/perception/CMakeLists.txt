@@ -23,3 +23,10 @@ swarm_add_test(NAME test_perception_scene
   LIBS agent_perception perception_test_scene swarm_exploredmap
   LABELS unit)
 target_compile_definitions(test_perception_scene PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Issue 5 acceptance in simworld's paper world: simworld renders, the local
+# map integrates, the ESDF is compared with the analytic distance.
+swarm_add_test(NAME test_perception_paper_world
+  SOURCES test_paper_world.cpp
+  LIBS agent_perception simworld_core
+  LABELS unit)
