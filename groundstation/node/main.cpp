@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "command_cli.hpp"
 #include "dispatch_node.hpp"
 #include "swarm/exploredmap/merge.hpp"
 #include "swarm/groundstation/commands.hpp"
@@ -88,6 +89,7 @@ int main(int argc, char** argv) {
       command_exit_code = 1;
     }
   });
+  swarm::groundstation::add_command_subcommand(app, command_exit_code);
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
   if (!app.get_subcommands().empty()) return command_exit_code;

@@ -18,3 +18,5 @@ swarm_add_process_test(integration.launch_kill test_launch_kill.py 150 240 integ
 swarm_add_process_test(integration.formation_flight test_formation_flight.py 153 600 integration --domain-id 153)
 swarm_add_process_test(integration.determinism test_determinism.py 154 900 integration --domain-id 154)
 swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 integration --domain-id 155)
+# Runs the README's commands on DDS domain 0 (nothing else in the tests uses 0).
+swarm_add_process_test(integration.readme test_readme.py 0 900 integration)
