@@ -20,3 +20,4 @@ swarm_add_process_test(integration.determinism test_determinism.py 154 900 integ
 swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 integration --domain-id 155)
 # Runs the README's commands on DDS domain 0 (nothing else in the tests uses 0).
 swarm_add_process_test(integration.readme test_readme.py 0 900 integration)
+swarm_add_process_test(integration.commands test_commands.py 156 600 integration --domain-id 156)
