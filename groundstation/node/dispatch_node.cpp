@@ -158,7 +158,10 @@ void DispatchNode::take_inputs() {
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
     std::ostringstream line;
-    line << "t=" << e.stamp << " s kind=" << static_cast<int>(e.kind) << " uav=" << e.uav_id
+    constexpr const char* kKinds[] = {"collision_obstacle", "collision_uav", "collision_ground", "spawned",
+                                      "landed",             "failed",        "crashed",          "sim_end"};
+    static_assert(swarm_msgs_EVENT_SIM_END == 7, "keep event names in step with sim.idl");
+    line << "t=" << e.stamp << " s " << kKinds[static_cast<int>(e.kind)] << " uav=" << e.uav_id
          << " other=" << e.other_uav_id << " obstacle=" << e.obstacle_index << " " << e.detail;
     event_lines_.push_back(line.str());
     switch (e.kind) {

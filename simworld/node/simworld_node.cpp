@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "swarm/dds/convert.hpp"
+#include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
 
 namespace swarm::simworld {
@@ -18,19 +19,6 @@ using dds::to_msg;
 // Longest single wait on the waitset, so that deadlines and signals are
 // checked at least this often even when nothing arrives.
 constexpr std::chrono::milliseconds kMaxWaitSlice{50};
-
-const char* event_kind_name(SimEvent::Kind k) {
-  switch (k) {
-    case SimEvent::Kind::kCollisionObstacle: return "collision_obstacle";
-    case SimEvent::Kind::kCollisionUav: return "collision_uav";
-    case SimEvent::Kind::kCollisionGround: return "collision_ground";
-    case SimEvent::Kind::kSpawned: return "spawned";
-    case SimEvent::Kind::kLanded: return "landed";
-    case SimEvent::Kind::kFailed: return "failed";
-    case SimEvent::Kind::kCrashed: return "crashed";
-  }
-  return "unknown";
-}
 
 swarm_msgs_SimEventKind event_kind_msg(SimEvent::Kind k) {
   switch (k) {
@@ -200,18 +188,8 @@ void SimworldNode::publish_events(const std::vector<SimEvent>& events) {
     }
     spdlog::log(is_collision(ev.kind) ? spdlog::level::warn : spdlog::level::info,
                 "simworld: t={:.3f} s {} uav {} other {} obstacle {} {}", ev.time,
-                event_kind_name(ev.kind), ev.uav_id, ev.other_uav_id, ev.obstacle_index, ev.detail);
-    if (truth_log_) {
-      truthlog::EventRecord r;
-      r.time = ev.time;
-      r.kind = event_kind_name(ev.kind);
-      r.uav_id = ev.uav_id;
-      r.other_uav_id = ev.other_uav_id == 0 ? -1 : ev.other_uav_id;
-      r.obstacle_index = ev.obstacle_index;
-      r.position = ev.position;
-      r.detail = ev.detail;
-      truth_log_->write_event(r);
-    }
+                kind_name(ev.kind), ev.uav_id, ev.other_uav_id, ev.obstacle_index, ev.detail);
+    if (truth_log_) truth_log_->write_event(to_event_record(ev));
   }
 }
 
@@ -375,20 +353,7 @@ SimworldRunSummary SimworldNode::run() {
     if (shutdown_.requested()) break;
     publish_events(sim_.step());
     if (truth_log_) {
-      for (uint16_t id : ids_) {
-        const UavState& s = sim_.truth(id);
-        truthlog::StateRecord r;
-        r.time = s.time;
-        r.uav_id = id;
-        r.position = s.position;
-        r.velocity = s.velocity;
-        r.orientation = s.orientation;
-        r.angular_velocity_body = s.angular_velocity_body;
-        r.landed = s.landed;
-        r.crashed = s.crashed;
-        r.failsafe = s.failsafe;
-        truth_log_->write_state(r);
-      }
+      for (uint16_t id : ids_) truth_log_->write_state(to_state_record(id, sim_.truth(id)));
     }
     if (mission_over()) {
       spdlog::info("simworld: every UAV has landed; ending the run at t={:.2f} s", sim_.time());
