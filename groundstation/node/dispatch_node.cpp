@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <fstream>
 #include <sstream>
 
@@ -52,11 +53,13 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       heartbeat_topic_(participant_),
       clock_topic_(participant_),
       events_topic_(participant_),
+      odometry_topic_(participant_),
       mission_writer_(participant_, mission_topic_),
       command_writer_(participant_, command_topic_),
       heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
       clock_reader_(participant_, clock_topic_, limits_for(scenario)),
       events_reader_(participant_, events_topic_, limits_for(scenario)),
+      odometry_reader_(participant_, odometry_topic_, limits_for(scenario)),
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()) {
@@ -64,6 +67,7 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
   waitset_.attach(heartbeat_reader_);
   waitset_.attach(clock_reader_);
   waitset_.attach(events_reader_);
+  waitset_.attach(odometry_reader_);
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
   build_mission_sample();
@@ -104,6 +108,7 @@ void DispatchNode::build_mission_sample() {
   double t = mission_.takeoff_duration_s;
   Eigen::Vector3d prev = home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m);
   for (const RouteWaypoint& w : make_route(mission_, home)) {
+    progress_.push_back({w, -1.0});
     t += (w.position - prev).norm() / mission_.cruise_speed_mps;
     add(w.poi_id, w.position, w.service_time_s, w.window_open_s, w.window_close_s);
     waypoints_.back().planned_arrival =
@@ -114,6 +119,10 @@ void DispatchNode::build_mission_sample() {
   add(0, home, 0.0, 0.0, kOpenEnded);
   waypoints_.back().planned_arrival =
       t + (home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m) - prev).norm() / mission_.cruise_speed_mps;
+  route_end_planned_s_ = waypoints_.back().planned_arrival;
+  for (std::size_t i = 0; i < progress_.size(); ++i) {
+    progress_[i].waypoint.planned_arrival_s = waypoints_[i + 1].planned_arrival;
+  }
 
   // Slot 0 (the geometric centre) is the central UAV; the others take the
   // remaining slots in id order.
@@ -179,6 +188,20 @@ void DispatchNode::take_inputs() {
       default: break;
     }
   });
+  odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
+    // POIs are visited in order; the central UAV's arrival is the swarm's.
+    if (o.uav_id != scenario_.swarm().central_id || execute_sim_time_ < 0 || next_poi_ >= progress_.size()) {
+      return;
+    }
+    PoiProgress& p = progress_[next_poi_];
+    if ((dds::from_msg(o.position) - p.waypoint.position).norm() <= params_.arrival_radius_m) {
+      p.arrival_s = o.stamp - execute_sim_time_;  // mission time 0 = EXECUTE effective
+      spdlog::info("groundstation: POI {} {} reached at t={:.1f} s (mission time; window {:.0f}..{:.0f} s){}",
+                   p.waypoint.poi_id, p.waypoint.name, p.arrival_s, p.waypoint.window_open_s,
+                   p.waypoint.window_close_s, p.in_window() ? "" : " OUTSIDE ITS WINDOW");
+      ++next_poi_;
+    }
+  });
   for (auto& [id, a] : agents_) {
     if (!a.failed && a.last_heartbeat_wall >= 0 && wall - a.last_heartbeat_wall > params_.heartbeat_timeout_s) {
       a.failed = true;
@@ -219,12 +242,21 @@ void DispatchNode::send_command(swarm_msgs_CommandKind kind) {
   if (kind == swarm_msgs_CMD_EXECUTE) execute_sim_time_ = c.effective_time;
 }
 
+double DispatchNode::prize_collected() const {
+  double prize = 0.0;
+  for (const PoiProgress& p : progress_) prize += p.in_window() ? p.waypoint.prize : 0.0;
+  return prize;
+}
+
 void DispatchNode::print_progress() {
   std::ostringstream s;
   for (const auto& [id, a] : agents_) {
     s << " " << id << (a.is_central ? "*" : "") << ":" << (a.failed ? "LOST" : state_name(a.state));
   }
-  spdlog::info("groundstation: t={:.1f} s, collisions {}, agents{}", sim_time_, collisions_, s.str());
+  const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
+  spdlog::info("groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
+               sim_time_, next_poi_, progress_.size(), prize_collected(),
+               std::max(0.0, route_end_planned_s_ - mission_time), collisions_, s.str());
 }
 
 MissionOutcome DispatchNode::run(const std::string& report_path) {
@@ -295,6 +327,22 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
         << (a.failed ? "LOST" : state_name(a.state)) << " |\n";
   }
+  out << "\n## POIs (mission time, s; arrival of the central UAV within " << params_.arrival_radius_m
+      << " m)\n\n";
+  out << "| POI | name | prize | window | planned | arrival | in window |\n|---|---|---|---|---|---|---|\n";
+  for (const PoiProgress& p : progress_) {
+    out << "| " << p.waypoint.poi_id << " | " << p.waypoint.name << " | " << p.waypoint.prize << " | "
+        << p.waypoint.window_open_s << "-" << p.waypoint.window_close_s << " | "
+        << p.waypoint.planned_arrival_s << " | ";
+    if (p.arrival_s >= 0) {
+      out << p.arrival_s << " | " << (p.in_window() ? "yes" : "NO") << " |\n";
+    } else {
+      out << "- | not visited |\n";
+    }
+  }
+  out << "\n- POIs visited in their window: "
+      << std::count_if(progress_.begin(), progress_.end(), [](const PoiProgress& p) { return p.in_window(); })
+      << " of " << progress_.size() << "\n- prize collected: " << prize_collected() << "\n";
   out << "\n## simworld events\n\n";
   for (const std::string& l : event_lines_) out << "- " << l << "\n";
   spdlog::info("groundstation: report written to {}", path);

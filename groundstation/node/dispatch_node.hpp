@@ -57,15 +57,30 @@ class DispatchNode {
   dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic_;
   dds::Topic<swarm_msgs_Clock> clock_topic_;
   dds::Topic<swarm_msgs_SimEvent> events_topic_;
+  dds::Topic<swarm_msgs_Odometry> odometry_topic_;
   dds::Writer<swarm_msgs_Mission> mission_writer_;
   dds::Writer<swarm_msgs_Command> command_writer_;
   dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;
   dds::Reader<swarm_msgs_Clock> clock_reader_;
   dds::Reader<swarm_msgs_SimEvent> events_reader_;
+  dds::Reader<swarm_msgs_Odometry> odometry_reader_;
   dds::GuardCondition wake_;
   dds::WaitSet waitset_;
 
   std::vector<swarm_msgs_Waypoint> waypoints_;
+  // Progress along the route, from the central UAV's odometry.
+  struct PoiProgress {
+    RouteWaypoint waypoint;
+    double arrival_s = -1.0;  // mission time of the first arrival, -1: not yet
+    bool in_window() const {
+      return arrival_s >= 0 && arrival_s >= waypoint.window_open_s - 1e-6 &&
+             arrival_s <= waypoint.window_close_s + 1e-6;
+    }
+  };
+  std::vector<PoiProgress> progress_;
+  std::size_t next_poi_ = 0;
+  double route_end_planned_s_ = 0.0;
+  double prize_collected() const;
   std::vector<swarm_msgs_FormationSlot> slots_;
   swarm_msgs_Mission sample_{};
   std::chrono::steady_clock::time_point wall_origin_;

@@ -48,6 +48,7 @@ void DispatchParams::load(const ConfigNode& node) {
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 3600.0});
   node.read("heartbeat_timeout_s", heartbeat_timeout_s, Bounds<double>{0.1, 600.0});
   node.read("end_wait_s", end_wait_s, Bounds<double>{0.0, 600.0});
+  node.read("arrival_radius_m", arrival_radius_m, Bounds<double>{0.05, 50.0});
   node.reject_unknown_keys();
 }
 
@@ -78,6 +79,8 @@ std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen:
       w.window_open_s = p.window_open_s;
       w.window_close_s = p.window_close_s;
       w.planned_arrival_s = plan.service_start_s[k];
+      w.prize = p.prize;
+      w.name = p.name;
       route.push_back(w);
     }
   }

@@ -23,6 +23,8 @@ struct RouteWaypoint {
   double window_open_s = 0.0;                          // s, mission time
   double window_close_s = 1.0e6;                       // s, mission time
   double planned_arrival_s = 0.0;                      // s, mission time (0: not planned)
+  double prize = 0.0;                                  // value of visiting (POI file), 0 for waypoints
+  std::string name;                                    // for the report
 };
 
 struct MissionConfig {
@@ -73,6 +75,8 @@ struct DispatchParams {
   // s (wall): after every UAV has landed, how long to wait for simworld to
   // end the run before exiting anyway.
   double end_wait_s = 10.0;
+  // m: the central UAV has reached a POI when it comes this close to it.
+  double arrival_radius_m = 1.0;
 
   void load(const ConfigNode& node);
 };

@@ -35,6 +35,8 @@ def main():
     assert out.returncode == 0, f"launcher exit code {out.returncode}"
     report = read_file(os.path.join(run_dir, "report.md"))
     assert "outcome: completed" in report, report
+    # The ground station followed the route: every waypoint reached in order.
+    assert "POIs visited in their window: 6 of 6" in report, report
     for i in range(1, 6):
         assert "-> LANDED" in read_file(os.path.join(run_dir, f"agent-{i}.log")), f"agent {i} did not land"
 
