@@ -18,12 +18,6 @@ using dds::to_msg;
 // when nothing arrives.
 constexpr std::chrono::milliseconds kMaxWaitSlice{50};
 
-dds::SampleLimits limits_for(const Scenario& scenario) {
-  dds::SampleLimits l;
-  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
-  return l;
-}
-
 swarm_msgs_AgentState to_msg(MissionState s) {
   return static_cast<swarm_msgs_AgentState>(static_cast<int>(s));
 }
@@ -103,17 +97,17 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       heartbeat_topic_(participant_),
       mission_topic_(participant_),
       command_topic_(participant_),
-      clock_reader_(participant_, clock_topic_, limits_for(scenario)),
+      clock_reader_(participant_, clock_topic_, dds::swarm_limits(scenario.swarm().count)),
       state_reader_(participant_, state_topic_,
                     lockstep ? dds::QosProfile::kSimStateLockstep : dds::QosProfile::kSimStateRealtime,
-                    limits_for(scenario)),
+                    dds::swarm_limits(scenario.swarm().count)),
       depth_reader_(participant_, depth_topic_,
                     lockstep ? dds::QosProfile::kDepthLockstep : dds::QosProfile::kDepth,
-                    limits_for(scenario)),
-      events_reader_(participant_, events_topic_, limits_for(scenario)),
-      trajectory_reader_(participant_, trajectory_topic_, limits_for(scenario)),
-      mission_reader_(participant_, mission_topic_, limits_for(scenario)),
-      command_reader_(participant_, command_topic_, limits_for(scenario)),
+                    dds::swarm_limits(scenario.swarm().count)),
+      events_reader_(participant_, events_topic_, dds::swarm_limits(scenario.swarm().count)),
+      trajectory_reader_(participant_, trajectory_topic_, dds::swarm_limits(scenario.swarm().count)),
+      mission_reader_(participant_, mission_topic_, dds::swarm_limits(scenario.swarm().count)),
+      command_reader_(participant_, command_topic_, dds::swarm_limits(scenario.swarm().count)),
       actuators_writer_(participant_, actuators_topic_),
       odometry_writer_(participant_, odometry_topic_),
       trajectory_writer_(participant_, trajectory_topic_),

@@ -19,12 +19,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-const char* state_name(int s) {
-  constexpr const char* kNames[] = {"BOOT",      "READY",       "MISSION_RECEIVED", "TAKEOFF",
-                                    "EXECUTING", "RETURN_HOME", "LANDING",          "LANDED",
-                                    "FAILSAFE",  "ABORTED"};
-  return s >= 0 && s <= swarm_msgs_AGENT_ABORTED ? kNames[s] : "UNKNOWN";
-}
 
 struct AgentView {
   int state = -1;
@@ -81,7 +75,7 @@ class Monitor {
       const double window_s = std::chrono::duration<double>(window_).count();
       nlohmann::json j;
       j["id"] = id;
-      j["state"] = a.have_heartbeat ? state_name(a.state) : "UNKNOWN";
+      j["state"] = a.have_heartbeat ? swarm::dds::agent_state_name(a.state) : "UNKNOWN";
       j["role"] = a.is_central ? "central" : "member";
       j["mission_id"] = a.mission_id;
       j["last_tick"] = a.last_tick;

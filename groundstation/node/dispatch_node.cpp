@@ -13,20 +13,6 @@ namespace {
 
 constexpr std::chrono::milliseconds kMaxWaitSlice{100};
 
-dds::SampleLimits limits_for(const Scenario& scenario) {
-  dds::SampleLimits l;
-  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
-  return l;
-}
-
-const char* state_name(swarm_msgs_AgentState s) {
-  static_assert(swarm_msgs_AGENT_ABORTED == 9, "keep state names in step with swarm.idl");
-  constexpr const char* kNames[] = {"BOOT",        "READY",   "MISSION_RECEIVED", "TAKEOFF",
-                                    "EXECUTING",   "RETURN_HOME", "LANDING",      "LANDED",
-                                    "FAILSAFE",    "ABORTED"};
-  const int i = static_cast<int>(s);
-  return i >= 0 && i <= 9 ? kNames[i] : "UNKNOWN";
-}
 
 }  // namespace
 
@@ -56,10 +42,10 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       odometry_topic_(participant_),
       mission_writer_(participant_, mission_topic_),
       command_writer_(participant_, command_topic_),
-      heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
-      clock_reader_(participant_, clock_topic_, limits_for(scenario)),
-      events_reader_(participant_, events_topic_, limits_for(scenario)),
-      odometry_reader_(participant_, odometry_topic_, limits_for(scenario)),
+      heartbeat_reader_(participant_, heartbeat_topic_, dds::swarm_limits(scenario.swarm().count)),
+      clock_reader_(participant_, clock_topic_, dds::swarm_limits(scenario.swarm().count)),
+      events_reader_(participant_, events_topic_, dds::swarm_limits(scenario.swarm().count)),
+      odometry_reader_(participant_, odometry_topic_, dds::swarm_limits(scenario.swarm().count)),
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()) {
@@ -154,7 +140,7 @@ void DispatchNode::take_inputs() {
   heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
     AgentStatus& a = agents_[hb.uav_id];
     if (a.state != hb.state) {
-      spdlog::info("groundstation: agent {} is {}", hb.uav_id, state_name(hb.state));
+      spdlog::info("groundstation: agent {} is {}", hb.uav_id, dds::agent_state_name(hb.state));
     }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
@@ -251,7 +237,7 @@ double DispatchNode::prize_collected() const {
 void DispatchNode::print_progress() {
   std::ostringstream s;
   for (const auto& [id, a] : agents_) {
-    s << " " << id << (a.is_central ? "*" : "") << ":" << (a.failed ? "LOST" : state_name(a.state));
+    s << " " << id << (a.is_central ? "*" : "") << ":" << (a.failed ? "LOST" : dds::agent_state_name(a.state));
   }
   const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
   spdlog::info("groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
@@ -325,7 +311,7 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "| UAV | role | final state |\n|---|---|---|\n";
   for (const auto& [id, a] : agents_) {
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
-        << (a.failed ? "LOST" : state_name(a.state)) << " |\n";
+        << (a.failed ? "LOST" : dds::agent_state_name(a.state)) << " |\n";
   }
   out << "\n## POIs (mission time, s; arrival of the central UAV within " << params_.arrival_radius_m
       << " m)\n\n";

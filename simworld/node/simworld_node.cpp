@@ -48,12 +48,6 @@ Simulation make_simulation(const Scenario& scenario, const SimulationParams& par
                     vehicle::VehicleParams::load_file(scenario.vehicle_file()), std::move(spawns));
 }
 
-dds::SampleLimits limits_for(const Scenario& scenario) {
-  dds::SampleLimits l;
-  l.max_uav_id = static_cast<uint16_t>(scenario.swarm().count);
-  return l;
-}
-
 }  // namespace
 
 void SimworldNodeParams::load(const ConfigNode& node) {
@@ -94,9 +88,9 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
                     params_.mode == ClockMode::kLockstep ? dds::QosProfile::kDepthLockstep
                                                          : dds::QosProfile::kDepth),
       events_writer_(participant_, events_topic_),
-      actuators_reader_(participant_, actuators_topic_, limits_for(scenario)),
-      heartbeat_reader_(participant_, heartbeat_topic_, limits_for(scenario)),
-      command_reader_(participant_, command_topic_, limits_for(scenario)),
+      actuators_reader_(participant_, actuators_topic_, dds::swarm_limits(scenario.swarm().count)),
+      heartbeat_reader_(participant_, heartbeat_topic_, dds::swarm_limits(scenario.swarm().count)),
+      command_reader_(participant_, command_topic_, dds::swarm_limits(scenario.swarm().count)),
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()),

@@ -66,3 +66,12 @@ def stop_group(proc, sig=signal.SIGINT, timeout_s=30):
         os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
         raise AssertionError(f"process {proc.args} did not stop within {timeout_s} s")
+
+
+def launch_mission(bin_dir, scenario, run_dir, domain_id, agents=5, timeout_s=1200):
+    """Flies one mission with the launcher until it ends; returns the
+    CompletedProcess (stdout holds the launcher's lines)."""
+    return subprocess.run(
+        [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", str(agents), "--config", scenario,
+         "--run-dir", run_dir, "--domain-id", str(domain_id), "--build-dir", bin_dir],
+        capture_output=True, text=True, timeout=timeout_s)

@@ -12,7 +12,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from swarm_testlib import REPO
+from swarm_testlib import REPO, launch_mission
 
 SCENARIO = os.path.join(REPO, "config", "scenarios", "default.yaml")
 HOG_SECONDS = 120  # bound on the load processes' lifetime
@@ -25,10 +25,7 @@ def hog(stop_at):
 
 
 def fly(bin_dir, domain_id, run_dir):
-    out = subprocess.run(
-        [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", "5", "--config", SCENARIO,
-         "--run-dir", run_dir, "--domain-id", str(domain_id), "--build-dir", bin_dir],
-        capture_output=True, text=True, timeout=600)
+    out = launch_mission(bin_dir, SCENARIO, run_dir, domain_id, timeout_s=600)
     assert out.returncode == 0, out.stdout[-3000:]
 
 

@@ -15,7 +15,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from swarm_testlib import REPO, read_file
+from swarm_testlib import REPO, launch_mission, read_file
 
 SCENARIO = os.path.join(REPO, "config", "scenarios", "paper.yaml")
 WORLD = os.path.join(REPO, "config", "worlds", "paper_forest.yaml")
@@ -37,10 +37,7 @@ def main():
     ap.add_argument("--domain-id", type=int, default=155)
     args = ap.parse_args()
     run_dir = tempfile.mkdtemp(prefix="swarm-paper-")
-    out = subprocess.run(
-        [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", "5", "--config", SCENARIO,
-         "--run-dir", run_dir, "--domain-id", str(args.domain_id), "--build-dir", args.bin_dir],
-        capture_output=True, text=True, timeout=1200)
+    out = launch_mission(args.bin_dir, SCENARIO, run_dir, args.domain_id, timeout_s=1200)
     print(out.stdout[-2000:])
     assert out.returncode == 0, f"launcher exit code {out.returncode}"
     report = read_file(os.path.join(run_dir, "report.md"))
