@@ -17,8 +17,9 @@ packages=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev libsqlite3-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
-  # process tooling used by the launcher and the integration tests
-  procps iproute2 python3
+  # process tooling used by the launcher and the integration tests; the
+  # multi-host tests (tests/net) need iptables, DDS Security needs openssl
+  procps iproute2 python3 iptables openssl
 )
 
 missing=()

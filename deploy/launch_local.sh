@@ -18,11 +18,16 @@ Usage: deploy/launch_local.sh --agents N [options]
   --domain-id D      DDS domain id                                        (default: 0)
   --build-dir DIR    where the executables are                  (default: build/bin)
   --log-level LEVEL  trace, debug, info, warn, error                    (default: info)
+  --secure           DDS Security: authentication, access control and encryption with
+                     one identity per process (deploy/security/make_security.sh makes
+                     them on first use in $SWARM_SECURITY_DIR, default
+                     deploy/security/generated; see docs/deployment.md)
   -h, --help         this text
 
 Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
 pids (name pid per line), truth/ (ground-truth log), reference-<id>.csv
-(each agent's references, docs/logs.md), explored-<id>.bt (each agent's
+(each agent's references, docs/logs.md), planner-<id>.csv (one row per
+local replan), explored-<id>.bt (each agent's
 explored-area map, OctoMap), report.md.
 USAGE
 }
@@ -36,6 +41,7 @@ duration=""
 domain_id=0
 bin_dir="$repo/build/bin"
 log_level="info"
+secure=0
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -47,6 +53,7 @@ while [ $# -gt 0 ]; do
     --domain-id) domain_id="${2:-}"; shift 2 ;;
     --build-dir) bin_dir="${2:-}"; shift 2 ;;
     --log-level) log_level="${2:-}"; shift 2 ;;
+    --secure) secure=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -69,6 +76,15 @@ run_dir="$(cd "$run_dir" && pwd)"
 
 # Loopback only (DESIGN.md, "Local networking rule").
 export CYCLONEDDS_URI="file://$repo/deploy/cyclonedds/local.xml"
+if [ "$secure" -eq 1 ]; then
+  security_dir="${SWARM_SECURITY_DIR:-$repo/deploy/security/generated}"
+  # Credentials for at least this many agents, made once and then reused.
+  if [ ! -f "$security_dir/agents" ] || [ "$(cat "$security_dir/agents")" -lt "$agents" ]; then
+    bash "$repo/deploy/security/make_security.sh" --agents "$agents" --out "$security_dir" ||
+      { echo "launch_local.sh: cannot make DDS Security credentials in '$security_dir'" >&2; exit 2; }
+  fi
+  security_dir="$(cd "$security_dir" && pwd)"
+fi
 
 common=(--config "$config" --agents "$agents" --domain-id "$domain_id" --log-level "$log_level")
 declare -A name_of=()
@@ -77,7 +93,11 @@ pids=()
 
 start() {  # start NAME LOGFILE CMD...
   local name="$1" log="$2"; shift 2
-  "$@" > "$log" 2>&1 &
+  local uri="$CYCLONEDDS_URI"
+  # With --secure each process adds its own identity's <Security> section
+  # (agent-3 -> deploy/security/generated/config/agent3.xml).
+  [ "$secure" -eq 1 ] && uri+=",file://$security_dir/config/${name//-/}.xml"
+  CYCLONEDDS_URI="$uri" "$@" > "$log" 2>&1 &
   local pid=$!
   name_of[$pid]="$name"
   pids+=("$pid")
@@ -89,10 +109,11 @@ sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
 start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
   start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
-    --reference-log "$run_dir/reference-$id.csv" --explored-map "$run_dir/explored-$id.bt"
+    --reference-log "$run_dir/reference-$id.csv" --planner-log "$run_dir/planner-$id.csv" \
+    --explored-map "$run_dir/explored-$id.bt"
 done
 start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
-echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode); logs in $run_dir"
+echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode$([ "$secure" -eq 1 ] && echo ", DDS Security")); logs in $run_dir"
 
 declare -A status_of=()
 stopping=0

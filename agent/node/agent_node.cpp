@@ -78,7 +78,7 @@ void AgentNodeParams::load(const ConfigNode& node) {
 
 AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params,
                      bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown,
-                     const std::string& reference_log, std::string explored_map_file)
+                     AgentOutputFiles files)
     : id_(uav_id),
       params_(params),
       lockstep_(lockstep),
@@ -119,16 +119,22 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       local_map_(params_.local_map),
       esdf_field_(local_map_.esdf()),
       explored_(params_.explored_map),
-      explored_map_file_(std::move(explored_map_file)) {
+      explored_map_file_(std::move(files.explored_map)) {
   if (id_ < 1 || id_ > scenario.swarm().count) {
     throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
                       scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
   }
-  if (!reference_log.empty()) {
-    reference_log_.open(reference_log);
-    if (!reference_log_) throw ConfigError("cannot write the reference log '" + reference_log + "'");
+  if (!files.reference_log.empty()) {
+    reference_log_.open(files.reference_log);
+    if (!reference_log_) throw ConfigError("cannot write the reference log '" + files.reference_log + "'");
     // Format: docs/logs.md. One row per answered tick.
     reference_log_ << "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,global_y,global_z\n";
+  }
+  if (!files.planner_log.empty()) {
+    planner_log_.open(files.planner_log);
+    if (!planner_log_) throw ConfigError("cannot write the planner log '" + files.planner_log + "'");
+    // Format: docs/logs.md. One row per replan.
+    planner_log_ << "time,solve_ms,status,iterations,trigger\n";
   }
   waitset_.attach(clock_reader_);
   waitset_.attach(state_reader_);
@@ -446,13 +452,21 @@ void AgentNode::run_tick(const Tick& tick) {
   if (out.plan_status && *out.plan_status != planner::PlanStatus::kOptimized) {
     ++plan_fallbacks_;
     if (plan_fallbacks_ <= 5 || plan_fallbacks_ % 100 == 0) {
-      spdlog::warn("agent {}: t={:.2f} s replan #{} not optimized: {} (check: {} at t={:.2f} s, "
-                   "obstacle {:.2f} m, peer {:.2f} m, speed {:.2f} m/s, acc {:.2f} m/s2)",
+      spdlog::warn("agent {}: t={:.2f} s replan #{} not optimized: {} (attempts: {}; last check: {} at "
+                   "t={:.2f} s, obstacle {:.2f} m, peer {:.2f} m, speed {:.2f} m/s, acc {:.2f} m/s2)",
                    id_, tick.sim_time, plan_fallbacks_, planner::to_string(*out.plan_status),
+                   out.plan_attempts,
                    planner::to_string(out.plan_check.failure), out.plan_check.first_failure_time_s,
                    out.plan_check.min_obstacle_distance_m, out.plan_check.min_peer_distance_m,
                    out.plan_check.max_speed_mps, out.plan_check.max_acceleration_mps2);
     }
+  }
+  if (planner_log_.is_open() && out.replan) {
+    const ReplanRecord& r = *out.replan;
+    planner_log_ << fmt::format("{:.4f},{:.4f},{},{},{}\n", tick.sim_time, r.solve_ms,
+                                planner::to_string(r.status), r.iterations,
+                                r.trigger == planner::ReplanTrigger::kNone ? "periodic"
+                                                                           : planner::to_string(r.trigger));
   }
   if (reference_log_.is_open()) {
     const auto g = flight_.global_reference(tick.sim_time);

@@ -60,14 +60,17 @@ struct AgentNodeParams {
   void load(const ConfigNode& node);
 };
 
+// Files the agent writes for evaluation (docs/logs.md); empty: not written.
+struct AgentOutputFiles {
+  std::string reference_log;  // CSV, the per-tick references
+  std::string planner_log;    // CSV, one row per replan
+  std::string explored_map;   // OctoMap .bt, written at the end of the run
+};
+
 class AgentNode {
  public:
-  // `reference_log`: CSV file for the per-tick references (empty: none).
-  // `explored_map_file`: the explored-area map is written there as .bt at
-  // the end of the run (empty: not written).
   AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params, bool lockstep,
-            uint32_t domain_id, ShutdownSignal& shutdown, const std::string& reference_log,
-            std::string explored_map_file);
+            uint32_t domain_id, ShutdownSignal& shutdown, AgentOutputFiles files);
   // Runs until shutdown or the simulation ends; returns the process exit code.
   int run();
 
@@ -177,6 +180,7 @@ class AgentNode {
   double airborne_time_s_ = 0.0;  // s of simulated flight so far
   std::vector<double> rotor_speeds_;
   std::ofstream reference_log_;
+  std::ofstream planner_log_;
   perception::LocalMap local_map_;
   planner::EsdfDistanceField esdf_field_;
   exploredmap::ExploredMap explored_;

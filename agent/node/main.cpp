@@ -22,8 +22,7 @@ int main(int argc, char** argv) {
   std::optional<int> agents;
   unsigned domain_id = 0;
   swarm::LoggingOptions log;
-  std::string reference_log;
-  std::string explored_map;
+  swarm::agent::AgentOutputFiles files;
   app.add_option("-i,--id", id, "UAV id of this agent (1..swarm.count of the scenario)")
       ->required()
       ->check(CLI::Range(1, 64));
@@ -35,9 +34,11 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
-  app.add_option("--reference-log", reference_log,
+  app.add_option("--reference-log", files.reference_log,
                  "Write per-tick references and estimates to this CSV file (docs/logs.md)");
-  app.add_option("--explored-map", explored_map,
+  app.add_option("--planner-log", files.planner_log,
+                 "Write one row per local replan (time, solve time, status) to this CSV file (docs/logs.md)");
+  app.add_option("--explored-map", files.explored_map,
                  "Write the explored-area map (OctoMap .bt) to this file at the end of the run");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
@@ -53,7 +54,7 @@ int main(int argc, char** argv) {
     int code = 0;
     {
       swarm::agent::AgentNode node(static_cast<uint16_t>(id), scenario, params, mode == "lockstep",
-                                   domain_id, shutdown, reference_log, explored_map);
+                                   domain_id, shutdown, files);
       code = node.run();
     }  // participant deleted here
     spdlog::shutdown();

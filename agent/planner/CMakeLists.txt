@@ -10,6 +10,7 @@ add_library(agent_planner STATIC
   src/planning_cost.cpp
   src/trajectory_check.cpp
   src/brake_fallback.cpp
+  src/guide_path.cpp
   src/local_planner.cpp
 )
 target_include_directories(agent_planner PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -28,16 +28,32 @@ avoidance:                   # L_fa = lambda_fa * sum max(D_r^2 - |p - p_peer|^2
   distance_m: 1.5            # D_r [m]
 smoothness:                  # integral of |jerk|^2 (Fast-Planner family; not in Eq. 1)
   jerk_weight: 0.02          # lambda_j [s^5/m^2]
+altitude:                    # lambda_alt * integral of the squared excess outside the band (not in Eq. 1):
+  weight: 50.0               # lambda_alt [1/(m^2 s)]; the formation metric is 3D-rotation invariant
+  max_deviation_m: 1.0       # band: reference altitude +- this [m]
+  min_altitude_m: 1.0        # and never below this above the ground z = 0 [m]
 optimizer:                   # L-BFGS with strong-Wolfe line search
+  penalty_rounds: 2          # on a failed check: raise the violated term's weight, continue
+  penalty_growth: 4.0        # weight multiplier per round [-]
   max_iterations: 60         # per attempt (warm start, then cold start if rejected)
   max_evaluations: 200       # cost evaluations per attempt
   memory: 8                  # correction pairs
   gradient_tolerance: 1.0e-5 # |grad|_inf to stop [cost/m]
   relative_decrease_tolerance: 1.0e-7
+guide:                       # A* initial guess around obstacles when the straight way is blocked
+  enabled: true
+  resolution_m: 0.2          # grid cell [m]
+  clearance_m: 0.6           # free cells keep this distance [m] (>= check.min_obstacle_distance_m)
+  margin_m: 2.0              # grid beyond start and goal [m]
+  max_expansions: 20000      # A* node budget
 check:                       # an optimized plan is used only if it passes these
   min_obstacle_distance_m: 0.4  # centre to obstacle surface [m] (UAV radius 0.3 + margin)
   min_peer_distance_m: 0.7      # centre to centre [m] (2 x radius 0.3 + margin)
   limit_factor: 1.25            # tolerated excess over the limits above [-]
+  min_altitude_m: 0.5           # above the ground [m] (<= altitude.min_altitude_m)
+  floor_obstacle_distance_m: 0.35  # recovery rule never accepts closer [m] (radius 0.3 + 5 cm)
+  floor_peer_distance_m: 0.65      # [m] (two radii + 5 cm)
+  emergency_limit_factor: 2.0      # braking would collide: fly a collision-free plan up to this excess [-]
   samples_per_segment: 10
 trigger:                     # immediate replan when the executed trajectory comes this close
   obstacle_distance_m: 0.7   # [m], <= tau

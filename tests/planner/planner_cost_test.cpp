@@ -88,6 +88,12 @@ void fill_problem(PlanningCost& cost, formation::LaplacianSimilarity& metric,
     }
     setup.peer_positions.push_back(positions);
   }
+  // Altitude bands that samples (z near 1.5) leave downward on even and
+  // upward on odd samples, so both sides of the band are exercised.
+  for (int k = 0; k < cost.sample_count(); ++k) {
+    setup.altitude_low.push_back(k % 2 == 0 ? 1.7 : 0.5);
+    setup.altitude_high.push_back(k % 2 == 0 ? 2.5 : 1.3);
+  }
   setup.formation_metric = &metric;
   setup.formation_own_column = 2;
   for (int j = 0; j <= cost.segment_count(); ++j) {
@@ -134,7 +140,7 @@ void check_gradient(PlanningCost& cost, const Eigen::VectorXd& x, const TermCase
 class CostGradientTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
-  static_assert(kAllTerms == 0x3f);
+  static_assert(kAllTerms == 0x7f);
   const EsdfScene scene;
   const EsdfDistanceField field(scene.esdf());
   const PlannerParams params = test_params();
@@ -149,6 +155,7 @@ TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
                             {kFormationTerm, "formation"},
                             {kAvoidanceTerm, "avoidance"},
                             {kSmoothnessTerm, "smoothness"},
+                            {kAltitudeTerm, "altitude"},
                             {kAllTerms, "all"}};
   for (const auto& term : terms) {
     double value = 0.0;

@@ -6,6 +6,7 @@
 #include "swarm/bspline/fitting.hpp"
 #include "swarm/planner/brake_fallback.hpp"
 #include "swarm/planner/executed_reference.hpp"
+#include "swarm/planner/guide_path.hpp"
 #include "swarm/planner/local_planner.hpp"
 
 namespace swarm::planner {
@@ -87,20 +88,40 @@ TEST(TrajectoryCheck, DetectsObstaclePeerAndLimitViolations) {
   const CheckReport close = check_trajectory(line, 0.0, nullptr, predictions, params);
   EXPECT_EQ(close.failure, CheckFailure::kPeer);
   EXPECT_LT(close.min_peer_distance_m, 0.1);  // samples every 0.04 s
-  // Recovery rule: a peer flying alongside 0.5 m away (inside the 0.7 m
-  // margin already at the start) is accepted while it gets no closer.
+  // Recovery rule: a peer flying alongside 0.68 m away (inside the 0.7 m
+  // margin already at the start, above the 0.65 m floor) is accepted while
+  // it gets no closer.
   const std::vector<PeerTrajectory> alongside{
-      {3, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, 0, 0), 0.0), true}};
+      {3, straight_spline(Eigen::Vector3d(0, 0.68, 1), Eigen::Vector3d(2, 0, 0), 0.0), true}};
   const auto beside = predict_peers(alongside, 0.0, params.peers);
   const CheckReport parallel = check_trajectory(line, 0.0, nullptr, beside, params);
   EXPECT_TRUE(parallel.ok());
-  EXPECT_NEAR(parallel.min_peer_distance_m, 0.5, 1e-9);
+  EXPECT_NEAR(parallel.min_peer_distance_m, 0.68, 1e-9);
+  // Below the 0.65 m floor the tolerance is gone: 0.5 m alongside is still
+  // accepted, a peer 2 mm closer at the end is not (the 2 cm tolerance
+  // above the floor must not compound over replans).
+  const std::vector<PeerTrajectory> too_close{
+      {5, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, 0, 0), 0.0), true}};
+  EXPECT_TRUE(check_trajectory(line, 0.0, nullptr, predict_peers(too_close, 0.0, params.peers),
+                               params)
+                  .ok());
+  const std::vector<PeerTrajectory> creeping{
+      {6, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, -0.002 / 3.2, 0), 0.0),
+       true}};
+  EXPECT_EQ(check_trajectory(line, 0.0, nullptr, predict_peers(creeping, 0.0, params.peers), params)
+                .failure,
+            CheckFailure::kPeer);
   const std::vector<PeerTrajectory> converging{
-      {4, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, -0.2, 0), 0.0), true}};
+      {4, straight_spline(Eigen::Vector3d(0, 0.68, 1), Eigen::Vector3d(2, -0.2, 0), 0.0), true}};
   const auto closer = predict_peers(converging, 0.0, params.peers);
   EXPECT_EQ(check_trajectory(line, 0.0, nullptr, closer, params).failure, CheckFailure::kPeer);
   const auto fast = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(5, 0, 0), 0.0);
   EXPECT_EQ(check_trajectory(fast, 0.0, nullptr, {}, params).failure, CheckFailure::kLimits);
+  // Descending from 1 m at 0.5 m/s crosses check.min_altitude_m (0.5 m) at 1 s.
+  const auto sinking = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 0, -0.5), 0.0);
+  const CheckReport low = check_trajectory(sinking, 0.0, nullptr, {}, params);
+  EXPECT_EQ(low.failure, CheckFailure::kAltitude);
+  EXPECT_NEAR(low.first_failure_time_s, (1.0 - params.check.min_altitude_m) / 0.5, 0.05);
 }
 
 TEST(ReplanTrigger, FiresForObstaclesAndPeersOnly) {
@@ -220,7 +241,12 @@ TEST_F(PlannerTest, FallsBackToBrakeWhenNoSafePlanExists) {
   in.field = &wall;
   const PlanResult r = planner.replan(in);
   EXPECT_EQ(r.status, PlanStatus::kFallbackBrake);
-  EXPECT_EQ(r.attempts, 2);  // warm start, then cold start
+  // Warm and cold start, each with its penalty rounds (no way around the
+  // wall for a guide): every attempt was checked and failed.
+  EXPECT_FALSE(r.guided);
+  EXPECT_EQ(r.attempts, 2 * (1 + params_.optimizer.penalty_rounds));
+  ASSERT_EQ(r.attempt_failures.size(), static_cast<std::size_t>(r.attempts));
+  for (const CheckFailure f : r.attempt_failures) EXPECT_NE(f, CheckFailure::kNone);
   EXPECT_FALSE(r.check.ok());
   EXPECT_LT(r.trajectory.evaluate(r.trajectory.end_time(), 1).norm(), 1e-9);
   EXPECT_LT((r.trajectory.evaluate(0.0, 1) - Eigen::Vector3d(2, 0, 0)).norm(), 1e-9);
@@ -339,6 +365,113 @@ TEST(GoalOutOfObstacles, PushesTheGoalClearOfACylinder) {
   EXPECT_EQ(goal_out_of_obstacles(clear, &field, kTau, 8), clear);
   EXPECT_EQ(goal_out_of_obstacles(inside, nullptr, kTau, 8), inside);
   EXPECT_EQ(goal_out_of_obstacles(inside, &field, kTau, 0), inside);
+}
+
+
+// Length of a polyline [m].
+double polyline_length(const std::vector<Eigen::Vector3d>& path) {
+  double length = 0.0;
+  for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
+  return length;
+}
+
+TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
+  // A trunk of radius 0.6 m centred on the straight line from start to goal.
+  const AnalyticDistanceField field({{Eigen::Vector2d(3, 0), 0.6, 0.0, 8.0}}, {});
+  const GuideParams params;
+  const Eigen::Vector3d start(0, 0, 2), goal(6, 0, 2);
+  ASSERT_FALSE(segment_clear(field, start, goal, params.clearance_m, 0.05));
+  const auto path = find_guide_path(field, start, goal, params);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), start);
+  EXPECT_EQ(path->back(), goal);
+  // Every piece keeps the clearance (independently re-sampled every 1 cm).
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    EXPECT_TRUE(segment_clear(field, (*path)[i - 1], (*path)[i], params.clearance_m, 0.01))
+        << "piece " << i;
+  }
+  // Lower bound: the straight way is 6 m; the detour must leave the trunk's
+  // clearance disc (radius 1.2 m) aside, so the path is longer. Upper bound:
+  // the tangent detour around the disc plus grid slack (one cell per piece).
+  const double length = polyline_length(*path);
+  const double r = 0.6 + params.clearance_m;
+  const double tangent = std::sqrt(3.0 * 3.0 - r * r);
+  const double detour = 2.0 * tangent + 2.0 * r * std::asin(r / 3.0);
+  EXPECT_GT(length, 6.0);
+  EXPECT_LT(length, detour + params.resolution_m * static_cast<double>(path->size()));
+  // point_along walks the polyline by arc length.
+  EXPECT_LT((point_along(*path, 0.0) - start).norm(), 1e-12);
+  EXPECT_LT((point_along(*path, 1.0) - goal).norm(), 1e-12);
+}
+
+TEST(GuidePath, NoPathWhenTheGoalIsBlockedOrWalledOff) {
+  const GuideParams params;
+  const AnalyticDistanceField trunk({{Eigen::Vector2d(6, 0), 0.6, 0.0, 8.0}}, {});
+  EXPECT_FALSE(find_guide_path(trunk, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6.2, 0, 2), params));
+  // A wall wider than the search grid (start/goal box + margin).
+  const AnalyticDistanceField wall({}, {{Eigen::Vector3d(2.5, -50, 0), Eigen::Vector3d(3.5, 50, 8)}});
+  EXPECT_FALSE(find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params));
+}
+
+TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {
+  // The UAV is 0.35 m from a trunk (inside the 0.6 m clearance); the goal is
+  // past it. The path must exist and never get closer than the start.
+  const AnalyticDistanceField field({{Eigen::Vector2d(1.0, 0.95), 0.6, 0.0, 8.0}}, {});
+  const Eigen::Vector3d start(1.0, 0.0, 2.0), goal(6, 0, 2);
+  const double start_distance = field.query(start).distance;
+  ASSERT_NEAR(start_distance, 0.35, 1e-9);
+  const auto path = find_guide_path(field, start, goal, GuideParams{});
+  ASSERT_TRUE(path.has_value());
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    EXPECT_TRUE(segment_clear(field, (*path)[i - 1], (*path)[i], start_distance - 0.03, 0.01));
+  }
+}
+
+TEST_F(PlannerTest, FliesACollisionFreePlanOverTheLimitsWhenBrakingWouldCollide) {
+  // At 3 m/s toward a trunk (radius 0.3 m, 0.3 m off the line) whose surface
+  // is 1.9 m ahead: braking at 2.5 m/s^2 needs 1.8 m and ends inside the
+  // 0.4 m margin. With the acceleration limit at 2.5 m/s^2 no swerve passes
+  // the normal check (1.25 x 2.5), but one within the emergency factor
+  // (2 x 2.5) does.
+  PlannerParams params = params_;
+  params.limits.max_acceleration_mps2 = 2.5;
+  const AnalyticDistanceField trunk({{Eigen::Vector2d(2.4, 0.3), 0.3, 0.0, 8.0}}, {});
+  const testing::LineReference fast(Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(30, 0, 1.5), 3.0,
+                                    0.01);
+  LocalPlanner planner(params, FormationSpec{});
+  const auto current = straight_spline(Eigen::Vector3d(0.2, 0, 1.5), Eigen::Vector3d(3, 0, 0), 0.0);
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.current = &current;
+  in.reference = &fast;
+  in.field = &trunk;
+  const PlanResult r = planner.replan(in);
+  std::string attempts;
+  for (const CheckFailure f : r.attempt_failures) attempts += std::string(to_string(f)) + " ";
+  ASSERT_EQ(r.status, PlanStatus::kEmergency)
+      << to_string(r.status) << "; attempts: " << attempts << "a " << r.check.max_acceleration_mps2
+      << " d " << r.check.min_obstacle_distance_m;
+  PlannerParams emergency = params;
+  emergency.check.limit_factor = params.check.emergency_limit_factor;
+  const CheckReport safe = check_trajectory(r.trajectory, 0.0, &trunk, {}, emergency);
+  EXPECT_TRUE(safe.ok()) << to_string(safe.failure);
+  EXPECT_GE(safe.min_obstacle_distance_m, params.check.min_obstacle_distance_m - 1e-9);
+}
+
+TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
+  // Standing still right before a trunk that sits on the reference line: the
+  // straight guesses straddle it; the plan must pass the check.
+  const AnalyticDistanceField field({{Eigen::Vector2d(2.0, 0.0), 0.7, 0.0, 8.0}}, {});
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.state.position = Eigen::Vector3d(0.3, 0.0, 1.5);
+  in.reference = &reference_;
+  in.field = &field;
+  const PlanResult r = planner.replan(in);
+  EXPECT_TRUE(r.guided);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
+  EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 #include "swarm/agent/flight_manager.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "swarm/planner/executed_reference.hpp"
@@ -27,6 +28,9 @@ void FlightManagerParams::load(const ConfigNode& node) {
   node.read("min_transfer_time_s", min_transfer_time_s, Bounds<double>{0.1, 600.0});
   node.read("local_planning", local_planning);
   node.read("replan_period_s", replan_period_s, Bounds<double>{0.01, 10.0});
+  node.read("home_arrival_radius_m", home_arrival_radius_m, Bounds<double>{0.01, 10.0});
+  node.read("home_arrival_speed_mps", home_arrival_speed_mps, Bounds<double>{0.01, 10.0});
+  if (auto c = node.optional_child("yaw")) yaw.load(*c);
   node.reject_unknown_keys();
 }
 
@@ -99,6 +103,16 @@ class SimTimeSlotReference final : public planner::ReferenceSource {
   double execute_time_;
 };
 
+// A fixed point at rest: the home slot while returning with the planner.
+class FixedReference final : public planner::ReferenceSource {
+ public:
+  explicit FixedReference(const Eigen::Vector3d& position) : position_(position) {}
+  planner::ReferenceSample sample(double) const override { return {position_, Eigen::Vector3d::Zero()}; }
+
+ private:
+  Eigen::Vector3d position_;
+};
+
 FlightManager::FlightManager(uint16_t uav_id, const vehicle::VehicleParams& vehicle,
                              const AgentFlightParams& flight, FlightManagerParams params,
                              planner::PlannerParams planner_params)
@@ -166,10 +180,19 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
     slot_source_ = std::make_unique<SimTimeSlotReference>(m.frame, m.slot_offset, execute_time_);
     executing_ = bspline::UniformBSpline();
     next_replan_ = t;
+    yaw_command_ = entry_yaw_;
   } else if (state == MissionState::kReturnHome) {
     const double end = m.central.trajectory.end_time();
-    const Eigen::Vector3d home_slot = m.frame->slot_reference(end, m.slot_offset).position;
-    transfer_ = {estimate.position, home_slot, t, transfer_time((home_slot - estimate.position).norm())};
+    home_slot_ = m.frame->slot_reference(end, m.slot_offset).position;
+    transfer_ = {estimate.position, home_slot_, t, transfer_time((home_slot_ - estimate.position).norm())};
+    // With the planner the way home avoids obstacles too: a UAV that fell
+    // behind in the forest would otherwise fly the straight quintic through
+    // the trees. The current plan is kept for continuity.
+    if (planner_) {
+      slot_source_ = std::make_unique<FixedReference>(home_slot_);
+      next_replan_ = t;
+      yaw_command_ = entry_yaw_;
+    }
   }
 }
 
@@ -181,11 +204,22 @@ std::optional<Eigen::Vector3d> FlightManager::global_reference(double t) const {
   return mission_->frame->slot_reference(tau, mission_->slot_offset).position;
 }
 
+void FlightManager::steer_camera(double t, double dt, ControlReference& ref) {
+  if (!params_.yaw.follow_velocity || executing_.empty()) return;
+  const double ahead = std::min(t + params_.yaw.lookahead_s, executing_.end_time());
+  const YawCommand yaw = steer_yaw(yaw_command_, executing_.evaluate(ahead, 1), dt, params_.yaw);
+  yaw_command_ = yaw.yaw_rad;
+  ref.yaw_rad = yaw.yaw_rad;
+  ref.yaw_rate_radps = yaw.rate_radps;
+}
+
 ControlReference FlightManager::plan_and_follow(double t, const ControllerState& s,
                                                 const FlightWorld& world, FlightOutput& out) {
   bool replan = executing_.empty() || t >= next_replan_ - 1e-9;
+  planner::ReplanTrigger trigger = planner::ReplanTrigger::kNone;
   if (!replan) {
-    replan = planner_->needs_replan(executing_, t, world.field, world.peers) != planner::ReplanTrigger::kNone;
+    trigger = planner_->needs_replan(executing_, t, world.field, world.peers);
+    replan = trigger != planner::ReplanTrigger::kNone;
   }
   if (replan) {
     planner::PlannerInputs in;
@@ -198,9 +232,19 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
     in.peers = world.peers;
     // No deadline: in lockstep the result must not depend on the machine;
     // the optimizer's iteration cap bounds the work.
+    const auto started = std::chrono::steady_clock::now();
     planner::PlanResult r = planner_->replan(in);
+    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - started;
+    out.replan = ReplanRecord{took.count(), r.status, r.optimizer.iterations, r.attempts, trigger};
     out.plan_status = r.status;
     out.plan_check = r.check;
+    if (r.status != planner::PlanStatus::kOptimized) {
+      for (std::size_t i = 0; i < r.attempt_failures.size(); ++i) {
+        if (!out.plan_attempts.empty()) out.plan_attempts += ' ';
+        out.plan_attempts += planner::to_string(r.attempt_failures[i]);
+      }
+      if (r.guided) out.plan_attempts += " (guided)";
+    }
     if (!r.trajectory.empty()) {
       executing_ = std::move(r.trajectory);
       out.new_plan = executing_;
@@ -252,15 +296,24 @@ FlightOutput FlightManager::step(MissionState state, double t, double dt, const 
         ref.velocity = local.velocity;
         ref.acceleration = local.acceleration;
         ref.jerk = local.jerk;
+        steer_camera(t, dt, ref);
       }
       // The route ends above home, so RETURN_HOME then only settles there.
       progress.route_done = tau >= mission_->central.trajectory.end_time();
       break;
     }
     case MissionState::kReturnHome:
-      ref = transfer_.at(t, entry_yaw_);
-      // After the route the UAV already stands at its home slot.
-      progress.at_home = t >= transfer_.t0 + transfer_.duration;
+      if (planner_) {
+        ref = plan_and_follow(t, s, world, out);
+        ref.yaw_rad = yaw_command_;
+        steer_camera(t, dt, ref);
+        progress.at_home = (s.position - home_slot_).norm() <= params_.home_arrival_radius_m &&
+                           s.velocity.norm() <= params_.home_arrival_speed_mps;
+      } else {
+        ref = transfer_.at(t, entry_yaw_);
+        // After the route the UAV already stands at its home slot.
+        progress.at_home = t >= transfer_.t0 + transfer_.duration;
+      }
       break;
     case MissionState::kAborted:
     case MissionState::kFailsafe:

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -12,6 +13,8 @@ namespace swarm::planner {
 namespace {
 
 constexpr int kMaxFormationMembers = 64;  // bits of the member-set key
+// A limit factor no trajectory reaches: the check then tests distances only.
+constexpr double kUnboundedLimitFactor = 1e9;
 
 const PlannerParams& validated(const PlannerParams& params) {
   params.validate();
@@ -62,6 +65,8 @@ const char* to_string(PlanStatus status) {
       return "optimized";
     case PlanStatus::kFallbackBrake:
       return "fallback brake";
+    case PlanStatus::kEmergency:
+      return "emergency";
     case PlanStatus::kInvalidInput:
       return "invalid input";
   }
@@ -70,9 +75,11 @@ const char* to_string(PlanStatus status) {
 
 LocalPlanner::LocalPlanner(const PlannerParams& params, FormationSpec formation)
     : params_(params),
+      emergency_params_(params),
       formation_(std::move(formation)),
       cost_(validated(params)),
       solver_(solver_params(params.optimizer)) {
+  emergency_params_.check.limit_factor = params_.check.emergency_limit_factor;
   const auto& ids = formation_.member_ids;
   if (ids.empty()) return;
   if (static_cast<int>(ids.size()) > kMaxFormationMembers) {
@@ -200,6 +207,14 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
         problem.peer_positions[i].col(k) = peers[i].position(cost_.sample_time(k));
       }
     }
+    const AltitudeParams& alt = params_.altitude;
+    problem.altitude_low.resize(cost_.sample_count());
+    problem.altitude_high.resize(cost_.sample_count());
+    for (int k = 0; k < cost_.sample_count(); ++k) {
+      const double z = inputs.reference->sample(cost_.sample_time(k)).position.z();
+      problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
+      problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
+    }
   }
 
   // Warm start: the current trajectory carried over the horizon, continued
@@ -225,25 +240,66 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
         },
         t0));
   }
+  // Guided: around the obstacles between here and the goal (guide_path.hpp),
+  // only when the straight way is blocked.
+  const Eigen::Vector3d goal_position = cost_.problem().goal.position;
+  if (params_.guide.enabled && inputs.field &&
+      !segment_clear(*inputs.field, state[0], goal_position, params_.guide.clearance_m,
+                     params_.guide.resolution_m)) {
+    if (auto guide = find_guide_path(*inputs.field, state[0], goal_position, params_.guide)) {
+      result.guided = true;
+      const std::vector<Eigen::Vector3d> polyline = std::move(*guide);
+      guesses.push_back(initial_guess(
+          [&](double t) { return point_along(polyline, (t - t0) / horizon); }, t0));
+    }
+  }
   guesses.push_back(initial_guess(cold_path, t0));
 
   const auto on_iteration = [&inputs](int, double) {
     return !(inputs.stop_requested && inputs.stop_requested());
   };
+  const OptimizerParams& opt = params_.optimizer;
+  std::optional<bspline::UniformBSpline> emergency;  // safe but over the limits
   for (std::size_t g = 0; g < guesses.size(); ++g) {
     Eigen::VectorXd x = guesses[g];
-    result.optimizer = solver_.minimize(cost_, x, on_iteration);
-    ++result.attempts;
-    Eigen::VectorXd gradient(cost_.variable_count());
-    cost_.evaluate_terms(x, gradient, result.cost);
-    if (!x.allFinite()) continue;
-    bspline::UniformBSpline candidate(degree, t0, dt, cost_.control_points(x));
-    result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
-    if (result.check.ok()) {
-      result.status = PlanStatus::kOptimized;
-      result.warm_started = has_current && g == 0;
-      result.trajectory = std::move(candidate);
-      return result;
+    cost_.set_penalty_scale({});
+    for (int round = 0; round <= opt.penalty_rounds; ++round) {
+      result.optimizer = solver_.minimize(cost_, x, on_iteration);
+      ++result.attempts;
+      Eigen::VectorXd gradient(cost_.variable_count());
+      cost_.evaluate_terms(x, gradient, result.cost);
+      if (!x.allFinite()) break;
+      bspline::UniformBSpline candidate(degree, t0, dt, cost_.control_points(x));
+      result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
+      result.attempt_failures.push_back(result.check.failure);
+      if (!emergency && result.check.failure == CheckFailure::kLimits &&
+          check_trajectory(candidate, t0, inputs.field, peers, emergency_params_).ok()) {
+        emergency = candidate;
+      }
+      if (result.check.ok()) {
+        result.status = PlanStatus::kOptimized;
+        result.warm_started = has_current && g == 0;
+        result.trajectory = std::move(candidate);
+        return result;
+      }
+      if (inputs.stop_requested && inputs.stop_requested()) break;
+      // Raise the weight of the violated term and continue from x.
+      PlanningCost::PenaltyScale scale = cost_.penalty_scale();
+      switch (result.check.failure) {
+        case CheckFailure::kObstacle:
+          scale.collision *= opt.penalty_growth;
+          break;
+        case CheckFailure::kLimits:
+          scale.limits *= opt.penalty_growth;
+          break;
+        case CheckFailure::kPeer:
+          scale.avoidance *= opt.penalty_growth;
+          break;
+        default:
+          round = opt.penalty_rounds;  // nothing to raise: next guess
+          break;
+      }
+      cost_.set_penalty_scale(scale);
     }
     if (inputs.stop_requested && inputs.stop_requested()) break;
   }
@@ -251,6 +307,19 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   result.status = PlanStatus::kFallbackBrake;
   result.trajectory = brake_trajectory(has_current ? inputs.current : nullptr, t0, state[0],
                                        state[1], cost_.problem().fixed_points, params_);
+  if (emergency) {
+    // Braking along a path that runs into a trunk (seen late) or a peer is
+    // worse than flying a collision-free plan somewhat over the limits.
+    // Distances only: a brake's jerk may exceed any factor at its onset.
+    PlannerParams distances_only = params_;
+    distances_only.check.limit_factor = kUnboundedLimitFactor;
+    const CheckReport brake =
+        check_trajectory(result.trajectory, t0, inputs.field, peers, distances_only);
+    if (brake.failure == CheckFailure::kObstacle || brake.failure == CheckFailure::kPeer) {
+      result.status = PlanStatus::kEmergency;
+      result.trajectory = std::move(*emergency);
+    }
+  }
   return result;
 }
 

@@ -66,7 +66,16 @@ void SmoothnessParams::load(const ConfigNode& node) {
   node.reject_unknown_keys();
 }
 
+void AltitudeParams::load(const ConfigNode& node) {
+  node.read("weight", weight, kNonNegative);
+  node.read("max_deviation_m", max_deviation_m, Bounds<double>{0.0, 100.0});
+  node.read("min_altitude_m", min_altitude_m, Bounds<double>{0.0, 100.0});
+  node.reject_unknown_keys();
+}
+
 void OptimizerParams::load(const ConfigNode& node) {
+  node.read("penalty_rounds", penalty_rounds, Bounds<int>{0, 10});
+  node.read("penalty_growth", penalty_growth, Bounds<double>{1.0, 100.0});
   node.read("max_iterations", max_iterations, Bounds<int>{1, 10000});
   node.read("max_evaluations", max_evaluations, Bounds<int>{2, 100000});
   node.read("memory", memory, Bounds<int>{1, 64});
@@ -79,6 +88,10 @@ void CheckParams::load(const ConfigNode& node) {
   node.read("min_obstacle_distance_m", min_obstacle_distance_m, Bounds<double>{0.0, 100.0});
   node.read("min_peer_distance_m", min_peer_distance_m, Bounds<double>{0.0, 100.0});
   node.read("limit_factor", limit_factor, Bounds<double>{1.0, 10.0});
+  node.read("min_altitude_m", min_altitude_m, Bounds<double>{0.0, 100.0});
+  node.read("floor_obstacle_distance_m", floor_obstacle_distance_m, Bounds<double>{0.0, 100.0});
+  node.read("floor_peer_distance_m", floor_peer_distance_m, Bounds<double>{0.0, 100.0});
+  node.read("emergency_limit_factor", emergency_limit_factor, Bounds<double>{1.0, 10.0});
   node.read("samples_per_segment", samples_per_segment, Bounds<int>{1, 100});
   node.reject_unknown_keys();
 }
@@ -108,7 +121,9 @@ void PlannerParams::load(const ConfigNode& node) {
   load_child(node, "formation", formation);
   load_child(node, "avoidance", avoidance);
   load_child(node, "smoothness", smoothness);
+  load_child(node, "altitude", altitude);
   load_child(node, "optimizer", optimizer);
+  load_child(node, "guide", guide);
   load_child(node, "check", check);
   load_child(node, "trigger", trigger);
   load_child(node, "peers", peers);
@@ -138,6 +153,19 @@ void PlannerParams::validate() const {
   if (trigger.obstacle_distance_m < check.min_obstacle_distance_m ||
       trigger.peer_distance_m < check.min_peer_distance_m) {
     fail("trigger distances must be >= the check distances (replan before the check fails)");
+  }
+  if (check.floor_obstacle_distance_m > check.min_obstacle_distance_m ||
+      check.floor_peer_distance_m > check.min_peer_distance_m) {
+    fail("check floors must be <= the check distances (min_obstacle/min_peer_distance_m)");
+  }
+  if (check.emergency_limit_factor < check.limit_factor) {
+    fail("check.emergency_limit_factor must be >= check.limit_factor");
+  }
+  if (guide.clearance_m < check.min_obstacle_distance_m) {
+    fail("guide.clearance_m must be >= check.min_obstacle_distance_m (the guess must pass the check)");
+  }
+  if (check.min_altitude_m > altitude.min_altitude_m) {
+    fail("check.min_altitude_m must be <= altitude.min_altitude_m (the cost's floor)");
   }
   if (peers.drop_age_s < peers.stale_age_s) fail("peers.drop_age_s must be >= peers.stale_age_s");
   if (optimizer.max_evaluations < optimizer.max_iterations) {

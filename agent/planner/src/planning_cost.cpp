@@ -52,11 +52,14 @@ double PlanningCost::sample_time(int k) const {
 void PlanningCost::set_problem(ProblemSetup setup) {
   assert(setup.fixed_points.cols() == degree_);
   for ([[maybe_unused]] const auto& p : setup.peer_positions) assert(p.cols() == sample_count());
+  assert(setup.altitude_low.size() == setup.altitude_high.size());
+  assert(setup.altitude_low.empty() || static_cast<int>(setup.altitude_low.size()) == sample_count());
   if (setup.formation_metric) {
     assert(static_cast<int>(setup.formation_positions.size()) == segments_ + 1);
     formation_gradient_.setZero(3, setup.formation_metric->size());
   }
   setup_ = std::move(setup);
+  penalty_ = PenaltyScale{};
 }
 
 Eigen::Matrix3Xd PlanningCost::control_points(const Eigen::VectorXd& x) const {
@@ -100,19 +103,24 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const bool avoidance =
       (terms_ & kAvoidanceTerm) && !setup_.peer_positions.empty() && params_.avoidance.weight > 0.0;
   const bool smoothness = (terms_ & kSmoothnessTerm) && params_.smoothness.jerk_weight > 0.0;
-  if (!collision && !limits && !avoidance && !smoothness) return;
+  const bool altitude =
+      (terms_ & kAltitudeTerm) && !setup_.altitude_low.empty() && params_.altitude.weight > 0.0;
+  if (!collision && !limits && !avoidance && !smoothness && !altitude) return;
 
   const double h = quadrature_weight_;
   const double tau = params_.collision.clearance_m;
-  const double lambda_c = params_.collision.weight;
+  const double lambda_c = params_.collision.weight * penalty_.collision;
   const LimitParams& lim = params_.limits;
   const double limit_inverse_sq[3] = {1.0 / (lim.max_speed_mps * lim.max_speed_mps),
                                       1.0 / (lim.max_acceleration_mps2 * lim.max_acceleration_mps2),
                                       1.0 / (lim.max_jerk_mps3 * lim.max_jerk_mps3)};
-  const double limit_weight[3] = {lim.speed_weight, lim.acceleration_weight, lim.jerk_weight};
+  const double limit_weight[3] = {lim.speed_weight * penalty_.limits,
+                                  lim.acceleration_weight * penalty_.limits,
+                                  lim.jerk_weight * penalty_.limits};
   const double d_r_sq = params_.avoidance.distance_m * params_.avoidance.distance_m;
-  const double lambda_fa = params_.avoidance.weight / samples_per_segment_;
+  const double lambda_fa = params_.avoidance.weight * penalty_.avoidance / samples_per_segment_;
   const double lambda_j = params_.smoothness.jerk_weight;
+  const double lambda_alt = params_.altitude.weight;
 
   for (int i = 0; i < segments_; ++i) {
     const auto block = points_.middleCols(i, degree_ + 1);
@@ -131,6 +139,18 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
         if (diff < 0.0) {
           c.collision += lambda_c * h * diff * diff;
           derivative_gradient[0] += 2.0 * lambda_c * h * diff * d.gradient;
+          touched = true;
+        }
+      }
+      if (altitude) {
+        // Quadratic outside the band, zero inside: C^1, like L_c.
+        const double z = position.z();
+        const double below = setup_.altitude_low[k] - z;
+        const double above = z - setup_.altitude_high[k];
+        const double excess = below > 0.0 ? below : (above > 0.0 ? -above : 0.0);
+        if (excess != 0.0) {
+          c.altitude += lambda_alt * h * excess * excess;
+          derivative_gradient[0].z() -= 2.0 * lambda_alt * h * excess;
           touched = true;
         }
       }

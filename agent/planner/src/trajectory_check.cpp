@@ -16,6 +16,8 @@ const char* to_string(CheckFailure failure) {
       return "obstacle";
     case CheckFailure::kPeer:
       return "peer";
+    case CheckFailure::kAltitude:
+      return "altitude";
     case CheckFailure::kLimits:
       return "limits";
   }
@@ -39,6 +41,18 @@ namespace {
 // How much closer than its starting distance a recovering plan may get [m]:
 // room for the sampling of a plan that moves away tangentially.
 constexpr double kRecoveryTolerance = 0.02;
+// Below the floor a plan may not get closer at all, up to rounding [m].
+constexpr double kStrictTolerance = 1e-3;
+
+// The distance a plan starting `start_distance` away must keep: the margin;
+// inside it the start less the tolerance, but not below the floor; below
+// the floor, the start itself (leading out only).
+double recovery_threshold(double margin, double floor, double start_distance) {
+  if (start_distance - kRecoveryTolerance >= floor) {
+    return std::min(margin, start_distance - kRecoveryTolerance);
+  }
+  return std::min({margin, floor, start_distance - kStrictTolerance});
+}
 
 // Sample times of [from_s, end]: `per_segment` per knot interval, end included.
 template <class Fn>
@@ -74,13 +88,16 @@ CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_
   const Eigen::Vector3d start_position = spline.evaluate(start);
   double obstacle_threshold = check.min_obstacle_distance_m;
   if (field) {
-    obstacle_threshold =
-        std::min(obstacle_threshold, field->query(start_position).distance - kRecoveryTolerance);
+    obstacle_threshold = recovery_threshold(check.min_obstacle_distance_m,
+                                            check.floor_obstacle_distance_m,
+                                            field->query(start_position).distance);
   }
+  const double altitude_threshold =
+      std::min(check.min_altitude_m, start_position.z() - kRecoveryTolerance);
   std::vector<double> peer_threshold(peers.size(), check.min_peer_distance_m);
   for (std::size_t i = 0; i < peers.size(); ++i) {
-    peer_threshold[i] = std::min(
-        peer_threshold[i], (start_position - peers[i].position(start)).norm() - kRecoveryTolerance);
+    peer_threshold[i] = recovery_threshold(check.min_peer_distance_m, check.floor_peer_distance_m,
+                                           (start_position - peers[i].position(start)).norm());
   }
   auto fail = [&report](CheckFailure f, double t) {
     if (report.ok()) {
@@ -102,6 +119,8 @@ CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_
       report.min_peer_distance_m = std::min(report.min_peer_distance_m, d);
       if (d < peer_threshold[i]) fail(CheckFailure::kPeer, t);
     }
+    report.min_altitude_m = std::min(report.min_altitude_m, p.z());
+    if (p.z() < altitude_threshold) fail(CheckFailure::kAltitude, t);
     const double v = spline.evaluate(t, 1).norm();
     const double a = spline.evaluate(t, 2).norm();
     const double j = spline.evaluate(t, 3).norm();

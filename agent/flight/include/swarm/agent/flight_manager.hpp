@@ -11,7 +11,8 @@
 //                at a fixed rate and on triggers, around the slot reference:
 //                central reference + rotated slot offset (or the slot
 //                reference itself when local planning is off)
-//   RETURN_HOME  rest-to-rest quintic to the slot above home (after a command)
+//   RETURN_HOME  to the slot above home: with the local planner, replanned
+//                toward it around obstacles; without, a rest-to-rest quintic
 //   ABORTED, FAILSAFE  hold the position of entry, then land
 //   LANDING      straight down at the landing speed until touchdown
 //   others       motors off
@@ -32,6 +33,7 @@
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/formation_frame.hpp"
 #include "swarm/agent/geometric_controller.hpp"
+#include "swarm/agent/yaw_steering.hpp"
 #include "swarm/agent/global_reference.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
@@ -56,6 +58,11 @@ struct FlightManagerParams {
   // reference directly (obstacle-free worlds, controller tests).
   bool local_planning = true;
   double replan_period_s = 0.1;      // s (simulated), the paper's 10 Hz
+  YawSteeringParams yaw;             // camera heading while replanning (yaw_steering.hpp)
+  // RETURN_HOME with the planner ends when the UAV is this close to its
+  // home slot and this slow.
+  double home_arrival_radius_m = 0.25;   // m
+  double home_arrival_speed_mps = 0.25;  // m/s
 
   void load(const ConfigNode& node);
 };
@@ -77,6 +84,16 @@ std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& pl
                                                            const AgentFlightParams& flight,
                                                            const FlightManagerParams& params);
 
+// One replan, as the planner log records it. solve_ms is wall-clock time:
+// it is measured around the call and never feeds back into the plan.
+struct ReplanRecord {
+  double solve_ms = 0.0;
+  planner::PlanStatus status = planner::PlanStatus::kInvalidInput;
+  int iterations = 0;  // L-BFGS iterations of the last attempt
+  int attempts = 0;
+  planner::ReplanTrigger trigger = planner::ReplanTrigger::kNone;  // kNone: periodic
+};
+
 struct FlightOutput {
   std::vector<double> rotor_speeds;  // rad/s, vehicle rotor order
   ControlReference reference;
@@ -85,6 +102,9 @@ struct FlightOutput {
   std::optional<bspline::UniformBSpline> new_plan;
   std::optional<planner::PlanStatus> plan_status;
   planner::CheckReport plan_check;  // of the last optimized candidate
+  std::string plan_attempts;        // e.g. "warm:obstacle guided:none" (diagnostics)
+  // Set on ticks that replanned (for the planner log and statistics).
+  std::optional<ReplanRecord> replan;
 };
 
 // What the local planner sees of the world this tick.
@@ -125,6 +145,8 @@ class FlightManager {
   void enter(MissionState state, double t, const ControllerState& estimate);
   ControlReference plan_and_follow(double t, const ControllerState& s, const FlightWorld& world,
                                    FlightOutput& out);
+  // Turns the yaw toward the executed plan's direction (yaw_steering.hpp).
+  void steer_camera(double t, double dt, ControlReference& ref);
   double transfer_time(double distance) const;
 
   vehicle::VehicleParams vehicle_;
@@ -137,7 +159,9 @@ class FlightManager {
   double entered_at_ = 0.0;
   Eigen::Vector3d entry_position_ = Eigen::Vector3d::Zero();
   double entry_yaw_ = 0.0;
+  double yaw_command_ = 0.0;  // EXECUTING with the planner: steered yaw (yaw_steering.hpp)
   Transfer transfer_;
+  Eigen::Vector3d home_slot_ = Eigen::Vector3d::Zero();
 
   // Local planning.
   uint16_t uav_id_;

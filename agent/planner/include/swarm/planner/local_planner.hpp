@@ -9,8 +9,9 @@
 // replan(): the new spline starts at now_s; its first `degree` control points
 // reproduce the current state (C^(degree-1) continuity); the free points are
 // optimized by L-BFGS from a warm start (the current trajectory carried over
-// the horizon) and, if that result fails the check, once more from a cold
-// start (the global reference). A plan is returned only if it passes
+// the horizon) and, if that result fails the check, from an A* guide around
+// the obstacles (when the straight way to the goal is blocked) and from a
+// cold start (the global reference). A plan is returned only if it passes
 // check_trajectory; otherwise the result is the brake-to-hover fallback
 // along the current trajectory (status kFallbackBrake) and the next call
 // retries. The call reads no clock: a deadline goes in as stop_requested.
@@ -67,6 +68,7 @@ struct PlannerInputs {
 enum class PlanStatus {
   kOptimized,      // an optimized plan passed the check
   kFallbackBrake,  // no acceptable plan: braking to hover along the current path
+  kEmergency,      // braking would collide: a collision-free plan over the limits
   kInvalidInput,   // no reference or non-finite time/state: trajectory is empty
 };
 const char* to_string(PlanStatus status);
@@ -75,7 +77,9 @@ struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidInput;
   bspline::UniformBSpline trajectory;  // to execute and broadcast
   bool warm_started = false;           // the accepted plan came from the warm start
-  int attempts = 0;                    // optimizations run (1 or 2)
+  int attempts = 0;                    // optimizations run (guesses x penalty rounds)
+  bool guided = false;                 // an A* guide guess was tried (guide_path.hpp)
+  std::vector<CheckFailure> attempt_failures;  // check outcome of each attempt, in order
   LbfgsResult optimizer;               // of the last attempt
   CostBreakdown cost;                  // of the last optimized candidate
   CheckReport check;                   // of the last optimized candidate
@@ -125,6 +129,7 @@ class LocalPlanner {
                                 double t0) const;
 
   PlannerParams params_;
+  PlannerParams emergency_params_;  // params_ with check.limit_factor = emergency_limit_factor
   FormationSpec formation_;
   int own_member_index_ = -1;
   PlanningCost cost_;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "swarm/common/config.hpp"
+#include "swarm/planner/guide_path.hpp"
 
 namespace swarm::planner {
 
@@ -72,7 +73,27 @@ struct SmoothnessParams {
   void load(const ConfigNode& node);
 };
 
+// Altitude corridor (not in the paper's Eq. 1): the formation metric is
+// invariant to 3D rotations and L_c sees no ground, so without it a UAV may
+// tilt the formation plane or dodge a tree downward into the ground. The
+// plan is asked to stay within max_deviation_m of its reference altitude and
+// never below min_altitude_m, with lambda_alt * integral of the squared
+// excess.
+struct AltitudeParams {
+  double weight = 50.0;           // lambda_alt [1/(m^2 s)]
+  double max_deviation_m = 1.0;   // band half-width around the reference's z [m]
+  double min_altitude_m = 1.0;    // floor of the band above the ground (z = 0) [m]
+  void load(const ConfigNode& node);
+};
+
 struct OptimizerParams {
+  // Penalty rounds: when an attempt's result fails the check on obstacles,
+  // limits or peers, the weight of that term is multiplied by
+  // penalty_growth and the optimization continues from the result, at most
+  // penalty_rounds times per attempt (a soft cost settles where the pulls
+  // balance, which can sit a few cm inside the check's margin).
+  int penalty_rounds = 2;
+  double penalty_growth = 4.0;                // [-]
   int max_iterations = 60;                    // L-BFGS iterations per attempt
   int max_evaluations = 200;                  // cost evaluations per attempt
   int memory = 8;                             // L-BFGS correction pairs
@@ -85,6 +106,18 @@ struct CheckParams {
   double min_obstacle_distance_m = 0.4;  // accepted plan keeps this centre distance [m]
   double min_peer_distance_m = 0.7;      // centre distance to peers' trajectories [m]
   double limit_factor = 1.25;            // accepted excess over max speed/acc/jerk [-]
+  double min_altitude_m = 0.5;           // accepted plan stays this high above the ground [m]
+  // Absolute floors of the recovery rule (trajectory_check.hpp): a plan that
+  // starts inside a margin may not get closer than its start, and never
+  // closer than these. Without a floor the 2 cm tolerance compounds over
+  // replans at every tick (each plan starting where the last one dipped) and
+  // walks a UAV into a trunk at up to 2 cm per tick.
+  double floor_obstacle_distance_m = 0.35;  // UAV radius 0.3 + 5 cm [m]
+  double floor_peer_distance_m = 0.65;      // two radii 0.6 + 5 cm [m]
+  // When no plan passes and braking along the current trajectory would hit
+  // something, a candidate that keeps every distance but exceeds the limits
+  // by up to this factor is flown instead (collision-free beats feasible).
+  double emergency_limit_factor = 2.0;  // [-]
   int samples_per_segment = 10;          // dense check samples per segment
   void load(const ConfigNode& node);
 };
@@ -119,7 +152,9 @@ struct PlannerParams {
   FormationTermParams formation;
   AvoidanceParams avoidance;
   SmoothnessParams smoothness;
+  AltitudeParams altitude;
   OptimizerParams optimizer;
+  GuideParams guide;  // A* initial guess around obstacles (guide_path.hpp)
   CheckParams check;
   TriggerParams trigger;
   PeerParams peers;

@@ -45,7 +45,8 @@ enum CostTerm : unsigned {
   kFormationTerm = 1u << 3,
   kAvoidanceTerm = 1u << 4,
   kSmoothnessTerm = 1u << 5,
-  kAllTerms = (1u << 6) - 1,
+  kAltitudeTerm = 1u << 6,
+  kAllTerms = (1u << 7) - 1,
 };
 
 struct CostBreakdown {
@@ -55,8 +56,9 @@ struct CostBreakdown {
   double formation = 0.0;
   double avoidance = 0.0;
   double smoothness = 0.0;
+  double altitude = 0.0;
   double total() const {
-    return collision + endpoint + limits + formation + avoidance + smoothness;
+    return collision + endpoint + limits + formation + avoidance + smoothness + altitude;
   }
 };
 
@@ -77,6 +79,10 @@ struct ProblemSetup {
   // Per knot time j = 0..K: member positions (3 x members); the own column is
   // overwritten with p(t0 + jT) at every evaluation.
   std::vector<Eigen::Matrix3Xd> formation_positions;
+  // Altitude corridor: per sample time, the band [low, high] of z [m] the
+  // plan should stay in (empty: no altitude term).
+  std::vector<double> altitude_low;
+  std::vector<double> altitude_high;
 };
 
 class PlanningCost final : public Objective {
@@ -103,6 +109,17 @@ class PlanningCost final : public Objective {
   // Which terms evaluate() includes (CostTerm bits; default kAllTerms).
   void set_terms(unsigned terms) { terms_ = terms; }
   unsigned terms() const { return terms_; }
+
+  // Multipliers on the configured weights of the safety terms (1 = as
+  // configured): the planner raises the one whose check failed and
+  // re-optimizes (LocalPlanner, penalty rounds). Reset by set_problem.
+  struct PenaltyScale {
+    double collision = 1.0;
+    double limits = 1.0;
+    double avoidance = 1.0;
+  };
+  void set_penalty_scale(const PenaltyScale& scale) { penalty_ = scale; }
+  const PenaltyScale& penalty_scale() const { return penalty_; }
 
   // Full control points (fixed prefix + free) from the optimization variables.
   Eigen::Matrix3Xd control_points(const Eigen::VectorXd& x) const;
@@ -135,6 +152,7 @@ class PlanningCost final : public Objective {
   std::array<bspline::BasisWeights, 2> end_weights_;    // s = 1, orders 0 and 1
   ProblemSetup setup_;
   unsigned terms_ = kAllTerms;
+  PenaltyScale penalty_;
   // Work buffers (sized once in the constructor).
   Eigen::Matrix3Xd points_;
   Eigen::Matrix3Xd points_gradient_;

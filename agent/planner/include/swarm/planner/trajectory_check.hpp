@@ -12,7 +12,7 @@
 
 namespace swarm::planner {
 
-enum class CheckFailure { kNone, kNonFinite, kObstacle, kPeer, kLimits };
+enum class CheckFailure { kNone, kNonFinite, kObstacle, kPeer, kLimits, kAltitude };
 const char* to_string(CheckFailure failure);
 
 struct CheckReport {
@@ -23,6 +23,7 @@ struct CheckReport {
   double max_speed_mps = 0.0;
   double max_acceleration_mps2 = 0.0;
   double max_jerk_mps3 = 0.0;
+  double min_altitude_m = std::numeric_limits<double>::infinity();
   bool ok() const { return failure == CheckFailure::kNone; }
 };
 
@@ -30,10 +31,14 @@ struct CheckReport {
 // reports the first violated condition (obstacle distance below
 // check.min_obstacle_distance_m, peer distance below
 // check.min_peer_distance_m, speed / acceleration / jerk above
-// check.limit_factor times the limit). field may be null (no obstacles).
+// check.limit_factor times the limit, altitude below check.min_altitude_m).
+// field may be null (no obstacles).
 // Recovery rule: where the trajectory's start is already closer than a
 // distance margin, that threshold becomes the start distance less 2 cm, so a
-// plan leading out of the margin is accepted (a plan getting closer is not).
+// plan leading out of the margin is accepted (a plan getting closer is not),
+// but not below check.floor_obstacle_distance_m / floor_peer_distance_m;
+// a start below the floor must lead out without getting any closer (the
+// tolerance must not compound over replans).
 CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_s,
                              const DistanceField* field, std::span<const PeerPrediction> peers,
                              const PlannerParams& params);

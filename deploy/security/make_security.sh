@@ -1,0 +1,201 @@
+#!/usr/bin/env bash
+# Makes everything DDS Security needs for one swarm (DDS Security 1.1 with the
+# plugins Debian's libddsc0debian ships):
+#   ca/                 one EC prime256v1 CA; it signs the identities and the
+#                       governance and permissions documents
+#   identities/NAME_{cert,key}.pem   one identity per process: simworld,
+#                       groundstation, monitor, agent1..agentN, perf (ddsperf)
+#   governance.xml/.p7s authentication required, join access control, and
+#                       encryption of discovery, liveliness, RTPS messages and
+#                       data on every topic
+#   permissions.xml/.p7s one grant per identity (topics below), default DENY
+#   config/NAME.xml     the Cyclone <Security> section for that identity; add
+#                       it to CYCLONEDDS_URI after the network configuration:
+#                       CYCLONEDDS_URI=file://net.xml,file://OUT/config/agent3.xml
+#
+# Grants (topic names as in DESIGN.md):
+#   groundstation  publish gs/mission gs/command; subscribe everything
+#   agentN         publish swarm/* sim/actuators; subscribe swarm/* sim/* gs/*
+#   simworld       publish sim/clock sim/state sim/depth sim/events;
+#                  subscribe sim/actuators swarm/heartbeat gs/command
+#   monitor        subscribe everything, publish nothing (swarm-monitor)
+#   perf           everything, any partition, but only on the ddsperf
+#                  domain (229)
+# What is not enforced: an agent's grant cannot be bound to its own UAV id.
+# Permissions restrict topics and partitions, not key values, and the nodes
+# write every UAV in the default partition; binding would need each agent to
+# publish in a partition named after its id (e.g. "uav3") and the grant to
+# name that partition.
+#
+# Usage: deploy/security/make_security.sh [--agents N] [--out DIR] [--days D]
+set -euo pipefail
+
+here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
+agents=5
+out="$here/generated"
+days=365
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --agents) agents="${2:-}"; shift 2 ;;
+    --out) out="${2:-}"; shift 2 ;;
+    --days) days="${2:-}"; shift 2 ;;
+    -h|--help) sed -n '2,30p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    *) echo "make_security: unknown option '$1'" >&2; exit 2 ;;
+  esac
+done
+if ! [[ "$agents" =~ ^[0-9]+$ ]] || [ "$agents" -lt 1 ] || [ "$agents" -gt 64 ]; then
+  echo "make_security: --agents must be 1..64" >&2; exit 2
+fi
+if ! [[ "$days" =~ ^[0-9]+$ ]] || [ "$days" -lt 1 ]; then
+  echo "make_security: --days must be a positive number" >&2; exit 2
+fi
+command -v openssl > /dev/null || { echo "make_security: needs openssl" >&2; exit 2; }
+
+# Where Debian puts the plugins (NOTES.md): not on the default library path.
+readonly plugin_dir="/usr/lib/x86_64-linux-gnu/libddsc0debian"
+for p in auth crypto ac; do
+  [ -f "$plugin_dir/libdds_security_$p.so" ] ||
+    { echo "make_security: $plugin_dir/libdds_security_$p.so missing (package libddsc0debian)" >&2; exit 2; }
+done
+# Subject fields of every certificate; the permissions must quote the subject
+# exactly as openssl prints it with -nameopt RFC2253 (NOTES.md).
+readonly org="Swarm" country="GR"
+# Domain ids the swarm may use (the project's range) and the ddsperf domain.
+readonly max_domain_id=230
+readonly perf_domain_id=229
+
+mkdir -p "$out/ca" "$out/identities" "$out/config"
+out="$(cd "$out" && pwd)"
+chmod 700 "$out"
+ca_key="$out/ca/ca_key.pem"
+ca_cert="$out/ca/identity_ca.pem"
+
+openssl ecparam -name prime256v1 -genkey -noout -out "$ca_key" 2> /dev/null
+openssl req -x509 -new -key "$ca_key" -sha256 -days "$days" -subj "/C=$country/O=$org/CN=Swarm CA" \
+  -out "$ca_cert" 2> /dev/null
+
+identities=(simworld groundstation monitor perf)
+for id in $(seq 1 "$agents"); do identities+=("agent$id"); done
+
+for name in "${identities[@]}"; do
+  key="$out/identities/${name}_key.pem"
+  openssl ecparam -name prime256v1 -genkey -noout -out "$key" 2> /dev/null
+  openssl req -new -key "$key" -subj "/C=$country/O=$org/CN=$name" -out "$out/identities/$name.csr" 2> /dev/null
+  openssl x509 -req -in "$out/identities/$name.csr" -CA "$ca_cert" -CAkey "$ca_key" -CAcreateserial \
+    -sha256 -days "$days" -out "$out/identities/${name}_cert.pem" 2> /dev/null
+  rm -f "$out/identities/$name.csr"
+done
+chmod 600 "$out"/identities/*_key.pem "$ca_key"
+
+# --- governance ---------------------------------------------------------------
+cat > "$out/governance.xml" << EOF
+<?xml version="1.0" encoding="UTF-8"?>
+<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170801/omg_shared_ca_governance.xsd">
+  <domain_access_rules>
+    <domain_rule>
+      <domains><id_range><min>0</min><max>$max_domain_id</max></id_range></domains>
+      <allow_unauthenticated_participants>false</allow_unauthenticated_participants>
+      <enable_join_access_control>true</enable_join_access_control>
+      <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
+      <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
+      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <topic_access_rules>
+        <topic_rule>
+          <topic_expression>*</topic_expression>
+          <enable_discovery_protection>true</enable_discovery_protection>
+          <enable_liveliness_protection>true</enable_liveliness_protection>
+          <enable_read_access_control>true</enable_read_access_control>
+          <enable_write_access_control>true</enable_write_access_control>
+          <metadata_protection_kind>ENCRYPT</metadata_protection_kind>
+          <data_protection_kind>ENCRYPT</data_protection_kind>
+        </topic_rule>
+      </topic_access_rules>
+    </domain_rule>
+  </domain_access_rules>
+</dds>
+EOF
+
+# --- permissions ----------------------------------------------------------------
+not_before="$(date -u +%Y-%m-%dT%H:%M:%S)"
+not_after="$(date -u -d "+$days days" +%Y-%m-%dT%H:%M:%S)"
+topics_xml() {  # topics_xml TOPIC... -> <topics> element
+  local t s="<topics>"
+  for t in "$@"; do s+="<topic>$t</topic>"; done
+  echo "$s</topics>"
+}
+# grant NAME "PUBLISH TOPICS" "SUBSCRIBE TOPICS" [DOMAIN [PARTITION]]: without
+# a partition, only the default partition (the one the nodes use) is allowed.
+grant() {
+  local -  # the topic lists hold '*' patterns: no pathname expansion here
+  set -f
+  local name="$1" pub="$2" sub="$3" domains="<id_range><min>0</min><max>$max_domain_id</max></id_range>"
+  [ -n "${4:-}" ] && domains="<id>$4</id>"
+  local partitions=""
+  [ -n "${5:-}" ] && partitions="<partitions><partition>$5</partition></partitions>"
+  local subject
+  subject="$(openssl x509 -noout -subject -nameopt RFC2253 -in "$out/identities/${name}_cert.pem" | sed 's/^subject=//')"
+  echo "    <grant name=\"${name}_grant\">"
+  echo "      <subject_name>$subject</subject_name>"
+  echo "      <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>"
+  echo "      <allow_rule>"
+  echo "        <domains>$domains</domains>"
+  # shellcheck disable=SC2086  # topic lists are word lists on purpose
+  [ -n "$pub" ] && echo "        <publish>$(topics_xml $pub)$partitions</publish>"
+  # shellcheck disable=SC2086
+  [ -n "$sub" ] && echo "        <subscribe>$(topics_xml $sub)$partitions</subscribe>"
+  echo "      </allow_rule>"
+  echo "      <default>DENY</default>"
+  echo "    </grant>"
+}
+{
+  echo '<?xml version="1.0" encoding="UTF-8"?>'
+  echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"'
+  echo '     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170801/omg_shared_ca_permissions.xsd">'
+  echo '  <permissions>'
+  grant groundstation "gs/mission gs/command" "*"
+  grant simworld "sim/clock sim/state sim/depth sim/events" "sim/actuators swarm/heartbeat gs/command"
+  grant monitor "" "*"
+  grant perf "*" "*" "$perf_domain_id" "*"  # ddsperf uses a partition of its own
+  for id in $(seq 1 "$agents"); do
+    grant "agent$id" "swarm/* sim/actuators" "swarm/* sim/* gs/*"
+  done
+  echo '  </permissions>'
+  echo '</dds>'
+} > "$out/permissions.xml"
+
+for doc in governance permissions; do
+  openssl smime -sign -in "$out/$doc.xml" -text -out "$out/$doc.p7s" -signer "$ca_cert" -inkey "$ca_key"
+done
+
+# --- one Cyclone <Security> section per identity ------------------------------------
+for name in "${identities[@]}"; do
+  cat > "$out/config/$name.xml" << EOF
+<?xml version="1.0" encoding="UTF-8"?>
+<!-- DDS Security for identity '$name' (made by deploy/security/make_security.sh).
+     Append to CYCLONEDDS_URI after the network configuration. -->
+<CycloneDDS xmlns="https://cdds.io/config">
+  <Domain Id="any">
+    <Security>
+      <Authentication>
+        <Library path="$plugin_dir/libdds_security_auth.so" initFunction="init_authentication" finalizeFunction="finalize_authentication"/>
+        <IdentityCA>file:$ca_cert</IdentityCA>
+        <IdentityCertificate>file:$out/identities/${name}_cert.pem</IdentityCertificate>
+        <PrivateKey>file:$out/identities/${name}_key.pem</PrivateKey>
+      </Authentication>
+      <Cryptographic>
+        <Library path="$plugin_dir/libdds_security_crypto.so" initFunction="init_crypto" finalizeFunction="finalize_crypto"/>
+      </Cryptographic>
+      <AccessControl>
+        <Library path="$plugin_dir/libdds_security_ac.so" initFunction="init_access_control" finalizeFunction="finalize_access_control"/>
+        <PermissionsCA>file:$ca_cert</PermissionsCA>
+        <Governance>file:$out/governance.p7s</Governance>
+        <Permissions>file:$out/permissions.p7s</Permissions>
+      </AccessControl>
+    </Security>
+  </Domain>
+</CycloneDDS>
+EOF
+done
+echo "$agents" > "$out/agents"
+echo "make_security: CA, ${#identities[@]} identities, signed governance and permissions in $out"

@@ -1,0 +1,233 @@
+#include "monitor_node.hpp"
+
+#include <algorithm>
+
+#include "swarm/dds/convert.hpp"
+
+namespace swarm::monitor {
+namespace {
+
+// Longest single wait: the loop also polls the discovery readers, which are
+// not attached to the waitset, at least this often.
+constexpr std::chrono::milliseconds kMaxWaitSlice{100};
+
+dds::SampleLimits limits(const MonitorParams& p) {
+  dds::SampleLimits l;
+  l.max_uav_id = static_cast<uint16_t>(p.max_uav_id);
+  return l;
+}
+
+const char* command_name(swarm_msgs_CommandKind k) {
+  switch (k) {
+    case swarm_msgs_CMD_EXECUTE:
+      return "EXECUTE";
+    case swarm_msgs_CMD_ABORT:
+      return "ABORT";
+    case swarm_msgs_CMD_RETURN_HOME:
+      return "RETURN_HOME";
+    case swarm_msgs_CMD_LAND:
+      return "LAND";
+  }
+  return "UNKNOWN";
+}
+
+const char* shape_name(swarm_msgs_FormationShape s) {
+  switch (s) {
+    case swarm_msgs_SHAPE_POLYGON:
+      return "polygon";
+    case swarm_msgs_SHAPE_LINE:
+      return "line";
+    case swarm_msgs_SHAPE_WEDGE:
+      return "wedge";
+    case swarm_msgs_SHAPE_TETRAHEDRON:
+      return "tetrahedron";
+    case swarm_msgs_SHAPE_PRISM:
+      return "prism";
+    case swarm_msgs_SHAPE_CUSTOM:
+      return "custom";
+  }
+  return "unknown";
+}
+
+// The names the truth log uses (common/truthlog/README.md).
+const char* event_name(swarm_msgs_SimEventKind k) {
+  switch (k) {
+    case swarm_msgs_EVENT_COLLISION_OBSTACLE:
+      return "collision_obstacle";
+    case swarm_msgs_EVENT_COLLISION_UAV:
+      return "collision_uav";
+    case swarm_msgs_EVENT_COLLISION_GROUND:
+      return "collision_ground";
+    case swarm_msgs_EVENT_SPAWNED:
+      return "spawned";
+    case swarm_msgs_EVENT_LANDED:
+      return "landed";
+    case swarm_msgs_EVENT_FAILED:
+      return "failed";
+    case swarm_msgs_EVENT_CRASHED:
+      return "crashed";
+    case swarm_msgs_EVENT_SIM_END:
+      return "sim_end";
+  }
+  return "unknown";
+}
+
+MissionInput mission_input(const swarm_msgs_Mission& m) {
+  MissionInput in;
+  in.mission_id = m.mission_id;
+  in.central_uav_id = m.central_uav_id;
+  in.shape = shape_name(m.formation.shape);
+  in.scale_m = m.formation.scale;
+  in.cruise_speed_mps = m.cruise_speed;
+  in.flight_time_budget_s = m.flight_time_budget;
+  in.takeoff_duration_s = m.takeoff_duration;
+  for (uint32_t i = 0; i < m.waypoints._length; ++i) {
+    const swarm_msgs_Waypoint& w = m.waypoints._buffer[i];
+    in.waypoints.push_back(
+        {w.poi_id, dds::from_msg(w.position), w.planned_arrival, w.window_open, w.window_close});
+  }
+  for (uint32_t i = 0; i < m.formation.slots._length; ++i) {
+    const swarm_msgs_FormationSlot& s = m.formation.slots._buffer[i];
+    in.slots.push_back({s.uav_id, dds::from_msg(s.offset)});
+  }
+  return in;
+}
+
+bool install_listener(const dds::Participant& participant, ReaderStatusListener& listener) {
+  listener.attach(participant.handle());
+  return true;
+}
+
+template <class T>
+OwnReaderStatus own_status(const dds::Reader<T>& reader) {
+  OwnReaderStatus s;
+  s.topic = dds::TopicTraits<T>::kName;
+  s.rejected_samples = reader.rejects().total();
+  s.last_reject_reason = reader.rejects().last_reason();
+  read_reader_status(reader.handle(), s);
+  return s;
+}
+
+}  // namespace
+
+MonitorNode::MonitorNode(uint32_t domain_id, const MonitorParams& params, ShutdownSignal& shutdown)
+    : params_(params),
+      shutdown_(shutdown),
+      origin_(std::chrono::steady_clock::now()),
+      participant_(domain_id),
+      status_listener_installed_(install_listener(participant_, status_listener_)),
+      heartbeat_topic_(participant_),
+      odometry_topic_(participant_),
+      trajectory_topic_(participant_),
+      mission_topic_(participant_),
+      command_topic_(participant_),
+      clock_topic_(participant_),
+      events_topic_(participant_),
+      heartbeat_reader_(participant_, heartbeat_topic_, limits(params)),
+      odometry_reader_(participant_, odometry_topic_, limits(params)),
+      trajectory_reader_(participant_, trajectory_topic_, limits(params)),
+      mission_reader_(participant_, mission_topic_, limits(params)),
+      command_reader_(participant_, command_topic_, limits(params)),
+      clock_reader_(participant_, clock_topic_, limits(params)),
+      events_reader_(participant_, events_topic_, limits(params)),
+      participants_(participant_),
+      publications_(participant_, true),
+      subscriptions_(participant_, false),
+      wake_(participant_),
+      waitset_(participant_),
+      view_(params, domain_id, 0.0) {
+  waitset_.attach(heartbeat_reader_);
+  waitset_.attach(odometry_reader_);
+  waitset_.attach(trajectory_reader_);
+  waitset_.attach(mission_reader_);
+  waitset_.attach(command_reader_);
+  waitset_.attach(clock_reader_);
+  waitset_.attach(events_reader_);
+  waitset_.attach(wake_);
+  shutdown_.on_signal([this] { wake_.trigger(); });
+}
+
+double MonitorNode::now_s() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - origin_).count();
+}
+
+void MonitorNode::take_all() {
+  const double now = now_s();
+  // Loop-time calls: a failed take (negative code) skips this round; the
+  // next iteration tries again.
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
+    HeartbeatInput in;
+    in.uav_id = hb.uav_id;
+    in.seq = hb.seq;
+    in.stamp = hb.stamp;
+    in.state = dds::agent_state_name(hb.state);
+    in.is_central = hb.is_central;
+    in.mission_id = hb.mission_id;
+    in.flight_time_left_s = hb.flight_time_left;
+    in.last_tick = hb.last_tick;
+    in.writer_handle = info.publication_handle;
+    in.instance_handle = info.instance_handle;
+    view_.on_heartbeat(in, now);
+  });
+  odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
+    view_.on_odometry({o.uav_id, o.stamp, dds::from_msg(o.position), dds::from_msg(o.velocity)},
+                      now);
+  });
+  trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
+    view_.on_trajectory({t.uav_id, t.seq, t.start_time}, now);
+  });
+  mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
+    view_.on_mission(mission_input(m));
+  });
+  command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
+    view_.on_command({c.mission_id, command_name(c.kind), c.issue_time, c.effective_time, c.seq});
+  });
+  clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+    view_.on_clock({c.tick, c.sim_time, c.lockstep});
+  });
+  events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
+    view_.on_sim_event({event_name(e.kind), e.uav_id, e.stamp});
+  });
+  std::vector<LivelinessInput> liveliness;
+  std::vector<DeadlineMissInput> deadlines;
+  status_listener_.drain(heartbeat_reader_.handle(), liveliness, deadlines);
+  for (const LivelinessInput& l : liveliness) view_.on_liveliness(l);
+  for (const DeadlineMissInput& d : deadlines) view_.on_deadline_missed(d, now);
+  participants_.take([&](const ParticipantInput& p) { view_.on_participant(p); },
+                     [&](const std::string& guid) { view_.on_participant_gone(guid); });
+  // The DCPS* endpoints are the monitor's own built-in readers (local only).
+  auto endpoint_alive = [&](const EndpointInput& e) {
+    if (e.topic.rfind("DCPS", 0) != 0) view_.on_endpoint(e);
+  };
+  auto endpoint_gone = [&](const std::string& guid) { view_.on_endpoint_gone(guid); };
+  publications_.take(endpoint_alive, endpoint_gone);
+  subscriptions_.take(endpoint_alive, endpoint_gone);
+}
+
+void MonitorNode::wait_slice(double until_s) {
+  const auto left = std::chrono::duration<double>(std::max(0.0, until_s - now_s()));
+  const auto slice = std::min<std::chrono::nanoseconds>(
+      std::chrono::duration_cast<std::chrono::nanoseconds>(left), kMaxWaitSlice);
+  waitset_.wait(slice);
+  take_all();
+}
+
+void MonitorNode::collect_until(double until_s) {
+  take_all();
+  while (!shutdown_.requested() && now_s() < until_s) wait_slice(until_s);
+}
+
+void MonitorNode::collect_for_snapshot(double min_s, double max_s) {
+  collect_until(min_s);
+  while (!shutdown_.requested() && now_s() < max_s && !view_.complete()) wait_slice(max_s);
+}
+
+Snapshot MonitorNode::snapshot() {
+  view_.set_own_readers({own_status(heartbeat_reader_), own_status(odometry_reader_),
+                         own_status(trajectory_reader_), own_status(mission_reader_),
+                         own_status(command_reader_), own_status(clock_reader_),
+                         own_status(events_reader_)});
+  return view_.snapshot(now_s());
+}
+
+}  // namespace swarm::monitor
