@@ -2,23 +2,27 @@
 # database, swarm selection, cost tables, PC-TSP-TW solver on CBC).
 add_library(groundstation_core STATIC
   src/benchmark_io.cpp
+  src/clustering.cpp
   src/cost_tables.cpp
   src/dssr_bound.cpp
   src/fleet.cpp
   src/fleet_database.cpp
   src/heuristic.cpp
+  src/hierarchical_planner.cpp
   src/milp_solver.cpp
   src/planner.cpp
   src/planning_problem.cpp
   src/poi_csv.cpp
   src/poi_yaml.cpp
   src/reachability.cpp
+  src/route.cpp
   src/swarm_selection.cpp
   src/text_file.cpp
   src/tour_evaluation.cpp
+  src/tour_improvement.cpp
 )
 target_include_directories(groundstation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(groundstation_core
-  PUBLIC swarm_common Eigen3::Eigen
+  PUBLIC swarm_common Eigen3::Eigen spdlog::spdlog
   PRIVATE PkgConfig::CBC SQLite::SQLite3)
 swarm_target_settings(groundstation_core)

@@ -18,3 +18,7 @@ swarm_add_test(NAME test_gs_commands
 target_compile_definitions(test_gs_commands PRIVATE
   GS_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
   GS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/groundstation")
+swarm_add_test(NAME test_gs_hierarchical
+  SOURCES test_hierarchical.cpp
+  LIBS groundstation_core
+  LABELS unit)

@@ -99,6 +99,7 @@ class BruteForce {
 };
 
 struct RandomInstanceSpec {
+  int min_pois = 0;  // the POI count is uniform in [min_pois, max_pois]
   int max_pois = 8;
   double area_m = 100.0;         // square side [m]
   double horizon_s = 300.0;      // deadline - start [s]
@@ -109,7 +110,7 @@ struct RandomInstanceSpec {
 // propagation and the budget bind on some instances.
 inline PlanningProblem random_instance(std::uint64_t seed, const RandomInstanceSpec& spec) {
   std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<int> count(0, spec.max_pois);
+  std::uniform_int_distribution<int> count(spec.min_pois, spec.max_pois);
   const int n = count(rng) + 1;
   std::uniform_real_distribution<double> coord(0.0, spec.area_m);
   std::uniform_real_distribution<double> unit(0.0, 1.0);

@@ -3,6 +3,7 @@
 // message and never crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -106,24 +107,60 @@ TEST(PlanCommand, SolvesTheBenchmarkFormatsToTheirKnownOptima) {
 TEST(PlanCommand, BadInputsExitNonZeroWithOneMessage) {
   const std::string head =
       "home,0,0,0\narea,-1,-1,-1,50,50,50\nid,name,x,y,z,prize,window_open,window_close,service\n";
-  const std::pair<std::string, std::string> bad[] = {
-      {"close_before_open.csv", head + "1,a,1,1,1,1,30,20,0\n"},
-      {"negative_prize.csv", head + "1,a,1,1,1,-4,0,20,0\n"},
-      {"duplicate_id.csv", head + "1,a,1,1,1,1,0,20,0\n1,b,1,1,1,1,0,20,0\n"},
-      {"non_finite.csv", head + "1,a,1,inf,1,1,0,20,0\n"},
-      {"outside_area.csv", head + "1,a,1,1,80,1,0,20,0\n"},
-      {"garbage.yaml", "home: [0, 0\npois: ]\n"},
-      {"bad.dzn", "N = 3;\n"},
-      {"bad.txt", "not a toptw file\n"},
+  const std::string yaml_head =
+      "home: [0, 0, 0]\narea: {min: [-1, -1, -1], max: [50, 50, 50]}\npois:\n";
+  const std::string yaml_poi =
+      "  - {id: 1, name: a, position: [1, 1, 1], prize: 1, window_open_s: 0, "
+      "window_close_s: 20, service_s: 0}\n";
+  struct BadInput {
+    std::string name, text;
+    std::string line;   // the line the message must name ("" = not line-based)
+    std::string field;  // the field or key the message must name
   };
-  for (const auto& [name, text] : bad) {
-    SCOPED_TRACE(name);
+  const BadInput bad[] = {
+      {"close_before_open.csv", head + "1,a,1,1,1,1,30,20,0\n", "4", "window_close"},
+      {"negative_prize.csv", head + "1,a,1,1,1,-4,0,20,0\n", "4", "prize"},
+      {"duplicate_id.csv", head + "1,a,1,1,1,1,0,20,0\n1,b,1,1,1,1,0,20,0\n", "5", "id"},
+      {"non_finite.csv", head + "1,a,1,inf,1,1,0,20,0\n", "4", "y"},
+      {"outside_area.csv", head + "1,a,1,1,80,1,0,20,0\n", "4", "z"},
+      {"close_before_open.yaml",
+       yaml_head + "  - {id: 1, name: a, position: [1, 1, 1], prize: 1, window_open_s: 30, "
+                   "window_close_s: 20, service_s: 0}\n",
+       "4", "window_close_s"},
+      {"negative_prize.yaml",
+       yaml_head + "  - {id: 1, name: a, position: [1, 1, 1], prize: -4, window_open_s: 0, "
+                   "window_close_s: 20, service_s: 0}\n",
+       "4", "prize"},
+      {"duplicate_id.yaml", yaml_head + yaml_poi + yaml_poi, "5", "id"},
+      {"non_finite.yaml",
+       yaml_head + "  - {id: 1, name: a, position: [1, .inf, 1], prize: 1, window_open_s: 0, "
+                   "window_close_s: 20, service_s: 0}\n",
+       "4", "position"},
+      {"outside_area.yaml",
+       yaml_head + "  - {id: 1, name: a, position: [1, 1, 80], prize: 1, window_open_s: 0, "
+                   "window_close_s: 20, service_s: 0}\n",
+       "4", "position"},
+      {"garbage.yaml", "home: [0, 0\npois: ]\n", "", ""},
+      {"bad.dzn", "N = 3;\n", "", ""},
+      {"bad.txt", "not a toptw file\n", "1", ""},
+  };
+  for (const auto& input : bad) {
+    SCOPED_TRACE(input.name);
     PlanCommandOptions o;
-    o.file = write_temp(name, text);
+    o.file = write_temp(input.name, input.text);
     const CommandRun r = plan(o);
     EXPECT_EQ(r.code, kExitError);
     EXPECT_EQ(r.err.rfind("error: ", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     EXPECT_NE(r.err.find(o.file), std::string::npos) << r.err;
+    if (!input.line.empty()) {
+      // CSV: "file:4: field 'x' ..."; YAML: "file: key 'pois[0].x' (line 4)".
+      const std::regex line_named(":" + input.line + ":|line " + input.line + "\\b");
+      EXPECT_TRUE(std::regex_search(r.err, line_named)) << r.err;
+    }
+    if (!input.field.empty()) {
+      EXPECT_NE(r.err.find(input.field), std::string::npos) << r.err;
+    }
     EXPECT_TRUE(r.out.empty()) << r.out;
     std::filesystem::remove(o.file);
   }
@@ -139,6 +176,34 @@ TEST(PlanCommand, BadInputsExitNonZeroWithOneMessage) {
   o.cruise_speed_m_s = 2;
   o.time_limit_s = 0;
   EXPECT_EQ(plan(o).code, kExitError);
+}
+
+TEST(PlanCommand, MethodOptionForcesTheHierarchicalPath) {
+  const std::string file = kConfig + "/pois/example_mission.csv";
+  CommandRun r = cli({"plan", file, "--method", "hierarchical", "--log-level", "warn"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("method: hierarchical"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gap: "), std::string::npos) << r.out;
+  // The decomposed tour's travel time is not proven minimal.
+  EXPECT_NE(r.out.find("optimal: prize only"), std::string::npos) << r.out;
+  r = cli({"plan", file, "--method", "exact", "--json", "--log-level", "warn"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("\"optimal\": true"), std::string::npos) << r.out;
+  // auto with a threshold below the POI count decomposes.
+  r = cli({"plan", file, "--threshold", "2", "--log-level", "warn"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("method: hierarchical"), std::string::npos) << r.out;
+  // Progress goes to stderr through spdlog, never into the JSON on stdout.
+  r = cli({"plan", file, "--method", "hierarchical", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.rfind("{\"prize\": ", 0), 0u) << r.out;
+  EXPECT_NE(r.err.find("planner: hierarchical"), std::string::npos) << r.err;
+  r = cli({"plan", file, "--method", "fastest"});
+  EXPECT_EQ(r.code, kExitError);
+  EXPECT_NE(r.err.find("--method"), std::string::npos) << r.err;
+  r = cli({"plan", file, "--log-level", "loud"});
+  EXPECT_EQ(r.code, kExitError);
+  EXPECT_NE(r.err.find("loud"), std::string::npos) << r.err;
 }
 
 TEST(FleetCommand, ImportListAddSelectThroughTheCli) {

@@ -6,13 +6,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "swarm/metrics/deviation_series.hpp"
+
 namespace swarm::metrics {
 namespace {
-
-// Logs write times with 4 decimals; ticks are >= 1 ms apart.
-constexpr double kTimeQuantum = 1e-4;
-
-long long time_key(double t) { return std::llround(t / kTimeQuantum); }
 
 double parse_double(const std::string& s, const std::string& where) {
   try {
@@ -33,8 +30,10 @@ std::vector<ReferenceSample> read_reference_log(const std::string& path) {
   std::string line;
   std::getline(in, line);
   const std::string header =
-      "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,global_y,global_z";
-  if (line != header) throw std::runtime_error(path + ":1: unexpected header (want " + header + ")");
+      "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,global_y,global_"
+      "z";
+  if (line != header)
+    throw std::runtime_error(path + ":1: unexpected header (want " + header + ")");
   std::vector<ReferenceSample> out;
   int line_no = 1;
   while (std::getline(in, line)) {
@@ -44,7 +43,8 @@ std::vector<ReferenceSample> read_reference_log(const std::string& path) {
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) f.push_back(cell);
     const std::string where = path + ":" + std::to_string(line_no);
-    if (f.size() != 13) throw std::runtime_error(where + ": expected 13 fields, got " + std::to_string(f.size()));
+    if (f.size() != 13)
+      throw std::runtime_error(where + ": expected 13 fields, got " + std::to_string(f.size()));
     ReferenceSample r;
     r.time = parse_double(f[0], where);
     r.uav_id = static_cast<uint16_t>(parse_double(f[1], where));
@@ -61,12 +61,9 @@ std::vector<ReferenceSample> read_reference_log(const std::string& path) {
 MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
                                const std::map<uint16_t, std::vector<ReferenceSample>>& references,
                                uint16_t central_id) {
-  // Ground truth by (uav, time).
-  std::map<uint16_t, std::map<long long, Eigen::Vector3d>> position;
   std::map<uint16_t, double> path_length;
   std::map<uint16_t, Eigen::Vector3d> last;
   for (const truthlog::StateRecord& s : truth.states) {
-    position[s.uav_id][time_key(s.time)] = s.position;
     auto it = last.find(s.uav_id);
     if (it != last.end()) path_length[s.uav_id] += (s.position - it->second).norm();
     last[s.uav_id] = s.position;
@@ -75,54 +72,32 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
   for (const truthlog::EventRecord& e : truth.events) {
     if (e.kind.rfind("collision_", 0) == 0) ++m.collisions;
   }
-  // Global references by (uav, time), only on the route.
-  std::map<uint16_t, std::map<long long, Eigen::Vector3d>> global;
   bool any = false;
   for (const auto& [id, rows] : references) {
     for (const ReferenceSample& r : rows) {
       if (!r.global_valid) continue;
-      global[id][time_key(r.time)] = r.global;
       if (!any || r.time < m.route_start_s) m.route_start_s = r.time;
       if (!any || r.time > m.route_end_s) m.route_end_s = r.time;
       any = true;
     }
   }
-  const auto& central_global = global[central_id];
-  const auto& central_pos = position[central_id];
-  for (const auto& [id, rows] : references) {
+  for (const auto& [id, series] : deviation_series(truth, references, central_id)) {
     UavMetrics u;
     u.uav_id = id;
     u.central = id == central_id;
     u.path_length_m = path_length[id];
-    const auto& g = global[id];
-    const auto& p = position[id];
-    // d0: the distance of the two global references (constant along the
-    // route up to rounding; the median guards against the log's rounding).
-    std::vector<double> d0s;
-    for (const auto& [k, gi] : g) {
-      auto gc = central_global.find(k);
-      if (gc != central_global.end()) d0s.push_back((gi - gc->second).norm());
-    }
-    if (!d0s.empty()) {
-      std::nth_element(d0s.begin(), d0s.begin() + d0s.size() / 2, d0s.end());
-      u.desired_distance_m = d0s[d0s.size() / 2];
-    }
+    u.desired_distance_m = series.desired_distance_m;
     double form_sum = 0.0, traj_sum = 0.0;
-    std::size_t form_n = 0, traj_n = 0;
-    for (const auto& [k, gi] : g) {
-      auto pi = p.find(k);
-      if (pi == p.end()) continue;
-      const double traj = (gi - pi->second).norm();
-      traj_sum += traj;
-      u.traj_dev_max_m = std::max(u.traj_dev_max_m, traj);
-      ++traj_n;
-      auto pc = central_pos.find(k);
-      if (pc == central_pos.end() || !central_global.count(k)) continue;
-      const double form = std::abs((pi->second - pc->second).norm() - u.desired_distance_m);
-      form_sum += form;
-      u.formation_dev_max_m = std::max(u.formation_dev_max_m, form);
+    std::size_t form_n = 0;
+    for (const DeviationSample& s : series.samples) {
+      traj_sum += s.trajectory_m;
+      u.traj_dev_max_m = std::max(u.traj_dev_max_m, s.trajectory_m);
+      if (!s.has_formation) continue;
+      form_sum += s.formation_m;
+      u.formation_dev_max_m = std::max(u.formation_dev_max_m, s.formation_m);
       ++form_n;
     }
+    const std::size_t traj_n = series.samples.size();
     u.route_samples = traj_n;
     u.traj_dev_mean_m = traj_n ? traj_sum / static_cast<double>(traj_n) : 0.0;
     u.formation_dev_mean_m = form_n ? form_sum / static_cast<double>(form_n) : 0.0;

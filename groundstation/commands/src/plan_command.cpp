@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "swarm/common/logging.hpp"
 #include "swarm/groundstation/benchmark_io.hpp"
 #include "swarm/groundstation/commands.hpp"
 #include "swarm/groundstation/cost_tables.hpp"
@@ -78,10 +79,10 @@ void print_text(const PlanResult& r, std::ostream& out) {
   }
   std::snprintf(buf, sizeof buf,
                 "prize: %.6g\ntravel_time: %.6g s\nreturn_time: %.6g s\nbound: %.6g\n"
-                "optimal: %s\nseconds: %.3f\n",
-                r.prize, r.travel_time_s, r.return_time_s, r.prize_bound,
+                "gap: %.4g %%\noptimal: %s\nseconds: %.3f\n",
+                r.prize, r.travel_time_s, r.return_time_s, r.prize_bound, 100.0 * r.relative_gap,
                 r.optimal ? "yes" : (r.prize_optimal ? "prize only" : "no"), r.seconds);
-  out << buf;
+  out << buf << "method: " << r.method << "\n";
 }
 
 }  // namespace
@@ -111,12 +112,14 @@ int run_plan(const PlanCommandOptions& o, std::ostream& out, std::ostream& err) 
     if (!(o.relative_gap >= 0.0 && o.relative_gap <= 1.0)) {
       throw ConfigError("--gap must be in [0, 1]");
     }
-    const PlanningProblem problem = load_problem(o, format, out);
     PlannerParams params;
     params.time_limit_s = o.time_limit_s;
     params.relative_gap = o.relative_gap;
     params.minimize_travel_time = !o.prize_only;
+    params.method = parse_planning_method(o.method, "--method");
+    params.hierarchical_threshold_pois = o.hierarchical_threshold_pois;
     params.validate();
+    const PlanningProblem problem = load_problem(o, format, out);
     const PlanResult result = plan_tour(problem, params);
     if (o.json) {
       out << plan_result_json(result) << "\n";
@@ -140,6 +143,16 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_flag("--json", options->json, "print one JSON object");
   plan->add_flag("--tables", options->print_tables, "print the two cost tables");
   plan->add_flag("--prize-only", options->prize_only, "skip travel-time minimization");
+  plan->add_option("--method", options->method,
+                   "auto|exact|hierarchical (auto: hierarchical above --threshold POIs)")
+      ->capture_default_str();
+  plan->add_option("--threshold", options->hierarchical_threshold_pois,
+                   "POI count above which auto uses the hierarchical method")
+      ->capture_default_str();
+  auto log_level = std::make_shared<std::string>("info");
+  plan->add_option("--log-level", *log_level,
+                   std::string("planner progress on stderr: ") + log_level_names())
+      ->capture_default_str();
   auto* speed = plan->add_option("--cruise-speed", options->cruise_speed_m_s,
                                  "swarm cruise speed [m/s] (csv/yaml)");
   auto* budget = plan->add_option("--budget", options->flight_time_budget_s,
@@ -147,8 +160,18 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_option("--fleet-db", options->fleet_db, "select the swarm from this fleet database");
   plan->add_option("--formation-size", options->formation_size, "UAVs in the formation");
   plan->add_option("--sensors", options->sensors, "sensors the mission needs")->delimiter(',');
-  plan->callback([options, speed, budget, &exit_code] {
+  plan->callback([options, speed, budget, log_level, &exit_code] {
     options->envelope_given = speed->count() > 0 || budget->count() > 0;
+    try {
+      LoggingOptions logging;
+      logging.process_name = "groundstation-plan";
+      logging.level = *log_level;
+      setup_logging(logging);
+    } catch (const std::exception& e) {
+      std::cerr << "error: --log-level: " << e.what() << "\n";
+      exit_code = kExitError;
+      return;
+    }
     exit_code = run_plan(*options, std::cout, std::cerr);
   });
 }

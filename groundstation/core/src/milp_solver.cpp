@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "swarm/groundstation/tour_evaluation.hpp"
 
@@ -21,6 +22,9 @@ constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr double kBinaryThreshold = 0.5;
 // Relative slack on the phase-2 prize floor, absorbing LP round-off [-].
 constexpr double kPrizeFloorRelativeSlack = 1e-9;
+// Relative slack added to an LP bound so that the simplex's primal and dual
+// tolerances (1e-7) cannot make it cut off the true optimum [-].
+constexpr double kLpBoundRelativeSlack = 1e-7;
 // Big-M coefficients smaller than this are treated as non-binding [s].
 constexpr double kNegligibleBigMS = 1e-9;
 // CBC is given at least this much time for a phase, even when the budget is
@@ -355,12 +359,24 @@ MilpOutcome solve_milp(const PlanningProblem& problem, const Reachability& reach
   const TourEvaluation incumbent_eval = evaluate_tour(problem, incumbent);
   const std::vector<int> start = incumbent_eval.feasible ? incumbent : std::vector<int>{};
 
-  PhaseRequest prize_request;
-  prize_request.prize_cap = prize_cap;
-  prize_request.seconds = params.time_limit_s;
-  prize_request.relative_gap = params.relative_gap;
-  prize_request.log = params.log;
-  out.prize_phase = run_phase(problem, model, start, prize_request);
+  const double start_prize = incumbent_eval.feasible ? incumbent_eval.prize : 0.0;
+  if (prize_cap && !start.empty() &&
+      start_prize >= *prize_cap - kPrizeFloorRelativeSlack * std::max(1.0, *prize_cap)) {
+    // The incumbent already meets the external bound: phase 1 has nothing
+    // to prove, and CBC would only spend its presolve re-proving it.
+    out.prize_phase.has_solution = true;
+    out.prize_phase.tour = start;
+    out.prize_phase.objective = start_prize;
+    out.prize_phase.bound = start_prize;
+    out.prize_phase.proven_optimal = true;
+  } else {
+    PhaseRequest prize_request;
+    prize_request.prize_cap = prize_cap;
+    prize_request.seconds = params.time_limit_s;
+    prize_request.relative_gap = params.relative_gap;
+    prize_request.log = params.log;
+    out.prize_phase = run_phase(problem, model, start, prize_request);
+  }
   // Keep the better of CBC's tour and the incumbent.
   out.tour = start;
   double best_prize = incumbent_eval.feasible ? incumbent_eval.prize : 0.0;
@@ -391,6 +407,24 @@ MilpOutcome solve_milp(const PlanningProblem& problem, const Reachability& reach
   }
   out.travel_phase = travel;
   return out;
+}
+
+std::optional<double> lp_prize_bound(const PlanningProblem& problem, const Reachability& reach,
+                                     std::optional<double> prize_cap) {
+  bool any_prize = false;
+  for (int i = 1; i < problem.node_count(); ++i) {
+    any_prize = any_prize || (reach.reachable[i] && problem.prize[i] > 0.0);
+  }
+  if (!any_prize) return 0.0;
+  const OrienteeringModel model(problem, reach);
+  OsiClpSolverInterface solver;
+  model.load(solver, false, prize_cap, std::nullopt);
+  solver.messageHandler()->setLogLevel(0);
+  solver.initialSolve();
+  if (!solver.isProvenOptimal()) return std::nullopt;
+  // CBC minimizes the negated prize; the slack covers the LP's tolerances.
+  const double bound = -solver.getObjValue();
+  return bound + kLpBoundRelativeSlack * std::max(1.0, std::abs(bound));
 }
 
 }  // namespace swarm::groundstation

@@ -1,7 +1,11 @@
 #include "swarm/groundstation/planner.hpp"
 
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <map>
 #include <optional>
 #include <string>
 
@@ -16,6 +20,7 @@ namespace {
 // Upper limits accepted from configuration; beyond them a value is a typo.
 constexpr double kMaxTimeLimitS = 24.0 * 3600.0;  // one day [s]
 constexpr int kMaxHeuristicIterations = 10'000'000;
+constexpr int kMaxPoiThreshold = 1'000'000;
 
 PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
   PlanResult r;
@@ -32,12 +37,43 @@ PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
 
 }  // namespace
 
+double relative_prize_gap(double prize, double bound) {
+  return bound > 0.0 ? std::max(0.0, (bound - prize) / bound) : 0.0;
+}
+
+PlanningMethod parse_planning_method(const std::string& name, const std::string& what) {
+  if (name == "auto") return PlanningMethod::kAuto;
+  if (name == "exact") return PlanningMethod::kExact;
+  if (name == "hierarchical") return PlanningMethod::kHierarchical;
+  throw ConfigError(what + ": unknown planning method '" + name + "' (auto, exact, hierarchical)");
+}
+
+const char* planning_method_name(PlanningMethod method) {
+  switch (method) {
+    case PlanningMethod::kAuto:
+      return "auto";
+    case PlanningMethod::kExact:
+      return "exact";
+    case PlanningMethod::kHierarchical:
+      return "hierarchical";
+  }
+  return "auto";
+}
+
 void PlannerParams::load(const ConfigNode& node) {
   node.read("time_limit_s", time_limit_s, Bounds<double>{0.0, kMaxTimeLimitS});
   node.read("relative_gap", relative_gap, Bounds<double>{0.0, 1.0});
   node.read("minimize_travel_time", minimize_travel_time);
   node.read("solver_log", solver_log);
   node.read("use_dssr_bound", use_dssr_bound);
+  node.read_enum(
+      "method", method,
+      std::map<std::string, PlanningMethod>{{"auto", PlanningMethod::kAuto},
+                                            {"exact", PlanningMethod::kExact},
+                                            {"hierarchical", PlanningMethod::kHierarchical}});
+  node.read("hierarchical_threshold_pois", hierarchical_threshold_pois,
+            Bounds<int>{0, kMaxPoiThreshold});
+  node.read("progress_log", progress_log);
   if (auto h = node.optional_child("heuristic")) {
     h->read("iterations", heuristic.iterations, Bounds<int>{0, kMaxHeuristicIterations});
     h->read("max_no_improvement", heuristic.max_no_improvement,
@@ -47,6 +83,7 @@ void PlannerParams::load(const ConfigNode& node) {
     heuristic.seed = seed;
     h->reject_unknown_keys();
   }
+  if (auto h = node.optional_child("hierarchical")) hierarchical.load(*h);
   node.reject_unknown_keys();
   validate();
 }
@@ -56,11 +93,32 @@ void PlannerParams::validate() const {
   if (heuristic.max_no_improvement < 1) {
     throw ConfigError("planner: heuristic.max_no_improvement must be at least 1");
   }
+  if (hierarchical_threshold_pois < 0) {
+    throw ConfigError("planner: hierarchical_threshold_pois must be non-negative");
+  }
+  hierarchical.validate();
+}
+
+PlanningMethod resolve_method(const PlanningProblem& problem, const PlannerParams& params) {
+  if (params.method != PlanningMethod::kAuto) return params.method;
+  return problem.node_count() - 1 > params.hierarchical_threshold_pois
+             ? PlanningMethod::kHierarchical
+             : PlanningMethod::kExact;
 }
 
 PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params) {
+  return resolve_method(problem, params) == PlanningMethod::kHierarchical
+             ? plan_hierarchical(problem, params)
+             : plan_exact(problem, params);
+}
+
+PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& params) {
   const auto t0 = std::chrono::steady_clock::now();
   problem.check_consistent();
+  if (params.progress_log) {
+    spdlog::info("planner: exact method on {} POIs (time limit {} s)", problem.node_count() - 1,
+                 params.time_limit_s);
+  }
   const Reachability reach = analyse_reachability(problem);
   std::vector<int> incumbent = iterated_local_search(problem, reach, params.heuristic);
   // The DSSR relaxation bounds the prize (often proving the optimum); its
@@ -80,6 +138,10 @@ PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params
           dssr.critical_set_size,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - dssr_t0).count());
       method = buf;
+      if (params.progress_log) {
+        spdlog::info("planner: incumbent prize {}, DSSR bound {} ({})", dssr.best_prize,
+                     dssr.upper_bound, dssr.proven_optimal ? "proven" : "open");
+      }
     }
   }
   const double heuristic_s =
@@ -104,7 +166,8 @@ PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params
                 outcome.travel_phase
                     ? (std::to_string(outcome.travel_phase->seconds).substr(0, 6) + " s").c_str()
                     : "");
-  result.method = method + phases;
+  result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
+  result.method = "exact: " + method + phases;
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
 }

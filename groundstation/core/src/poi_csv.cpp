@@ -138,7 +138,14 @@ MissionInput parse_poi_csv(const std::string& text, const std::string& origin) {
       csv.fail(line, "window_close", "(" + f[7] + ") is before window_open (" + f[6] + ")");
     }
     if (mission.area && !mission.area->contains(poi.position)) {
-      csv.fail(line, "x",
+      // Name the first coordinate that leaves the area.
+      constexpr const char* kAxes[] = {"x", "y", "z"};
+      int axis = 0;
+      while (axis < 2 && poi.position[axis] >= mission.area->min[axis] &&
+             poi.position[axis] <= mission.area->max[axis]) {
+        ++axis;
+      }
+      csv.fail(line, kAxes[axis],
                "position (" + f[2] + ", " + f[3] + ", " + f[4] + ") lies outside the mission area");
     }
     mission.pois.push_back(poi);

@@ -29,8 +29,8 @@ struct ReferenceSample {
   std::string state;
   Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // executed reference
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
-  bool global_valid = false;                           // inside the route
-  Eigen::Vector3d global = Eigen::Vector3d::Zero();    // initial global reference
+  bool global_valid = false;                         // inside the route
+  Eigen::Vector3d global = Eigen::Vector3d::Zero();  // initial global reference
 };
 
 // Reads reference-<id>.csv; throws std::runtime_error naming file and line.

@@ -1,6 +1,8 @@
 // CLI11 subcommands of the `groundstation` executable that need no DDS:
 //   groundstation plan FILE [--format csv|yaml|toptw|tsptw-dzn] [--time-limit S]
 //                          [--gap G] [--json] [--tables] [--prize-only]
+//                          [--method auto|exact|hierarchical] [--threshold N]
+//                          [--log-level L]
 //                          [--cruise-speed V --budget S | --fleet-db DB
 //                           --formation-size N --sensors a,b]
 //   groundstation fleet [--db DB] import FILE.csv [--replace]
@@ -18,7 +20,8 @@
 //   return exit_code;
 // Every error (bad file, infeasible request) is printed on stderr as one
 // "error: ..." line and sets exit_code to 1; nothing is thrown out of a
-// command's callback.
+// command's callback. `plan` logs the planner's progress through spdlog on
+// stderr (stdout stays the result, e.g. the JSON object).
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -44,6 +47,8 @@ struct PlanCommandOptions {
   bool json = false;
   bool print_tables = false;
   bool prize_only = false;
+  std::string method = "auto";  // auto | exact | hierarchical
+  int hierarchical_threshold_pois = PlannerParams{}.hierarchical_threshold_pois;
   // Flight envelope for csv/yaml files: given directly, or selected from the
   // fleet database. Defaults suit a small multirotor swarm.
   double cruise_speed_m_s = 2.0;         // [m/s]

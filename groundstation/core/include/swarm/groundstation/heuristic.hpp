@@ -24,6 +24,12 @@ struct HeuristicParams {
 // evaluate_tour. Ranks tours by prize, then by lower flight time.
 std::vector<int> iterated_local_search(const PlanningProblem& problem, const Reachability& reach,
                                        const HeuristicParams& params);
+// The same search started from `initial` (node indices in visiting order);
+// an infeasible `initial` is replaced by the empty tour. The result is never
+// worse than `initial` when that is feasible.
+std::vector<int> iterated_local_search(const PlanningProblem& problem, const Reachability& reach,
+                                       const HeuristicParams& params,
+                                       const std::vector<int>& initial);
 
 // True when tour `a` (prize, flight time) is lexicographically better than `b`.
 bool lexicographically_better(double prize_a, double travel_a, double prize_b, double travel_b);

@@ -57,4 +57,12 @@ MilpOutcome solve_milp(const PlanningProblem& problem, const Reachability& reach
                        const std::vector<int>& incumbent, const MilpParams& params,
                        std::optional<double> prize_cap = std::nullopt);
 
+// The LP relaxation of the phase-1 model (Clp's simplex, no cuts, no
+// clock): a valid upper bound on the prize, used as the global bound of the
+// hierarchical planner on problems too large to solve exactly. With
+// `prize_cap` the cap row is part of the relaxation. nullopt when the LP does
+// not solve to optimality.
+std::optional<double> lp_prize_bound(const PlanningProblem& problem, const Reachability& reach,
+                                     std::optional<double> prize_cap = std::nullopt);
+
 }  // namespace swarm::groundstation

@@ -19,6 +19,8 @@ struct PlanResult {
   // the secondary objective.
   double travel_time_s = 0.0;
   double prize_bound = 0.0;  // proven upper bound on the prize [-]
+  // (prize_bound - prize) / prize_bound, 0 when the bound is 0 [-].
+  double relative_gap = 0.0;
   // True when the prize is proven maximal and, if the secondary objective
   // was requested, the travel time proven minimal among max-prize tours.
   bool optimal = false;

@@ -1,0 +1,34 @@
+// Formation and trajectory deviation of each UAV over time (DESIGN.md
+// "measured outcomes"): the samples that compute_metrics() averages, kept
+// for plots (formation deviation over time) and for checks.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "swarm/metrics/mission_metrics.hpp"
+#include "swarm/truthlog/records.hpp"
+
+namespace swarm::metrics {
+
+struct DeviationSample {
+  double time = 0.0;           // s, simulation time
+  double trajectory_m = 0.0;   // ||p_ref,i(t) - p_i(t)||
+  bool has_formation = false;  // the central UAV is on the route too
+  double formation_m = 0.0;    // | ||p_i - p_c|| - d0_i |
+};
+
+struct DeviationSeries {
+  double desired_distance_m = 0.0;       // d0_i: median distance of the two global references
+  std::vector<DeviationSample> samples;  // ascending time, route instants only
+};
+
+// One entry per UAV of `references`. Samples are instants on UAV i's route
+// (global_valid) for which the truth log holds p_i.
+std::map<uint16_t, DeviationSeries> deviation_series(
+    const truthlog::TruthLog& truth,
+    const std::map<uint16_t, std::vector<ReferenceSample>>& references, uint16_t central_id);
+
+}  // namespace swarm::metrics

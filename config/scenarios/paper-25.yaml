@@ -1,0 +1,77 @@
+# Size variant of paper.yaml: 25 UAVs in a 3D antiprism around the central UAV:
+# two regular 12-gons of 2.0 m edge (radius 3.86 m), 2.0 m apart vertically,
+# the lower one turned by half a step (d0 = 3.99 m). A flat 24-gon would be
+# 15 m wide; the antiprism keeps the swarm about as narrow as the
+# paper's. Not the built-in prism: its two polygons stand exactly above each
+# other, and the agents land vertically from their slots (stacked slots would
+# land on each other); here neighbouring ground projections are 1.01 m apart.
+# All 24 members spawn on one ring; 1.2 m spacing keeps it inside the
+# 5 m keep-out disc around home. Cruise altitude 3 m: the lower ring flies at
+# 2.00 m.
+# Same world family as paper.yaml (the forest is regenerated per run by
+# swarm-eval from ../worlds/paper_forest.gen.yaml), same POIs and settings.
+name: paper-25
+description: 25 UAVs, 3D antiprism (two 12-gons of 2.0 m edge, 2.0 m apart) around the central UAV, through the 110-cylinder forest
+world: ../worlds/paper_forest.yaml
+vehicle: ../vehicles/hummingbird.yaml
+
+swarm:
+  count: 25
+  central_id: 1
+  spawn_radius_m: 3.86
+  min_spawn_spacing_m: 1.2
+
+simworld:
+  mode: lockstep
+  max_duration_s: 600.0
+  progress_period_s: 10.0
+  lockstep:
+    answer_timeout_s: 2.0
+    startup_timeout_s: 300.0  # s wall: start-up of many agents on a loaded machine
+
+agent:
+  heartbeat_period_s: 0.2
+  input_timeout_s: 2.0
+
+groundstation:
+  ready_timeout_s: 300.0
+  execute_margin_s: 1.0
+  progress_period_s: 5.0
+
+mission:
+  mission_id: 1
+  cruise_speed_mps: 2.0
+  flight_time_budget_s: 900.0
+  takeoff_duration_s: 14.0  # s: members climb and move out to a ring up to 4.6 m wide
+  cruise_altitude_m: 3.0
+  formation:
+    shape: custom
+    edge_length_m: 1.0   # offsets below in metres
+    custom_offsets:
+      - {offset: [0.0, 0.0, 0.0]}
+      - {offset: [3.732051, 1.0, 1.0]}
+      - {offset: [2.732051, 2.732051, 1.0]}
+      - {offset: [1.0, 3.732051, 1.0]}
+      - {offset: [-1.0, 3.732051, 1.0]}
+      - {offset: [-2.732051, 2.732051, 1.0]}
+      - {offset: [-3.732051, 1.0, 1.0]}
+      - {offset: [-3.732051, -1.0, 1.0]}
+      - {offset: [-2.732051, -2.732051, 1.0]}
+      - {offset: [-1.0, -3.732051, 1.0]}
+      - {offset: [1.0, -3.732051, 1.0]}
+      - {offset: [2.732051, -2.732051, 1.0]}
+      - {offset: [3.732051, -1.0, 1.0]}
+      - {offset: [3.346065, 1.931852, -1.0]}
+      - {offset: [1.931852, 3.346065, -1.0]}
+      - {offset: [0.0, 3.863703, -1.0]}
+      - {offset: [-1.931852, 3.346065, -1.0]}
+      - {offset: [-3.346065, 1.931852, -1.0]}
+      - {offset: [-3.863703, 0.0, -1.0]}
+      - {offset: [-3.346065, -1.931852, -1.0]}
+      - {offset: [-1.931852, -3.346065, -1.0]}
+      - {offset: [0.0, -3.863703, -1.0]}
+      - {offset: [1.931852, -3.346065, -1.0]}
+      - {offset: [3.346065, -1.931852, -1.0]}
+      - {offset: [3.863703, 0.0, -1.0]}
+  poi_file: ../pois/paper_pois.csv
+  planner: {time_limit_s: 30.0}

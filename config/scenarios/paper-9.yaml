@@ -1,0 +1,40 @@
+# Size variant of paper.yaml: 9 UAVs, a regular octagon of 2.5 m edge around the
+# central UAV (d0 = 2.5 / (2 sin 22.5 deg) = 3.27 m).
+# Same world family as paper.yaml (the forest is regenerated per run by
+# swarm-eval from ../worlds/paper_forest.gen.yaml), same POIs and settings.
+name: paper-9
+description: 9 UAVs, octagon of 2.5 m edge around the central UAV, through the 110-cylinder forest
+world: ../worlds/paper_forest.yaml
+vehicle: ../vehicles/hummingbird.yaml
+
+swarm:
+  count: 9
+  central_id: 1
+  spawn_radius_m: 3.27
+
+simworld:
+  mode: lockstep
+  max_duration_s: 600.0
+  progress_period_s: 10.0
+  lockstep:
+    answer_timeout_s: 2.0
+    startup_timeout_s: 120.0
+
+agent:
+  heartbeat_period_s: 0.2
+  input_timeout_s: 2.0
+
+groundstation:
+  ready_timeout_s: 120.0
+  execute_margin_s: 1.0
+  progress_period_s: 5.0
+
+mission:
+  mission_id: 1
+  cruise_speed_mps: 2.0
+  flight_time_budget_s: 900.0
+  takeoff_duration_s: 8.0
+  cruise_altitude_m: 2.5
+  formation: {shape: polygon, edge_length_m: 2.5}
+  poi_file: ../pois/paper_pois.csv
+  planner: {time_limit_s: 30.0}

@@ -1,0 +1,65 @@
+// Everything the evaluation reads from one run directory (docs/logs.md) and
+// its scenario copy, loaded once for metrics and figures.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "swarm/agent/formation_shape.hpp"
+#include "swarm/eval/mission_report.hpp"
+#include "swarm/metrics/clearance.hpp"
+#include "swarm/metrics/mission_metrics.hpp"
+#include "swarm/metrics/replan_log.hpp"
+#include "swarm/simworld/world_spec.hpp"
+#include "swarm/truthlog/records.hpp"
+
+namespace swarm::eval {
+
+// One stop of the route, tour order (home excluded).
+struct RouteStop {
+  unsigned poi_id = 0;
+  std::string name;
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world
+  double prize = 0.0;
+  double window_open_s = 0.0;   // s, mission time
+  double window_close_s = 0.0;  // s
+};
+
+struct RunData {
+  std::string run_dir;
+  std::string scenario_file;
+  std::string world_file;  // absolute
+  uint16_t central_id = 1;
+  int swarm_size = 0;
+  double uav_radius_m = 0.3;  // m, vehicle body_radius_m
+  Eigen::Vector3d home = Eigen::Vector3d::Zero();
+  double cruise_altitude_m = 2.0;  // m above home at both ends of the route
+  agent::FormationSpec formation;
+  simworld::WorldSpec world;
+  truthlog::TruthLog truth;
+  std::map<uint16_t, std::vector<metrics::ReferenceSample>> references;
+  std::vector<metrics::ReplanLog> replan_logs;  // the planner-<id>.csv files that exist
+  std::optional<MissionReport> report;
+  // The tour: the report's POI order with positions from the POI file (or
+  // the scenario's hand-written waypoints); without a report, the POI file's
+  // order (the tour is unknown then).
+  std::vector<RouteStop> route;
+  std::vector<RouteStop> pois;  // every POI (or waypoint) of the mission, file order
+  bool route_from_report = false;
+  std::vector<std::string> warnings;  // unreadable optional files
+};
+
+// Throws (ConfigError, truthlog::TruthLogError, std::runtime_error) when the
+// scenario, the world or the truth log cannot be read: the run cannot be
+// evaluated then. Missing optional files (planner logs, report) become
+// warnings.
+RunData load_run(const std::string& run_dir, const std::string& scenario_file);
+
+// Cylinders and boxes of a world as the metrics' obstacle set.
+metrics::ObstacleSet obstacle_set(const simworld::WorldSpec& world);
+
+}  // namespace swarm::eval

@@ -1,0 +1,55 @@
+// Mean ± standard deviation over the runs, per UAV (the paper's Tables I
+// and II) and per run-level metric, and their text layout.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "swarm/eval/run_result.hpp"
+
+namespace swarm::eval {
+
+struct MeanStd {
+  double mean = 0.0;    // NaN when n == 0
+  double stddev = 0.0;  // sample standard deviation; NaN when n == 0
+  std::size_t n = 0;
+};
+
+MeanStd mean_std(const std::vector<double>& values);
+// "0.359 ± 0.021" (or "–" when n == 0); the ± part is left out for n == 1.
+std::string format_mean_std(const MeanStd& v, int digits);
+
+struct UavSummary {
+  uint16_t id = 0;
+  bool central = false;
+  MeanStd formation_dev_mean_m, formation_dev_mean_pct, formation_dev_max_m;
+  MeanStd traj_dev_mean_m, traj_dev_max_m, path_length_m, min_clearance_m;
+};
+
+// Counts over all runs; collisions and the worst clearance over the
+// evaluated runs (partial logs of failed runs included: a collision is a
+// collision); every mean ± std over the completed runs only.
+struct EvaluationSummary {
+  int runs = 0;
+  int completed = 0;
+  int evaluated = 0;
+  int collisions_total = 0;
+  int runs_with_collisions = 0;
+  double worst_min_clearance_m = 0.0;  // smallest over the runs (+inf: nothing to hit)
+  MeanStd min_clearance_m, coverage_efficiency, coverage_area_ratio, prize_collected, prize_planned,
+      pois_in_window, pois_planned, completion_time_s, real_time_factor, sim_time_s,
+      replan_median_ms, replan_p99_ms, replan_count;
+  std::vector<UavSummary> uavs;  // ascending id
+};
+
+EvaluationSummary summarize(const std::vector<RunResult>& runs);
+
+// The report body (Markdown): Table I and Table II in the paper's layout
+// (one column per UAV, mean ± std over the runs; with the paper's values
+// beside them for a 5-UAV swarm), the run-level metrics and one line per run.
+std::string render_report(const std::string& scenario_name, const EvaluationSummary& summary,
+                          const std::vector<RunResult>& runs);
+
+}  // namespace swarm::eval

@@ -1,0 +1,91 @@
+#include <cmath>
+#include <exception>
+
+#include "swarm/eval/run_coverage.hpp"
+#include "swarm/eval/run_data.hpp"
+#include "swarm/eval/run_result.hpp"
+#include "swarm/metrics/clearance.hpp"
+#include "swarm/metrics/mission_events.hpp"
+
+namespace swarm::eval {
+
+RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
+                       const std::string& scenario_file, const LaunchOutcome& launch,
+                       const EvaluationParams& params) {
+  RunResult r;
+  r.index = index;
+  r.seed = seed;
+  r.run_dir = run_dir;
+  r.launch = launch;
+  std::string why_not;
+  if (!launch.started) {
+    why_not = "not started: " + launch.error;
+  } else if (launch.timed_out) {
+    why_not = "timed out after " + std::to_string(static_cast<int>(launch.wall_s)) + " s wall";
+  } else if (!launch.error.empty()) {
+    why_not = launch.error;  // e.g. interrupted by the user
+  } else if (launch.exit_code != 0) {
+    why_not = "launcher exit code " + std::to_string(launch.exit_code);
+  }
+  try {
+    const RunData run = load_run(run_dir, scenario_file);
+    r.warnings = run.warnings;
+    r.world_file = run.world_file;
+    const metrics::MissionMetrics deviation =
+        metrics::compute_metrics(run.truth, run.references, run.central_id);
+    const metrics::MissionEvents events = metrics::mission_events(run.truth);
+    const metrics::ClearanceResult clearance =
+        metrics::compute_clearance(run.truth, obstacle_set(run.world), run.uav_radius_m);
+    const RunCoverage coverage =
+        compute_coverage(run, params.footprint_radius_m, params.raster_resolution_m);
+    r.sim_time_s = events.sim_end_s;
+    r.real_time_factor = launch.wall_s > 0.0 ? events.sim_end_s / launch.wall_s : 0.0;
+    r.collisions = events.collisions();
+    r.collisions_obstacle = events.collisions_obstacle;
+    r.collisions_uav = events.collisions_uav;
+    r.collisions_ground = events.collisions_ground;
+    r.min_clearance_m = clearance.min_clearance_m();
+    r.min_obstacle_clearance_m = clearance.min_obstacle_clearance_m;
+    r.min_uav_clearance_m = clearance.min_uav_clearance_m;
+    r.min_obstacle_time_s = clearance.obstacle_time_s;
+    r.min_obstacle_uav_id = clearance.obstacle_uav_id;
+    r.min_obstacle_index = clearance.obstacle_index;
+    r.min_uav_time_s = clearance.uav_time_s;
+    r.min_uav_pair_first = clearance.uav_pair_first;
+    r.min_uav_pair_second = clearance.uav_pair_second;
+    r.coverage_efficiency = coverage.result.efficiency;
+    r.coverage_area_ratio = coverage.result.area_ratio;
+    r.completion_time_s = events.completion_time_s;
+    r.route_start_s = deviation.route_start_s;
+    r.route_end_s = deviation.route_end_s;
+    r.replan = metrics::replan_stats(run.replan_logs);
+    if (run.report) {
+      r.mission_outcome = run.report->outcome;
+      r.prize_collected = run.report->prize_collected();
+      r.prize_planned = run.report->prize_planned();
+      r.pois_in_window = run.report->pois_in_window();
+      r.pois_planned = static_cast<int>(run.report->pois.size());
+    }
+    for (const metrics::UavMetrics& u : deviation.uavs) {
+      UavResult ur;
+      ur.deviation = u;
+      auto it = clearance.per_uav_min_m.find(u.uav_id);
+      ur.min_clearance_m =
+          it != clearance.per_uav_min_m.end() ? it->second : metrics::ClearanceResult::kNone;
+      r.uavs.push_back(ur);
+    }
+    r.evaluated = !deviation.uavs.empty();
+    if (!r.evaluated && why_not.empty()) why_not = "no reference logs to evaluate";
+    if (why_not.empty() && r.mission_outcome != "completed") {
+      why_not = r.mission_outcome.empty() ? "no mission report" : "mission " + r.mission_outcome;
+    }
+  } catch (const std::exception& e) {
+    r.evaluated = false;
+    why_not += (why_not.empty() ? "" : "; ") + std::string("logs not evaluable: ") + e.what();
+  }
+  r.completed = why_not.empty();
+  r.failure = why_not;
+  return r;
+}
+
+}  // namespace swarm::eval

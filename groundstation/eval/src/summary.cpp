@@ -1,0 +1,215 @@
+#include "swarm/eval/summary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include "swarm/metrics/statistics.hpp"
+
+namespace swarm::eval {
+namespace {
+
+// The paper's Table I and II (UAV 1..5), for the 5-UAV reference scenario.
+constexpr double kPaperFormationMean_m[5] = {0.000, 0.359, 0.423, 0.327, 0.363};
+constexpr double kPaperFormationMean_pct[5] = {0.0, 12.7, 14.9, 11.6, 12.8};
+constexpr double kPaperFormationMax_m[5] = {0.000, 2.558, 3.294, 1.590, 2.053};
+constexpr double kPaperTrajectoryMean_m[5] = {0.121, 0.188, 0.157, 0.153, 0.134};
+constexpr double kPaperTrajectoryMax_m[5] = {1.427, 1.364, 1.333, 1.127, 1.074};
+constexpr std::size_t kPaperSwarmSize = 5;
+
+std::string fixed(double v, int digits) {
+  if (!std::isfinite(v)) return std::isinf(v) ? "inf" : "–";
+  char b[48];
+  std::snprintf(b, sizeof(b), "%.*f", digits, v);
+  return b;
+}
+
+}  // namespace
+
+MeanStd mean_std(const std::vector<double>& values) {
+  MeanStd m;
+  m.n = values.size();
+  m.mean = metrics::mean(values);
+  m.stddev = metrics::sample_stddev(values);
+  return m;
+}
+
+std::string format_mean_std(const MeanStd& v, int digits) {
+  if (v.n == 0) return "–";
+  if (v.n == 1) return fixed(v.mean, digits);
+  return fixed(v.mean, digits) + " ± " + fixed(v.stddev, digits);
+}
+
+EvaluationSummary summarize(const std::vector<RunResult>& runs) {
+  EvaluationSummary s;
+  s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
+  std::vector<double> clearance, coverage, ratio, prize, prize_planned, pois, pois_planned,
+      completion, rtf, sim, replan_median, replan_p99, replan_count;
+  struct PerUav {
+    bool central = false;
+    std::vector<double> fm, fp, fx, tm, tx, pl, mc;
+  };
+  std::map<uint16_t, PerUav> per_uav;
+  for (const RunResult& r : runs) {
+    ++s.runs;
+    s.completed += r.completed ? 1 : 0;
+    if (!r.evaluated) continue;
+    ++s.evaluated;
+    s.collisions_total += r.collisions;
+    s.runs_with_collisions += r.collisions > 0 ? 1 : 0;
+    s.worst_min_clearance_m = std::min(s.worst_min_clearance_m, r.min_clearance_m);
+    // Means over the completed runs only: a timed-out or crashed run's
+    // partial logs would bias the tables (its row in "Runs" still shows it).
+    if (!r.completed) continue;
+    if (std::isfinite(r.min_clearance_m)) clearance.push_back(r.min_clearance_m);
+    coverage.push_back(r.coverage_efficiency);
+    ratio.push_back(r.coverage_area_ratio);
+    prize.push_back(r.prize_collected);
+    prize_planned.push_back(r.prize_planned);
+    pois.push_back(r.pois_in_window);
+    pois_planned.push_back(r.pois_planned);
+    if (r.completion_time_s) completion.push_back(*r.completion_time_s);
+    rtf.push_back(r.real_time_factor);
+    sim.push_back(r.sim_time_s);
+    replan_count.push_back(static_cast<double>(r.replan.count));
+    if (r.replan.count > 0) {
+      replan_median.push_back(r.replan.median_ms);
+      replan_p99.push_back(r.replan.p99_ms);
+    }
+    for (const UavResult& u : r.uavs) {
+      PerUav& p = per_uav[u.deviation.uav_id];
+      p.central = u.deviation.central;
+      p.fm.push_back(u.deviation.formation_dev_mean_m);
+      p.fp.push_back(u.deviation.formation_dev_mean_pct);
+      p.fx.push_back(u.deviation.formation_dev_max_m);
+      p.tm.push_back(u.deviation.traj_dev_mean_m);
+      p.tx.push_back(u.deviation.traj_dev_max_m);
+      p.pl.push_back(u.deviation.path_length_m);
+      if (std::isfinite(u.min_clearance_m)) p.mc.push_back(u.min_clearance_m);
+    }
+  }
+  s.min_clearance_m = mean_std(clearance);
+  s.coverage_efficiency = mean_std(coverage);
+  s.coverage_area_ratio = mean_std(ratio);
+  s.prize_collected = mean_std(prize);
+  s.prize_planned = mean_std(prize_planned);
+  s.pois_in_window = mean_std(pois);
+  s.pois_planned = mean_std(pois_planned);
+  s.completion_time_s = mean_std(completion);
+  s.real_time_factor = mean_std(rtf);
+  s.sim_time_s = mean_std(sim);
+  s.replan_median_ms = mean_std(replan_median);
+  s.replan_p99_ms = mean_std(replan_p99);
+  s.replan_count = mean_std(replan_count);
+  for (const auto& [id, p] : per_uav) {
+    UavSummary u;
+    u.id = id;
+    u.central = p.central;
+    u.formation_dev_mean_m = mean_std(p.fm);
+    u.formation_dev_mean_pct = mean_std(p.fp);
+    u.formation_dev_max_m = mean_std(p.fx);
+    u.traj_dev_mean_m = mean_std(p.tm);
+    u.traj_dev_max_m = mean_std(p.tx);
+    u.path_length_m = mean_std(p.pl);
+    u.min_clearance_m = mean_std(p.mc);
+    s.uavs.push_back(u);
+  }
+  return s;
+}
+
+std::string render_report(const std::string& scenario_name, const EvaluationSummary& s,
+                          const std::vector<RunResult>& runs) {
+  std::ostringstream out;
+  const bool paper = s.uavs.size() == kPaperSwarmSize;
+  auto header = [&]() {
+    out << "| Drone |";
+    for (const UavSummary& u : s.uavs)
+      out << " UAV " << u.id << (u.central ? " (central)" : "") << " |";
+    out << "\n|---|";
+    for (std::size_t i = 0; i < s.uavs.size(); ++i) out << "---|";
+    out << "\n";
+  };
+  auto row = [&](const char* label, auto field, int digits) {
+    out << "| " << label << " |";
+    for (const UavSummary& u : s.uavs) out << " " << format_mean_std(field(u), digits) << " |";
+    out << "\n";
+  };
+  auto paper_row = [&](const char* label, const double(&values)[5], int digits) {
+    if (!paper) return;
+    out << "| " << label << " |";
+    for (std::size_t i = 0; i < kPaperSwarmSize; ++i)
+      out << " " << fixed(values[i], digits) << " |";
+    out << "\n";
+  };
+  out << "# swarm-eval: scenario " << scenario_name << "\n\n";
+  out << "Runs: " << s.runs << ", completed: " << s.completed << ", evaluated: " << s.evaluated
+      << ". Tables: mean ± std over the " << s.completed
+      << " completed runs; collisions and the worst clearance over every evaluated run.\n\n";
+  out << "## Table I: formation deviation (paper Eq. 7)\n\n";
+  header();
+  row(
+      "Mean (m)", [](const UavSummary& u) { return u.formation_dev_mean_m; }, 3);
+  row(
+      "Mean (%)", [](const UavSummary& u) { return u.formation_dev_mean_pct; }, 1);
+  row(
+      "Max (m)", [](const UavSummary& u) { return u.formation_dev_max_m; }, 3);
+  paper_row("Paper mean (m)", kPaperFormationMean_m, 3);
+  paper_row("Paper mean (%)", kPaperFormationMean_pct, 1);
+  paper_row("Paper max (m)", kPaperFormationMax_m, 3);
+  out << "\n## Table II: trajectory deviation (paper Eq. 8)\n\n";
+  header();
+  row(
+      "Mean (m)", [](const UavSummary& u) { return u.traj_dev_mean_m; }, 3);
+  row(
+      "Max (m)", [](const UavSummary& u) { return u.traj_dev_max_m; }, 3);
+  paper_row("Paper mean (m)", kPaperTrajectoryMean_m, 3);
+  paper_row("Paper max (m)", kPaperTrajectoryMax_m, 3);
+  out << "\n## Per UAV\n\n";
+  header();
+  row(
+      "Path length (m)", [](const UavSummary& u) { return u.path_length_m; }, 1);
+  row(
+      "Min clearance (m)", [](const UavSummary& u) { return u.min_clearance_m; }, 3);
+  out << "\n## Mission\n\n| metric | mean ± std |\n|---|---|\n";
+  out << "| collisions (total over runs) | " << s.collisions_total << " (in "
+      << s.runs_with_collisions << " runs) |\n";
+  out << "| min clearance, worst run (m) | " << fixed(s.worst_min_clearance_m, 3) << " |\n";
+  out << "| min clearance (m) | " << format_mean_std(s.min_clearance_m, 3) << " |\n";
+  out << "| coverage efficiency (%) | "
+      << format_mean_std({100.0 * s.coverage_efficiency.mean, 100.0 * s.coverage_efficiency.stddev,
+                          s.coverage_efficiency.n},
+                         1)
+      << " |\n";
+  out << "| covered area / straight-line area | " << format_mean_std(s.coverage_area_ratio, 3)
+      << " |\n";
+  out << "| prize collected (of planned) | " << format_mean_std(s.prize_collected, 1) << " (of "
+      << format_mean_std(s.prize_planned, 1) << ") |\n";
+  out << "| POIs in window (of planned) | " << format_mean_std(s.pois_in_window, 1) << " (of "
+      << format_mean_std(s.pois_planned, 1) << ") |\n";
+  out << "| completion time (s) | " << format_mean_std(s.completion_time_s, 1) << " |\n";
+  out << "| simulated time (s) | " << format_mean_std(s.sim_time_s, 1) << " |\n";
+  out << "| real-time factor (sim s / wall s) | " << format_mean_std(s.real_time_factor, 2)
+      << " |\n";
+  out << "| replans per run | " << format_mean_std(s.replan_count, 0) << " |\n";
+  out << "| replan median (ms) | " << format_mean_std(s.replan_median_ms, 2) << " |\n";
+  out << "| replan p99 (ms) | " << format_mean_std(s.replan_p99_ms, 2) << " |\n";
+  out << "\n## Runs\n\n| run | seed | completed | collisions | min clearance (m) | coverage (%) | "
+         "prize | sim s | RTF | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const RunResult& r : runs) {
+    out << "| " << r.index << " | " << r.seed << " | " << (r.completed ? "yes" : "NO") << " | ";
+    if (r.evaluated) {
+      out << r.collisions << " | " << fixed(r.min_clearance_m, 3) << " | "
+          << fixed(100.0 * r.coverage_efficiency, 1) << " | " << fixed(r.prize_collected, 1)
+          << " | " << fixed(r.sim_time_s, 1) << " | " << fixed(r.real_time_factor, 2) << " | ";
+    } else {
+      out << "– | – | – | – | – | – | ";
+    }
+    out << r.failure << " |\n";
+  }
+  return out.str();
+}
+
+}  // namespace swarm::eval
