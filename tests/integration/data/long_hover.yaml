@@ -15,3 +15,9 @@ mission:
   formation: {shape: polygon, edge_length_m: 4.0}
   waypoints:
     - {position: [6.0, 0.0, 2.0], service_time_s: 2000.0}
+agent:
+  # Longer than simworld's answer timeout: a killed agent stalls the lockstep
+  # for answer_timeout_s, and the survivors must not take that for a lost
+  # simulator (FAILSAFE, landing, end of mission) before simworld declares
+  # the dead agent failed and steps on.
+  input_timeout_s: 5.0
