@@ -24,10 +24,14 @@ swarm_msgs_AgentState to_msg(MissionState s) {
 
 std::optional<MissionCommand> command_from_msg(swarm_msgs_CommandKind k) {
   switch (k) {
-    case swarm_msgs_CMD_EXECUTE: return MissionCommand::kExecute;
-    case swarm_msgs_CMD_ABORT: return MissionCommand::kAbort;
-    case swarm_msgs_CMD_RETURN_HOME: return MissionCommand::kReturnHome;
-    case swarm_msgs_CMD_LAND: return MissionCommand::kLand;
+    case swarm_msgs_CMD_EXECUTE:
+      return MissionCommand::kExecute;
+    case swarm_msgs_CMD_ABORT:
+      return MissionCommand::kAbort;
+    case swarm_msgs_CMD_RETURN_HOME:
+      return MissionCommand::kReturnHome;
+    case swarm_msgs_CMD_LAND:
+      return MissionCommand::kLand;
   }
   return std::nullopt;
 }
@@ -67,7 +71,8 @@ void AgentNodeParams::load(const ConfigNode& node) {
   node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
   node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
   node.read("peer_mask_radius_m", peer_mask_radius_m, Bounds<double>{0.0, 10.0});
-  node.read_enum("estimation", estimation, {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
+  node.read_enum("estimation", estimation,
+                 {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
   if (auto c = node.optional_child("flight")) flight.load(*c);
   if (auto c = node.optional_child("flight_manager")) flight_manager.load(*c);
   if (auto c = node.optional_child("local_map")) local_map.load(*c);
@@ -98,14 +103,16 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       mission_topic_(participant_),
       command_topic_(participant_),
       clock_reader_(participant_, clock_topic_, dds::swarm_limits(scenario.swarm().count)),
-      state_reader_(participant_, state_topic_,
-                    lockstep ? dds::QosProfile::kSimStateLockstep : dds::QosProfile::kSimStateRealtime,
-                    dds::swarm_limits(scenario.swarm().count)),
+      state_reader_(
+          participant_, state_topic_,
+          lockstep ? dds::QosProfile::kSimStateLockstep : dds::QosProfile::kSimStateRealtime,
+          dds::swarm_limits(scenario.swarm().count)),
       depth_reader_(participant_, depth_topic_,
                     lockstep ? dds::QosProfile::kDepthLockstep : dds::QosProfile::kDepth,
                     dds::swarm_limits(scenario.swarm().count)),
       events_reader_(participant_, events_topic_, dds::swarm_limits(scenario.swarm().count)),
-      trajectory_reader_(participant_, trajectory_topic_, dds::swarm_limits(scenario.swarm().count)),
+      trajectory_reader_(participant_, trajectory_topic_,
+                         dds::swarm_limits(scenario.swarm().count)),
       mission_reader_(participant_, mission_topic_, dds::swarm_limits(scenario.swarm().count)),
       command_reader_(participant_, command_topic_, dds::swarm_limits(scenario.swarm().count)),
       actuators_writer_(participant_, actuators_topic_),
@@ -126,13 +133,16 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
   }
   if (!files.reference_log.empty()) {
     reference_log_.open(files.reference_log);
-    if (!reference_log_) throw ConfigError("cannot write the reference log '" + files.reference_log + "'");
+    if (!reference_log_)
+      throw ConfigError("cannot write the reference log '" + files.reference_log + "'");
     // Format: docs/logs.md. One row per answered tick.
-    reference_log_ << "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,global_y,global_z\n";
+    reference_log_ << "time,uav_id,state,ref_x,ref_y,ref_z,est_x,est_y,est_z,global_valid,global_x,"
+                      "global_y,global_z\n";
   }
   if (!files.planner_log.empty()) {
     planner_log_.open(files.planner_log);
-    if (!planner_log_) throw ConfigError("cannot write the planner log '" + files.planner_log + "'");
+    if (!planner_log_)
+      throw ConfigError("cannot write the planner log '" + files.planner_log + "'");
     // Format: docs/logs.md. One row per replan.
     planner_log_ << "time,solve_ms,status,iterations,trigger\n";
   }
@@ -240,7 +250,8 @@ void AgentNode::take_inputs() {
   clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
     if (c.tick <= answered_tick_ || (pending_tick_ && c.tick <= pending_tick_->tick)) return;
     Tick t{c.tick, c.sim_time, c.dt, static_cast<bool>(c.lockstep), {}};
-    for (uint32_t i = 0; i < c.live._length; ++i) t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
+    for (uint32_t i = 0; i < c.live._length; ++i)
+      t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
     pending_tick_ = std::move(t);
     last_input_wall_ = wall_now();
   });
@@ -293,26 +304,29 @@ std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick)
   return out;
 }
 
-void AgentNode::integrate_depth(const Tick& tick, const std::vector<planner::PeerTrajectory>& peers) {
+void AgentNode::integrate_depth(const Tick& tick,
+                                const std::vector<planner::PeerTrajectory>& peers) {
   if (!pending_depth_) return;
   perception::DepthImage img = std::move(*pending_depth_);
   pending_depth_.reset();
   // Before the route the peers have no broadcast plans to mask them with,
   // and the area around home is kept free of obstacles; map from EXECUTING on.
   const MissionState st = fsm_.state();
-  if (st == MissionState::kBoot || st == MissionState::kReady || st == MissionState::kMissionReceived ||
-      st == MissionState::kTakeoff || st == MissionState::kLanded) {
+  if (st == MissionState::kBoot || st == MissionState::kReady ||
+      st == MissionState::kMissionReceived || st == MissionState::kTakeoff ||
+      st == MissionState::kLanded) {
     return;
   }
   std::vector<Eigen::Vector3d> centres;
-  for (const planner::PeerTrajectory& p : peers) centres.push_back(p.spline.evaluate(img.stamp_s, 0));
+  for (const planner::PeerTrajectory& p : peers)
+    centres.push_back(p.spline.evaluate(img.stamp_s, 0));
   const int masked = perception::mask_spheres(img, centres, params_.peer_mask_radius_m);
   if (spdlog::should_log(spdlog::level::debug)) {
     // Diagnostics for lockstep reproducibility: what entered the map.
     uint64_t sum = 0;
     for (uint16_t d : img.depth_mm) sum = sum * 31 + d;
-    spdlog::debug("agent {}: tick {} depth stamp {:.3f} hash {} masked {}", id_, tick.tick, img.stamp_s,
-                  sum, masked);
+    spdlog::debug("agent {}: tick {} depth stamp {:.3f} hash {} masked {}", id_, tick.tick,
+                  img.stamp_s, sum, masked);
   }
   const perception::FrameUpdate u = local_map_.integrate_frame(img);
   if (u.ok) {
@@ -334,7 +348,8 @@ void AgentNode::publish_trajectory(const bspline::UniformBSpline& spline) {
   t.start_time = msg.start_time_s;
   t.knot_interval = msg.knot_interval_s;
   t.degree = msg.degree;
-  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()), cps.data(), false};
+  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()),
+                      cps.data(), false};
   if (const dds_return_t rc = trajectory_writer_.write(t); rc < 0) {
     spdlog::error("agent {}: writing swarm/trajectory failed: {}", id_, dds::retcode_text(rc));
   }
@@ -347,8 +362,9 @@ void AgentNode::handle_mission_preparation() {
     if (auto* prepared = std::get_if<PreparedMission>(&result)) {
       const uint32_t id = prepared->plan.mission_id;
       if (fsm_.on_mission(id)) {
-        spdlog::info("agent {}: mission {} ready: {} waypoints, route ends at t={:.1f} s (mission time)",
-                     id_, id, prepared->plan.waypoints.size(), prepared->central.trajectory.end_time());
+        spdlog::info(
+            "agent {}: mission {} ready: {} waypoints, route ends at t={:.1f} s (mission time)",
+            id_, id, prepared->plan.waypoints.size(), prepared->central.trajectory.end_time());
         mission_ = prepared->plan;
         flight_.set_mission(std::move(*prepared));
         transition_log("mission");
@@ -362,17 +378,18 @@ void AgentNode::handle_mission_preparation() {
     return;
   }
   if (!offered_mission_ || !have_state_) return;
-  const bool can_take = fsm_.state() == MissionState::kReady ||
-                        fsm_.state() == MissionState::kMissionReceived;
+  const bool can_take =
+      fsm_.state() == MissionState::kReady || fsm_.state() == MissionState::kMissionReceived;
   const uint32_t id = offered_mission_->mission_id;
   if (!can_take || id == fsm_.mission_id() || id == rejected_mission_id_) {
     offered_mission_.reset();
     return;
   }
   preparing_id_ = id;
-  spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id, offered_mission_->waypoints.size());
-  preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_, own_.position,
-                          params_.flight, params_.flight_manager);
+  spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id,
+               offered_mission_->waypoints.size());
+  preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_,
+                          own_.position, params_.flight, params_.flight_manager);
   offered_mission_.reset();
 }
 
@@ -433,11 +450,12 @@ void AgentNode::run_tick(const Tick& tick) {
   const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
   if (spdlog::should_log(spdlog::level::debug)) {
     for (const planner::PeerTrajectory& p : peers) {
-      spdlog::debug("agent {}: tick {} peer {} start {:.17g} cp0 {:.17g} {:.17g}", id_, tick.tick, p.uav_id,
-                    p.spline.start_time(), p.spline.control_points()(0, 0), p.spline.control_points()(1, 0));
+      spdlog::debug("agent {}: tick {} peer {} start {:.17g} cp0 {:.17g} {:.17g}", id_, tick.tick,
+                    p.uav_id, p.spline.start_time(), p.spline.control_points()(0, 0),
+                    p.spline.control_points()(1, 0));
     }
-    spdlog::debug("agent {}: tick {} state {:.17g} {:.17g} {:.17g}", id_, tick.tick, own_.position.x(),
-                  own_.position.y(), own_.position.z());
+    spdlog::debug("agent {}: tick {} state {:.17g} {:.17g} {:.17g}", id_, tick.tick,
+                  own_.position.x(), own_.position.y(), own_.position.z());
   }
   integrate_depth(tick, peers);
   FlightWorld world;
@@ -452,30 +470,31 @@ void AgentNode::run_tick(const Tick& tick) {
   if (out.plan_status && *out.plan_status != planner::PlanStatus::kOptimized) {
     ++plan_fallbacks_;
     if (plan_fallbacks_ <= 5 || plan_fallbacks_ % 100 == 0) {
-      spdlog::warn("agent {}: t={:.2f} s replan #{} not optimized: {} (attempts: {}; last check: {} at "
-                   "t={:.2f} s, obstacle {:.2f} m, peer {:.2f} m, speed {:.2f} m/s, acc {:.2f} m/s2)",
-                   id_, tick.sim_time, plan_fallbacks_, planner::to_string(*out.plan_status),
-                   out.plan_attempts,
-                   planner::to_string(out.plan_check.failure), out.plan_check.first_failure_time_s,
-                   out.plan_check.min_obstacle_distance_m, out.plan_check.min_peer_distance_m,
-                   out.plan_check.max_speed_mps, out.plan_check.max_acceleration_mps2);
+      spdlog::warn(
+          "agent {}: t={:.2f} s replan #{} not optimized: {} (attempts: {}; last check: {} at "
+          "t={:.2f} s, obstacle {:.2f} m, peer {:.2f} m, speed {:.2f} m/s, acc {:.2f} m/s2)",
+          id_, tick.sim_time, plan_fallbacks_, planner::to_string(*out.plan_status),
+          out.plan_attempts, planner::to_string(out.plan_check.failure),
+          out.plan_check.first_failure_time_s, out.plan_check.min_obstacle_distance_m,
+          out.plan_check.min_peer_distance_m, out.plan_check.max_speed_mps,
+          out.plan_check.max_acceleration_mps2);
     }
   }
   if (planner_log_.is_open() && out.replan) {
     const ReplanRecord& r = *out.replan;
-    planner_log_ << fmt::format("{:.4f},{:.4f},{},{},{}\n", tick.sim_time, r.solve_ms,
-                                planner::to_string(r.status), r.iterations,
-                                r.trigger == planner::ReplanTrigger::kNone ? "periodic"
-                                                                           : planner::to_string(r.trigger));
+    planner_log_ << fmt::format(
+        "{:.4f},{:.4f},{},{},{}\n", tick.sim_time, r.solve_ms, planner::to_string(r.status),
+        r.iterations,
+        r.trigger == planner::ReplanTrigger::kNone ? "periodic" : planner::to_string(r.trigger));
   }
   if (reference_log_.is_open()) {
     const auto g = flight_.global_reference(tick.sim_time);
     const Eigen::Vector3d r = out.motors_on ? out.reference.position : est.position;
     const Eigen::Vector3d gp = g.value_or(Eigen::Vector3d::Zero());
-    reference_log_ << fmt::format("{:.4f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f}\n",
-                                  tick.sim_time, id_, to_string(fsm_.state()), r.x(), r.y(), r.z(),
-                                  est.position.x(), est.position.y(), est.position.z(), g ? 1 : 0,
-                                  gp.x(), gp.y(), gp.z());
+    reference_log_ << fmt::format(
+        "{:.4f},{},{},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{},{:.4f},{:.4f},{:.4f}\n",
+        tick.sim_time, id_, to_string(fsm_.state()), r.x(), r.y(), r.z(), est.position.x(),
+        est.position.y(), est.position.z(), g ? 1 : 0, gp.x(), gp.y(), gp.z());
   }
   if (fsm_.on_tick(progress)) {
     transition_log("tick");

@@ -6,29 +6,28 @@
 
 #include <chrono>
 #include <cstdint>
+#include <fstream>
+#include <future>
 #include <map>
 #include <optional>
 #include <string>
+#include <variant>
 #include <vector>
 
-#include <fstream>
-#include <future>
-#include <variant>
-
 #include "swarm/agent/flight_manager.hpp"
-#include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/mission_plan.hpp"
-#include "swarm/agent/navigation_ekf.hpp"
-#include "swarm/exploredmap/explored_map.hpp"
-#include "swarm/perception/local_map.hpp"
-#include "swarm/planner/esdf_distance_field.hpp"
-#include "swarm/planner/planner_params.hpp"
 #include "swarm/agent/mission_state.hpp"
+#include "swarm/agent/navigation_ekf.hpp"
+#include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
 #include "swarm/dds/entities.hpp"
+#include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/perception/local_map.hpp"
+#include "swarm/planner/esdf_distance_field.hpp"
+#include "swarm/planner/planner_params.hpp"
 #include "swarm/vehicle/vehicle_params.hpp"
 
 namespace swarm::agent {
@@ -51,10 +50,10 @@ struct AgentNodeParams {
   // (ground truth when simworld's noise is off), "ekf" fuses its GPS-like
   // position/velocity/attitude and IMU-like readings (issue 4).
   enum class Estimation { kDirect, kEkf } estimation = Estimation::kDirect;
-  AgentFlightParams flight;       // controller, time allocation, formation frame, EKF
+  AgentFlightParams flight;  // controller, time allocation, formation frame, EKF
   FlightManagerParams flight_manager;
-  perception::LocalMapParams local_map;      // ESDF window for the planner (issue 5)
-  planner::PlannerParams planner;            // local replanning (issue 6)
+  perception::LocalMapParams local_map;         // ESDF window for the planner (issue 5)
+  planner::PlannerParams planner;               // local replanning (issue 6)
   exploredmap::ExploredMapParams explored_map;  // coarse map of the whole mission
 
   void load(const ConfigNode& node);

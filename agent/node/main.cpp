@@ -1,8 +1,8 @@
 // agent: the software of one UAV (state, mission state machine, flight
 // control, swarm link), over DDS.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <optional>
 
 #include "agent_node.hpp"
@@ -26,18 +26,24 @@ int main(int argc, char** argv) {
   app.add_option("-i,--id", id, "UAV id of this agent (1..swarm.count of the scenario)")
       ->required()
       ->check(CLI::Range(1, 64));
-  app.add_option("-c,--config", config, "Scenario YAML file (its 'agent' section configures this process)")
+  app.add_option("-c,--config", config,
+                 "Scenario YAML file (its 'agent' section configures this process)")
       ->capture_default_str();
-  app.add_option("--agents", agents, "Number of UAVs in the swarm (overrides swarm.count of the scenario)")
+  app.add_option("--agents", agents,
+                 "Number of UAVs in the swarm (overrides swarm.count of the scenario)")
       ->check(CLI::Range(1, 64));
-  app.add_option("--mode", mode, "Clock mode of the simulation: lockstep or realtime (must match simworld)")
+  app.add_option("--mode", mode,
+                 "Clock mode of the simulation: lockstep or realtime (must match simworld)")
       ->check(CLI::IsMember({"lockstep", "realtime"}))
       ->capture_default_str();
-  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
+  app.add_option("--domain-id", domain_id, "DDS domain id")
+      ->check(CLI::Range(0, 230))
+      ->capture_default_str();
   app.add_option("--reference-log", files.reference_log,
                  "Write per-tick references and estimates to this CSV file (docs/logs.md)");
-  app.add_option("--planner-log", files.planner_log,
-                 "Write one row per local replan (time, solve time, status) to this CSV file (docs/logs.md)");
+  app.add_option(
+      "--planner-log", files.planner_log,
+      "Write one row per local replan (time, solve time, status) to this CSV file (docs/logs.md)");
   app.add_option("--explored-map", files.explored_map,
                  "Write the explored-area map (OctoMap .bt) to this file at the end of the run");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())

@@ -1,11 +1,11 @@
 // steer_yaw: turns toward the plan's horizontal direction by the shortest
 // way, at the rate bound, and holds when the plan is (nearly) at rest.
+#include "swarm/agent/yaw_steering.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
-
-#include "swarm/agent/yaw_steering.hpp"
 
 namespace swarm::agent {
 namespace {

@@ -149,14 +149,10 @@ TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
   std::mt19937_64 rng(1000 + GetParam());
   Eigen::VectorXd x;
   fill_problem(cost, metric, &field, rng, x);
-  const TermCase terms[] = {{kCollisionTerm, "collision"},
-                            {kEndpointTerm, "endpoint"},
-                            {kLimitTerm, "limits"},
-                            {kFormationTerm, "formation"},
-                            {kAvoidanceTerm, "avoidance"},
-                            {kSmoothnessTerm, "smoothness"},
-                            {kAltitudeTerm, "altitude"},
-                            {kAllTerms, "all"}};
+  const TermCase terms[] = {{kCollisionTerm, "collision"}, {kEndpointTerm, "endpoint"},
+                            {kLimitTerm, "limits"},        {kFormationTerm, "formation"},
+                            {kAvoidanceTerm, "avoidance"}, {kSmoothnessTerm, "smoothness"},
+                            {kAltitudeTerm, "altitude"},   {kAllTerms, "all"}};
   for (const auto& term : terms) {
     double value = 0.0;
     check_gradient(cost, x, term, &value);

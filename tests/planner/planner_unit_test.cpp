@@ -102,9 +102,9 @@ TEST(TrajectoryCheck, DetectsObstaclePeerAndLimitViolations) {
   // above the floor must not compound over replans).
   const std::vector<PeerTrajectory> too_close{
       {5, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, 0, 0), 0.0), true}};
-  EXPECT_TRUE(check_trajectory(line, 0.0, nullptr, predict_peers(too_close, 0.0, params.peers),
-                               params)
-                  .ok());
+  EXPECT_TRUE(
+      check_trajectory(line, 0.0, nullptr, predict_peers(too_close, 0.0, params.peers), params)
+          .ok());
   const std::vector<PeerTrajectory> creeping{
       {6, straight_spline(Eigen::Vector3d(0, 0.5, 1), Eigen::Vector3d(2, -0.002 / 3.2, 0), 0.0),
        true}};
@@ -348,7 +348,6 @@ TEST(LocalPlannerSpec, RejectsInconsistentFormations) {
   EXPECT_NO_THROW(LocalPlanner(params, FormationSpec{1, {1, 2}, offsets}));
 }
 
-
 // The endpoint target is moved out of a tree the global reference crosses.
 TEST(GoalOutOfObstacles, PushesTheGoalClearOfACylinder) {
   const AnalyticDistanceField field({CylinderObstacle{Eigen::Vector2d(0, 0), 0.6, 0.0, 10.0}}, {});
@@ -366,7 +365,6 @@ TEST(GoalOutOfObstacles, PushesTheGoalClearOfACylinder) {
   EXPECT_EQ(goal_out_of_obstacles(inside, nullptr, kTau, 8), inside);
   EXPECT_EQ(goal_out_of_obstacles(inside, &field, kTau, 0), inside);
 }
-
 
 // Length of a polyline [m].
 double polyline_length(const std::vector<Eigen::Vector3d>& path) {
@@ -407,9 +405,11 @@ TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
 TEST(GuidePath, NoPathWhenTheGoalIsBlockedOrWalledOff) {
   const GuideParams params;
   const AnalyticDistanceField trunk({{Eigen::Vector2d(6, 0), 0.6, 0.0, 8.0}}, {});
-  EXPECT_FALSE(find_guide_path(trunk, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6.2, 0, 2), params));
+  EXPECT_FALSE(
+      find_guide_path(trunk, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6.2, 0, 2), params));
   // A wall wider than the search grid (start/goal box + margin).
-  const AnalyticDistanceField wall({}, {{Eigen::Vector3d(2.5, -50, 0), Eigen::Vector3d(3.5, 50, 8)}});
+  const AnalyticDistanceField wall({},
+                                   {{Eigen::Vector3d(2.5, -50, 0), Eigen::Vector3d(3.5, 50, 8)}});
   EXPECT_FALSE(find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params));
 }
 

@@ -11,8 +11,8 @@ namespace {
 
 // Peak speed and acceleration of the rest-to-rest quintic
 // 10 s^3 - 15 s^4 + 6 s^5 over distance d and duration T.
-constexpr double kQuinticPeakSpeed = 1.875;        // x d / T
-constexpr double kQuinticPeakAcceleration = 5.7735; // x d / T^2 (10 / sqrt(3))
+constexpr double kQuinticPeakSpeed = 1.875;          // x d / T
+constexpr double kQuinticPeakAcceleration = 5.7735;  // x d / T^2 (10 / sqrt(3))
 
 double yaw_of(const Eigen::Quaterniond& q) {
   const Eigen::Matrix3d r = q.toRotationMatrix();
@@ -77,7 +77,8 @@ std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& pl
   const double d = (slot_start - start_position).norm();
   const double v = params.transfer_limit_fraction * timing.max_speed_mps;
   const double a = params.transfer_limit_fraction * timing.max_acceleration_mps2;
-  const double needed = std::max(kQuinticPeakSpeed * d / v, std::sqrt(kQuinticPeakAcceleration * d / a));
+  const double needed =
+      std::max(kQuinticPeakSpeed * d / v, std::sqrt(kQuinticPeakAcceleration * d / a));
   if (needed > plan.takeoff_duration) {
     return "take-off to the slot needs " + std::to_string(needed) + " s but the mission allows " +
            std::to_string(plan.takeoff_duration) + " s";
@@ -107,7 +108,9 @@ class SimTimeSlotReference final : public planner::ReferenceSource {
 class FixedReference final : public planner::ReferenceSource {
  public:
   explicit FixedReference(const Eigen::Vector3d& position) : position_(position) {}
-  planner::ReferenceSample sample(double) const override { return {position_, Eigen::Vector3d::Zero()}; }
+  planner::ReferenceSample sample(double) const override {
+    return {position_, Eigen::Vector3d::Zero()};
+  }
 
  private:
   Eigen::Vector3d position_;
@@ -134,8 +137,8 @@ void FlightManager::set_mission(PreparedMission mission) {
     f.member_ids.push_back(mission_->plan.slots[i].uav_id);
     f.slot_offsets.col(static_cast<Eigen::Index>(i)) = mission_->plan.slots[i].offset;
   }
-  planner_params_.limits.max_speed_mps = std::max(planner_params_.limits.max_speed_mps,
-                                                  mission_->plan.cruise_speed);
+  planner_params_.limits.max_speed_mps =
+      std::max(planner_params_.limits.max_speed_mps, mission_->plan.cruise_speed);
   planner_.emplace(planner_params_, std::move(f));
 }
 
@@ -184,7 +187,8 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
   } else if (state == MissionState::kReturnHome) {
     const double end = m.central.trajectory.end_time();
     home_slot_ = m.frame->slot_reference(end, m.slot_offset).position;
-    transfer_ = {estimate.position, home_slot_, t, transfer_time((home_slot_ - estimate.position).norm())};
+    transfer_ = {estimate.position, home_slot_, t,
+                 transfer_time((home_slot_ - estimate.position).norm())};
     // With the planner the way home avoids obstacles too: a UAV that fell
     // behind in the forest would otherwise fly the straight quintic through
     // the trees. The current plan is kept for continuity.
@@ -234,7 +238,8 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
     // the optimizer's iteration cap bounds the work.
     const auto started = std::chrono::steady_clock::now();
     planner::PlanResult r = planner_->replan(in);
-    const std::chrono::duration<double, std::milli> took = std::chrono::steady_clock::now() - started;
+    const std::chrono::duration<double, std::milli> took =
+        std::chrono::steady_clock::now() - started;
     out.replan = ReplanRecord{took.count(), r.status, r.optimizer.iterations, r.attempts, trigger};
     out.plan_status = r.status;
     out.plan_check = r.check;
@@ -322,7 +327,8 @@ FlightOutput FlightManager::step(MissionState state, double t, double dt, const 
       progress.hover_settled = t - entered_at_ >= params_.hover_settle_s;
       break;
     case MissionState::kLanding:
-      ref.position = entry_position_ - Eigen::Vector3d(0, 0, params_.landing_speed_mps * (t - entered_at_));
+      ref.position =
+          entry_position_ - Eigen::Vector3d(0, 0, params_.landing_speed_mps * (t - entered_at_));
       ref.velocity = Eigen::Vector3d(0, 0, -params_.landing_speed_mps);
       ref.yaw_rad = entry_yaw_;
       fly = !landed;

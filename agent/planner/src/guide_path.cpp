@@ -153,7 +153,8 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
   std::size_t i = 0;
   while (i + 1 < cells_path.size()) {
     std::size_t j = cells_path.size() - 1;
-    while (j > i + 1 && !segment_clear(field, cells_path[i], cells_path[j], clearance, 0.5 * grid.cell)) {
+    while (j > i + 1 &&
+           !segment_clear(field, cells_path[i], cells_path[j], clearance, 0.5 * grid.cell)) {
       --j;
     }
     path.push_back(cells_path[j]);

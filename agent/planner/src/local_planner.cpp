@@ -76,10 +76,13 @@ const char* to_string(PlanStatus status) {
 LocalPlanner::LocalPlanner(const PlannerParams& params, FormationSpec formation)
     : params_(params),
       emergency_params_(params),
+      distances_only_params_(params),
       formation_(std::move(formation)),
       cost_(validated(params)),
       solver_(solver_params(params.optimizer)) {
   emergency_params_.check.limit_factor = params_.check.emergency_limit_factor;
+  // Distances only: a brake's jerk may exceed any factor at its onset.
+  distances_only_params_.check.limit_factor = kUnboundedLimitFactor;
   const auto& ids = formation_.member_ids;
   if (ids.empty()) return;
   if (static_cast<int>(ids.size()) > kMaxFormationMembers) {
@@ -191,9 +194,9 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   setup.fixed_points = bspline::control_points_from_state(degree, dt, state);
   const double t_final = t0 + params_.horizon_s();
   setup.goal = reachable_goal(inputs.reference->sample(t_final), state[0], params_);
-  setup.goal.position = goal_out_of_obstacles(setup.goal.position, inputs.field,
-                                              params_.collision.clearance_m,
-                                              params_.endpoint.goal_push_steps);
+  setup.goal.position =
+      goal_out_of_obstacles(setup.goal.position, inputs.field, params_.collision.clearance_m,
+                            params_.endpoint.goal_push_steps);
   setup.field = inputs.field;
   const std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
   result.avoided_peers = static_cast<int>(peers.size());
@@ -249,8 +252,8 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     if (auto guide = find_guide_path(*inputs.field, state[0], goal_position, params_.guide)) {
       result.guided = true;
       const std::vector<Eigen::Vector3d> polyline = std::move(*guide);
-      guesses.push_back(initial_guess(
-          [&](double t) { return point_along(polyline, (t - t0) / horizon); }, t0));
+      guesses.push_back(
+          initial_guess([&](double t) { return point_along(polyline, (t - t0) / horizon); }, t0));
     }
   }
   guesses.push_back(initial_guess(cold_path, t0));
@@ -310,11 +313,8 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   if (emergency) {
     // Braking along a path that runs into a trunk (seen late) or a peer is
     // worse than flying a collision-free plan somewhat over the limits.
-    // Distances only: a brake's jerk may exceed any factor at its onset.
-    PlannerParams distances_only = params_;
-    distances_only.check.limit_factor = kUnboundedLimitFactor;
     const CheckReport brake =
-        check_trajectory(result.trajectory, t0, inputs.field, peers, distances_only);
+        check_trajectory(result.trajectory, t0, inputs.field, peers, distances_only_params_);
     if (brake.failure == CheckFailure::kObstacle || brake.failure == CheckFailure::kPeer) {
       result.status = PlanStatus::kEmergency;
       result.trajectory = std::move(*emergency);

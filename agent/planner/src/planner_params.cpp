@@ -162,7 +162,9 @@ void PlannerParams::validate() const {
     fail("check.emergency_limit_factor must be >= check.limit_factor");
   }
   if (guide.clearance_m < check.min_obstacle_distance_m) {
-    fail("guide.clearance_m must be >= check.min_obstacle_distance_m (the guess must pass the check)");
+    fail(
+        "guide.clearance_m must be >= check.min_obstacle_distance_m (the guess must pass the "
+        "check)");
   }
   if (check.min_altitude_m > altitude.min_altitude_m) {
     fail("check.min_altitude_m must be <= altitude.min_altitude_m (the cost's floor)");

@@ -53,7 +53,8 @@ void PlanningCost::set_problem(ProblemSetup setup) {
   assert(setup.fixed_points.cols() == degree_);
   for ([[maybe_unused]] const auto& p : setup.peer_positions) assert(p.cols() == sample_count());
   assert(setup.altitude_low.size() == setup.altitude_high.size());
-  assert(setup.altitude_low.empty() || static_cast<int>(setup.altitude_low.size()) == sample_count());
+  assert(setup.altitude_low.empty() ||
+         static_cast<int>(setup.altitude_low.size()) == sample_count());
   if (setup.formation_metric) {
     assert(static_cast<int>(setup.formation_positions.size()) == segments_ + 1);
     formation_gradient_.setZero(3, setup.formation_metric->size());

@@ -88,9 +88,9 @@ CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_
   const Eigen::Vector3d start_position = spline.evaluate(start);
   double obstacle_threshold = check.min_obstacle_distance_m;
   if (field) {
-    obstacle_threshold = recovery_threshold(check.min_obstacle_distance_m,
-                                            check.floor_obstacle_distance_m,
-                                            field->query(start_position).distance);
+    obstacle_threshold =
+        recovery_threshold(check.min_obstacle_distance_m, check.floor_obstacle_distance_m,
+                           field->query(start_position).distance);
   }
   const double altitude_threshold =
       std::min(check.min_altitude_m, start_position.z() - kRecoveryTolerance);

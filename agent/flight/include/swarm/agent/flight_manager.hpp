@@ -25,18 +25,18 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <string>
 #include <span>
+#include <string>
 #include <variant>
 #include <vector>
 
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/formation_frame.hpp"
 #include "swarm/agent/geometric_controller.hpp"
-#include "swarm/agent/yaw_steering.hpp"
 #include "swarm/agent/global_reference.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
+#include "swarm/agent/yaw_steering.hpp"
 #include "swarm/bspline/uniform_bspline.hpp"
 #include "swarm/planner/distance_field.hpp"
 #include "swarm/planner/local_planner.hpp"
@@ -48,8 +48,8 @@
 namespace swarm::agent {
 
 struct FlightManagerParams {
-  double hover_settle_s = 2.0;       // s, hold after ABORT or FAILSAFE before landing
-  double landing_speed_mps = 0.5;    // m/s, descent rate of LANDING
+  double hover_settle_s = 2.0;     // s, hold after ABORT or FAILSAFE before landing
+  double landing_speed_mps = 0.5;  // m/s, descent rate of LANDING
   // Quintic rest-to-rest moves (take-off, return home) peak at 1.875 d/T and
   // 5.77 d/T^2; they are timed to stay under this fraction of the limits.
   double transfer_limit_fraction = 0.8;
@@ -57,8 +57,8 @@ struct FlightManagerParams {
   // Local replanning (paper Sec. III-C). Off: the UAV tracks its slot
   // reference directly (obstacle-free worlds, controller tests).
   bool local_planning = true;
-  double replan_period_s = 0.1;      // s (simulated), the paper's 10 Hz
-  YawSteeringParams yaw;             // camera heading while replanning (yaw_steering.hpp)
+  double replan_period_s = 0.1;  // s (simulated), the paper's 10 Hz
+  YawSteeringParams yaw;         // camera heading while replanning (yaw_steering.hpp)
   // RETURN_HOME with the planner ends when the UAV is this close to its
   // home slot and this slow.
   double home_arrival_radius_m = 0.25;   // m
@@ -70,8 +70,8 @@ struct FlightManagerParams {
 // A mission made ready to fly: deterministic, the same on every agent.
 struct PreparedMission {
   MissionPlan plan;
-  GlobalReference central;                     // mission time
-  std::shared_ptr<const FormationFrame> frame; // built from central.trajectory
+  GlobalReference central;                      // mission time
+  std::shared_ptr<const FormationFrame> frame;  // built from central.trajectory
   Eigen::Vector3d slot_offset = Eigen::Vector3d::Zero();
   Eigen::Vector3d home = Eigen::Vector3d::Zero();  // home waypoint on the ground
 };
@@ -109,7 +109,7 @@ struct FlightOutput {
 
 // What the local planner sees of the world this tick.
 struct FlightWorld {
-  const planner::DistanceField* field = nullptr;  // the ESDF (null: none)
+  const planner::DistanceField* field = nullptr;   // the ESDF (null: none)
   std::span<const planner::PeerTrajectory> peers;  // other UAVs' latest plans
 };
 

@@ -24,10 +24,10 @@ namespace swarm::planner {
 
 struct GuideParams {
   bool enabled = true;
-  double resolution_m = 0.2;      // grid cell edge [m] (2 ESDF voxels)
-  double clearance_m = 0.6;       // free cells keep this distance [m] (check distance + margin)
-  double margin_m = 2.0;          // grid extends this far beyond start and goal [m]
-  int max_expansions = 20000;     // A* node budget (a 16 m x 12 m grid has 4800 cells)
+  double resolution_m = 0.2;   // grid cell edge [m] (2 ESDF voxels)
+  double clearance_m = 0.6;    // free cells keep this distance [m] (check distance + margin)
+  double margin_m = 2.0;       // grid extends this far beyond start and goal [m]
+  int max_expansions = 20000;  // A* node budget (a 16 m x 12 m grid has 4800 cells)
   void load(const ConfigNode& node);
 };
 

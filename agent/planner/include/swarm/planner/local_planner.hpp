@@ -75,16 +75,16 @@ const char* to_string(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidInput;
-  bspline::UniformBSpline trajectory;  // to execute and broadcast
-  bool warm_started = false;           // the accepted plan came from the warm start
-  int attempts = 0;                    // optimizations run (guesses x penalty rounds)
-  bool guided = false;                 // an A* guide guess was tried (guide_path.hpp)
+  bspline::UniformBSpline trajectory;          // to execute and broadcast
+  bool warm_started = false;                   // the accepted plan came from the warm start
+  int attempts = 0;                            // optimizations run (guesses x penalty rounds)
+  bool guided = false;                         // an A* guide guess was tried (guide_path.hpp)
   std::vector<CheckFailure> attempt_failures;  // check outcome of each attempt, in order
-  LbfgsResult optimizer;               // of the last attempt
-  CostBreakdown cost;                  // of the last optimized candidate
-  CheckReport check;                   // of the last optimized candidate
-  int formation_members = 0;           // members in L_fs (self included; 0 = term off)
-  int avoided_peers = 0;               // peers in L_fa and the check
+  LbfgsResult optimizer;                       // of the last attempt
+  CostBreakdown cost;                          // of the last optimized candidate
+  CheckReport check;                           // of the last optimized candidate
+  int formation_members = 0;                   // members in L_fs (self included; 0 = term off)
+  int avoided_peers = 0;                       // peers in L_fa and the check
 };
 
 // The endpoint target of L_ep: the global reference at t_f (Eq. 3), pulled
@@ -129,7 +129,8 @@ class LocalPlanner {
                                 double t0) const;
 
   PlannerParams params_;
-  PlannerParams emergency_params_;  // params_ with check.limit_factor = emergency_limit_factor
+  PlannerParams emergency_params_;       // params_ with check.limit_factor = emergency_limit_factor
+  PlannerParams distances_only_params_;  // params_ whose check tests distances only
   FormationSpec formation_;
   int own_member_index_ = -1;
   PlanningCost cost_;

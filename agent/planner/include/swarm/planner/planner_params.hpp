@@ -80,9 +80,9 @@ struct SmoothnessParams {
 // never below min_altitude_m, with lambda_alt * integral of the squared
 // excess.
 struct AltitudeParams {
-  double weight = 50.0;           // lambda_alt [1/(m^2 s)]
-  double max_deviation_m = 1.0;   // band half-width around the reference's z [m]
-  double min_altitude_m = 1.0;    // floor of the band above the ground (z = 0) [m]
+  double weight = 50.0;          // lambda_alt [1/(m^2 s)]
+  double max_deviation_m = 1.0;  // band half-width around the reference's z [m]
+  double min_altitude_m = 1.0;   // floor of the band above the ground (z = 0) [m]
   void load(const ConfigNode& node);
 };
 
@@ -118,7 +118,7 @@ struct CheckParams {
   // something, a candidate that keeps every distance but exceeds the limits
   // by up to this factor is flown instead (collision-free beats feasible).
   double emergency_limit_factor = 2.0;  // [-]
-  int samples_per_segment = 10;          // dense check samples per segment
+  int samples_per_segment = 10;         // dense check samples per segment
   void load(const ConfigNode& node);
 };
 
