@@ -1,5 +1,6 @@
 add_subdirectory(core)
 add_subdirectory(mission)
+add_subdirectory(membership)
 add_subdirectory(flight)
 add_subdirectory(perception)
 add_subdirectory(planner)

@@ -2,8 +2,8 @@
 # Starts one local swarm: simworld, groundstation and N agents, all on the
 # loopback interface (deploy/cyclonedds/local.xml), one log file per process
 # in the run directory. Stops everything on Ctrl-C, or when the mission ends
-# (groundstation exits) or the simulation ends (simworld exits). Exit code 0
-# only if every process exited 0.
+# (groundstation exits, unless killed by a signal) or the simulation ends
+# (simworld exits). Exit code 0 only if every process exited 0.
 set -uo pipefail
 
 usage() {
@@ -144,15 +144,30 @@ while :; do
   wait -n -p finished "${alive[@]}" 2>/dev/null
   rc=$?
   finished="${finished:-}"  # unset when a signal interrupted the wait
-  if [ -n "$finished" ]; then
+  done_now=()
+  [ -n "$finished" ] && done_now+=("$finished:$rc")
+  if [ -z "$finished" ]; then
+    # Two children that end at the same moment (e.g. two agents killed at
+    # once) are both reaped by bash, but 'wait -n' reports only one and then
+    # answers "no such job" for the other forever. 'wait PID' still returns
+    # a reaped child's saved status.
+    for pid in "${alive[@]}"; do
+      if ! kill -0 "$pid" 2>/dev/null; then wait "$pid" 2>/dev/null; done_now+=("$pid:$?"); fi
+    done
+  fi
+  for entry in "${done_now[@]}"; do
+    finished="${entry%%:*}"; rc="${entry##*:}"
     status_of[$finished]=$rc
     name="${name_of[$finished]}"
     echo "launch_local.sh: $name (pid $finished) exited with code $rc"
-    if [ "$stopping" -eq 0 ] && { [ "$name" = groundstation ] || [ "$name" = simworld ]; }; then
+    # The ground station ending the mission, or simworld ending the
+    # simulation, ends the run. A ground station killed by a signal does not:
+    # after EXECUTE the swarm flies without it (a new one may be started).
+    if [ "$stopping" -eq 0 ] && { { [ "$name" = groundstation ] && [ "$rc" -lt 128 ]; } || [ "$name" = simworld ]; }; then
       echo "launch_local.sh: $name finished, stopping the others"
       stop_all
     fi
-  fi
+  done
 done
 [ -n "$watchdog" ] && kill "$watchdog" 2>/dev/null
 

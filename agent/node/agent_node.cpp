@@ -67,7 +67,7 @@ static_assert(static_cast<int>(MissionState::kReady) == swarm_msgs_AGENT_READY);
 
 void AgentNodeParams::load(const ConfigNode& node) {
   node.read("heartbeat_period_s", heartbeat_period_s, Bounds<double>{0.01, 0.9});
-  node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.05, 600.0});
+  node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.5, 600.0});
   node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
   node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
   node.read("peer_mask_radius_m", peer_mask_radius_m, Bounds<double>{0.0, 10.0});
@@ -78,6 +78,7 @@ void AgentNodeParams::load(const ConfigNode& node) {
   if (auto c = node.optional_child("local_map")) local_map.load(*c);
   if (auto c = node.optional_child("planner")) planner.load(*c);
   if (auto c = node.optional_child("explored_map")) explored_map.load(*c);
+  if (auto c = node.optional_child("membership")) membership.load(*c);
   node.reject_unknown_keys();
 }
 
@@ -91,6 +92,7 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       vehicle_(vehicle::VehicleParams::load_file(scenario.vehicle_file())),
       flight_(uav_id, vehicle_, params_.flight, params_.flight_manager, params_.planner),
       ekf_(params_.flight.estimator),
+      membership_(uav_id, params_.membership),
       participant_(domain_id),
       clock_topic_(participant_),
       state_topic_(participant_),
@@ -115,6 +117,7 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
                          dds::swarm_limits(scenario.swarm().count)),
       mission_reader_(participant_, mission_topic_, dds::swarm_limits(scenario.swarm().count)),
       command_reader_(participant_, command_topic_, dds::swarm_limits(scenario.swarm().count)),
+      heartbeat_reader_(participant_, heartbeat_topic_, dds::swarm_limits(scenario.swarm().count)),
       actuators_writer_(participant_, actuators_topic_),
       odometry_writer_(participant_, odometry_topic_),
       trajectory_writer_(participant_, trajectory_topic_),
@@ -153,6 +156,8 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
   waitset_.attach(trajectory_reader_);
   waitset_.attach(mission_reader_);
   waitset_.attach(command_reader_);
+  waitset_.attach(heartbeat_reader_);
+  heartbeat_status_.attach(heartbeat_reader_.handle());
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
   spdlog::info("agent {}: vehicle {} ({} rotors), {} clock", id_, vehicle_.name,
@@ -248,13 +253,128 @@ void AgentNode::take_inputs() {
     pending_commands_.push_back({c.mission_id, *cmd, c.effective_time, c.seq});
   });
   clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+    // Any clock sample, also the current tick republished while simworld
+    // waits for a slow or failed agent, shows that simworld is there.
+    last_input_wall_ = wall_now();
     if (c.tick <= answered_tick_ || (pending_tick_ && c.tick <= pending_tick_->tick)) return;
     Tick t{c.tick, c.sim_time, c.dt, static_cast<bool>(c.lockstep), {}};
     for (uint32_t i = 0; i < c.live._length; ++i)
       t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
     pending_tick_ = std::move(t);
-    last_input_wall_ = wall_now();
   });
+  take_heartbeats();
+}
+
+void AgentNode::take_heartbeats() {
+  const double wall = wall_now();
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
+    if (hb.uav_id == id_) return;
+    heartbeat_writer_uav_[info.publication_handle] = hb.uav_id;
+    heartbeat_instance_uav_[info.instance_handle] = hb.uav_id;
+    membership_.on_heartbeat(hb.uav_id, wall);
+  });
+  std::vector<dds::LivelinessReport> liveliness;
+  std::vector<dds::DeadlineReport> deadlines;
+  heartbeat_status_.drain(liveliness, deadlines);
+  for (const dds::LivelinessReport& r : liveliness) {
+    auto it = heartbeat_writer_uav_.find(r.writer);
+    if (it != heartbeat_writer_uav_.end()) membership_.on_liveliness(it->second, r.alive, wall);
+  }
+  for (const dds::DeadlineReport& d : deadlines) {
+    auto it = heartbeat_instance_uav_.find(d.instance);
+    if (it != heartbeat_instance_uav_.end()) membership_.on_deadline_missed(it->second, wall);
+  }
+}
+
+void AgentNode::install_membership(const MissionPlan& plan) {
+  // Capability to be central: closeness of the slot to the formation's
+  // centre (the reference every slot is offset from), in mm; ties go to the
+  // lowest id (docs/resilience.md). Only mission data: the same on every
+  // agent.
+  std::vector<Member> members;
+  for (const MissionSlot& s : plan.slots) {
+    members.push_back({s.uav_id, -static_cast<int64_t>(std::llround(s.offset.norm() * 1000.0))});
+  }
+  membership_.set_mission(std::move(members), plan.central_uav_id);
+}
+
+void AgentNode::update_landing_obstacles() {
+  // Where each lost body comes to rest: nobody lands on it.
+  constexpr double kLongAfterS = 1.0e3;  // s, the prediction's limit
+  const double ground_z = mission_ ? mission_->waypoints.front().position.z() : 0.0;
+  std::vector<Eigen::Vector3d> spots;
+  for (const auto& [id, body] : lost_bodies_) {
+    spots.push_back(
+        predict_lost_body(body.position, body.velocity, kLongAfterS, ground_z, params_.membership));
+  }
+  flight_.set_landing_obstacles(std::move(spots), params_.membership.body_landing_clearance_m);
+}
+
+void AgentNode::update_membership(const Tick& tick) {
+  std::vector<MembershipChange> changes;
+  if (tick.lockstep) {
+    std::vector<uint16_t> live;
+    for (const auto& [id, seq] : tick.live) live.push_back(id);
+    changes = membership_.on_lockstep_view(live);
+  } else {
+    changes = membership_.update_real_time(wall_now());
+  }
+  for (const MembershipChange& c : changes) {
+    switch (c.kind) {
+      case MembershipChange::Kind::kLost: {
+        if (c.id == id_) {
+          spdlog::warn(
+              "agent {}: t={:.3f} s tick {}: simworld dropped this agent from the swarm; not "
+              "acting on stale state (FAILSAFE)",
+              id_, tick.sim_time, tick.tick);
+          break;
+        }
+        // The body starts where its last announced plan puts it now.
+        std::optional<LostBody> body;
+        auto h = peer_history_.find(c.id);
+        if (h != peer_history_.end() && !h->second.empty()) {
+          // Lockstep: the plan the last clock announced (the same on every
+          // agent); real time: the newest received.
+          auto seq = last_announced_seq_.find(c.id);
+          auto it = !tick.lockstep || seq == last_announced_seq_.end()
+                        ? h->second.end()
+                        : h->second.upper_bound(seq->second);
+          if (it != h->second.begin()) {
+            --it;
+            const double t = std::min(tick.sim_time, it->second.end_time());
+            LostBody b{it->second.evaluate(t, 0), it->second.evaluate(t, 1), tick.sim_time};
+            if (tick.sim_time > it->second.end_time()) b.velocity.setZero();  // held at its end
+            if (b.position.allFinite() && b.velocity.allFinite()) body = b;
+          }
+        }
+        if (body) {
+          lost_bodies_[c.id] = *body;
+          update_landing_obstacles();
+        }
+        spdlog::warn(
+            "agent {}: t={:.3f} s tick {}: peer {} lost ({}); formation over {} live members{}",
+            id_, tick.sim_time, tick.tick, c.id, to_string(c.reason),
+            membership_.live_members().size(),
+            body ? fmt::format(", its body avoided from ({:.2f}, {:.2f}, {:.2f})",
+                               body->position.x(), body->position.y(), body->position.z())
+                 : std::string());
+        break;
+      }
+      case MembershipChange::Kind::kRejoined:
+        lost_bodies_.erase(c.id);
+        update_landing_obstacles();
+        spdlog::info("agent {}: t={:.3f} s tick {}: peer {} rejoined", id_, tick.sim_time,
+                     tick.tick, c.id);
+        break;
+      case MembershipChange::Kind::kCentralChanged:
+        spdlog::warn("agent {}: t={:.3f} s tick {}: central UAV is now {} (was {}){}", id_,
+                     tick.sim_time, tick.tick, c.id, c.previous,
+                     c.id == id_ ? "; this UAV takes the role" : "");
+        break;
+    }
+  }
+  if (!changes.empty()) publish_heartbeat();
+  for (const auto& [id, seq] : tick.live) last_announced_seq_[id] = seq;
 }
 
 bool AgentNode::tick_ready(const Tick& tick) {
@@ -289,7 +409,7 @@ std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick)
   std::map<uint16_t, uint32_t> announced;
   for (const auto& [id, seq] : tick.live) announced[id] = seq;
   for (const auto& [id, history] : peer_history_) {
-    if (history.empty()) continue;
+    if (history.empty() || lost_bodies_.count(id)) continue;
     auto live = announced.find(id);
     // In lockstep, the plan the clock announces (the newest at or below
     // it); in real time, the newest.
@@ -299,7 +419,27 @@ std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick)
       if (it == history.begin()) continue;
     }
     --it;
-    out.push_back({id, it->second, !tick.lockstep || live != announced.end()});
+    const bool is_live = membership_.has_mission() ? membership_.is_live(id)
+                                                   : !tick.lockstep || live != announced.end();
+    out.push_back({id, it->second, is_live});
+  }
+  // A lost peer's body as a peer that is not live and never ages, where it
+  // is predicted to be now: the planner holds it there for this tick and
+  // avoids it (peer_prediction.hpp).
+  constexpr int kBodyDegree = 3;
+  constexpr double kBodyKnotInterval = 1.0;  // s, any: the spline is constant
+  const double ground_z = mission_ ? mission_->waypoints.front().position.z() : 0.0;
+  for (const auto& [id, body] : lost_bodies_) {
+    const Eigen::Vector3d at = predict_lost_body(
+        body.position, body.velocity, tick.sim_time - body.lost_at, ground_z, params_.membership);
+    // Finite by construction (lost_bodies_ holds finite states); checked
+    // because the spline constructor throws on anything else.
+    if (!at.allFinite() || !std::isfinite(tick.sim_time)) continue;
+    Eigen::Matrix3Xd points(3, kBodyDegree + 1);
+    points.colwise() = at;
+    out.push_back({id,
+                   bspline::UniformBSpline(kBodyDegree, tick.sim_time, kBodyKnotInterval, points),
+                   false});
   }
   return out;
 }
@@ -366,6 +506,7 @@ void AgentNode::handle_mission_preparation() {
             "agent {}: mission {} ready: {} waypoints, route ends at t={:.1f} s (mission time)",
             id_, id, prepared->plan.waypoints.size(), prepared->central.trajectory.end_time());
         mission_ = prepared->plan;
+        install_membership(*mission_);
         flight_.set_mission(std::move(*prepared));
         transition_log("mission");
         publish_heartbeat();
@@ -442,9 +583,13 @@ void AgentNode::apply_due_commands(double now) {
 void AgentNode::run_tick(const Tick& tick) {
   clock_.update(tick.sim_time);
   apply_due_commands(tick.sim_time);
+  update_membership(tick);
 
   FlightProgress progress;
   progress.have_state = have_state_;
+  // Dropped by simworld (e.g. stopped for longer than its failure rule):
+  // the simulator's failsafe owns the UAV now; do not fly on stale state.
+  progress.inputs_lost = membership_.self_dropped();
   progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
   const ControllerState est = estimate(tick.dt);
   const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
@@ -537,7 +682,8 @@ void AgentNode::publish_heartbeat() {
   hb.seq = ++heartbeat_seq_;
   hb.stamp = clock_.valid() ? clock_.now() : 0.0;
   hb.state = to_msg(fsm_.state());
-  hb.is_central = mission_ && mission_->central_uav_id == id_;
+  hb.is_central = membership_.has_mission() ? membership_.is_central()
+                                            : mission_ && mission_->central_uav_id == id_;
   hb.mission_id = fsm_.mission_id();
   hb.flight_time_left = params_.endurance_s - airborne_time_s_;
   hb.last_tick = answered_tick_;

@@ -19,11 +19,13 @@
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
+#include "swarm/agent/swarm_membership.hpp"
 #include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
 #include "swarm/dds/entities.hpp"
+#include "swarm/dds/status_listener.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
@@ -36,6 +38,10 @@ struct AgentNodeParams {
   // s (wall): heartbeat period; well inside the 1 s liveliness lease.
   double heartbeat_period_s = 0.2;
   // s (wall): no clock or own state for this long while flying -> FAILSAFE.
+  // simworld republishes the current tick at least every 0.25 s while a
+  // lockstep tick waits for a slow or failed agent
+  // (simworld.lockstep.keepalive_period_s), so this measures simworld's
+  // silence, not a lockstep wait; hence the lower bound of 0.5 s.
   double input_timeout_s = 2.0;
   // s (wall): how long to wait for the peers' trajectories that a lockstep
   // tick announces before planning without them (and logging it).
@@ -55,6 +61,7 @@ struct AgentNodeParams {
   perception::LocalMapParams local_map;         // ESDF window for the planner (issue 5)
   planner::PlannerParams planner;               // local replanning (issue 6)
   exploredmap::ExploredMapParams explored_map;  // coarse map of the whole mission
+  MembershipParams membership;                  // failure detection, central election (issue 9)
 
   void load(const ConfigNode& node);
 };
@@ -102,6 +109,12 @@ class AgentNode {
   void handle_mission_preparation();
   ControllerState estimate(double dt);
   void publish_heartbeat();
+  // Failure detection (issue 9): the heartbeat readers' samples and DDS
+  // status into membership_, then this tick's view.
+  void take_heartbeats();
+  void update_membership(const Tick& tick);
+  void install_membership(const MissionPlan& plan);
+  void update_landing_obstacles();
   void publish_odometry(const ControllerState& estimate);
   void transition_log(const char* cause);
   double wall_now() const;
@@ -123,7 +136,11 @@ class AgentNode {
   Eigen::Vector3d last_specific_force_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
   SimClock clock_;
+  SwarmMembership membership_;
 
+  // Declared before the participant: Cyclone may call it until the reader
+  // it is attached to is deleted with the participant.
+  dds::StatusListener heartbeat_status_;
   dds::Participant participant_;
   dds::Topic<swarm_msgs_Clock> clock_topic_;
   dds::Topic<swarm_msgs_SimState> state_topic_;
@@ -142,6 +159,7 @@ class AgentNode {
   dds::Reader<swarm_msgs_Trajectory> trajectory_reader_;
   dds::Reader<swarm_msgs_Mission> mission_reader_;
   dds::Reader<swarm_msgs_Command> command_reader_;
+  dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;
   dds::Writer<swarm_msgs_Actuators> actuators_writer_;
   dds::Writer<swarm_msgs_Odometry> odometry_writer_;
   dds::Writer<swarm_msgs_Trajectory> trajectory_writer_;
@@ -160,6 +178,22 @@ class AgentNode {
   // exactly the one the clock announces, even if a faster peer has already
   // sent its next plan.
   std::map<uint16_t, std::map<uint32_t, bspline::UniformBSpline>> peer_history_;
+  // Peers' heartbeat writers and instances (DDS handles -> UAV id).
+  std::map<dds_instance_handle_t, uint16_t> heartbeat_writer_uav_;
+  std::map<dds_instance_handle_t, uint16_t> heartbeat_instance_uav_;
+  // The trajectory seq each peer had when the previous tick was announced:
+  // the plan a lost peer is frozen on (the same one on every agent).
+  std::map<uint16_t, uint32_t> last_announced_seq_;
+  // Lost peers' bodies: position and velocity of their last announced plan
+  // at the tick of the loss; avoided from then on where
+  // predict_lost_body() puts them (they brake and land under the failsafe
+  // and send nothing).
+  struct LostBody {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    double lost_at = 0.0;  // s, simulation time
+  };
+  std::map<uint16_t, LostBody> lost_bodies_;
   std::vector<planner::PeerTrajectory> peers_for_tick(const Tick& tick) const;
   void publish_trajectory(const bspline::UniformBSpline& spline);
   uint32_t trajectory_seq_ = 0;

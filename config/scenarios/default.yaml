@@ -15,13 +15,16 @@ simworld:
   mode: lockstep         # lockstep (deterministic) or realtime
   max_duration_s: 300.0  # s simulated; the run stops here at the latest
   progress_period_s: 5.0 # s simulated between progress lines
-  lockstep:
-    answer_timeout_s: 2.0    # s wall before a silent agent is declared failed
+  lockstep:                  # failure rule: docs/resilience.md
+    answer_timeout_s: 0.5    # s wall silent, with DDS liveliness lost -> failed
+    stall_timeout_s: 20.0    # s wall silent, though alive for DDS (hung) -> failed
+    keepalive_period_s: 0.1  # s wall: the waiting tick is republished this often
     startup_timeout_s: 60.0  # s wall to wait for every agent at start-up
 
 agent:
   heartbeat_period_s: 0.2  # s wall, inside the 1 s liveliness lease
-  input_timeout_s: 2.0     # s wall without clock/state before FAILSAFE
+  input_timeout_s: 2.0     # s wall without clock/state before FAILSAFE (>= 0.5)
+  membership: {lost_after_s: 1.0}  # s wall, real time: heartbeat age -> peer lost
 
 groundstation:
   ready_timeout_s: 60.0    # s wall to wait for every agent to hold the mission

@@ -13,15 +13,18 @@ namespace {
 
 constexpr std::chrono::milliseconds kMaxWaitSlice{100};
 
-
 }  // namespace
 
 const char* to_string(MissionOutcome o) {
   switch (o) {
-    case MissionOutcome::kCompleted: return "completed";
-    case MissionOutcome::kIncomplete: return "incomplete";
-    case MissionOutcome::kInterrupted: return "interrupted";
-    case MissionOutcome::kNotStarted: return "not started";
+    case MissionOutcome::kCompleted:
+      return "completed";
+    case MissionOutcome::kIncomplete:
+      return "incomplete";
+    case MissionOutcome::kInterrupted:
+      return "interrupted";
+    case MissionOutcome::kNotStarted:
+      return "not started";
   }
   return "unknown";
 }
@@ -65,19 +68,26 @@ double DispatchNode::wall_now() const {
 
 swarm_msgs_FormationShape shape_msg(agent::FormationShape s) {
   switch (s) {
-    case agent::FormationShape::kPolygon: return swarm_msgs_SHAPE_POLYGON;
-    case agent::FormationShape::kLine: return swarm_msgs_SHAPE_LINE;
-    case agent::FormationShape::kWedge: return swarm_msgs_SHAPE_WEDGE;
-    case agent::FormationShape::kTetrahedron: return swarm_msgs_SHAPE_TETRAHEDRON;
-    case agent::FormationShape::kPrism: return swarm_msgs_SHAPE_PRISM;
-    case agent::FormationShape::kCustom: return swarm_msgs_SHAPE_CUSTOM;
+    case agent::FormationShape::kPolygon:
+      return swarm_msgs_SHAPE_POLYGON;
+    case agent::FormationShape::kLine:
+      return swarm_msgs_SHAPE_LINE;
+    case agent::FormationShape::kWedge:
+      return swarm_msgs_SHAPE_WEDGE;
+    case agent::FormationShape::kTetrahedron:
+      return swarm_msgs_SHAPE_TETRAHEDRON;
+    case agent::FormationShape::kPrism:
+      return swarm_msgs_SHAPE_PRISM;
+    case agent::FormationShape::kCustom:
+      return swarm_msgs_SHAPE_CUSTOM;
   }
   return swarm_msgs_SHAPE_CUSTOM;
 }
 
 void DispatchNode::build_mission_sample() {
   const Eigen::Vector3d home = scenario_.home();
-  auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open, double close) {
+  auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open,
+                 double close) {
     swarm_msgs_Waypoint w{};
     w.poi_id = poi;
     w.position = dds::to_msg(p);
@@ -104,7 +114,8 @@ void DispatchNode::build_mission_sample() {
   }
   add(0, home, 0.0, 0.0, kOpenEnded);
   waypoints_.back().planned_arrival =
-      t + (home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m) - prev).norm() / mission_.cruise_speed_mps;
+      t + (home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m) - prev).norm() /
+              mission_.cruise_speed_mps;
   route_end_planned_s_ = waypoints_.back().planned_arrival;
   for (std::size_t i = 0; i < progress_.size(); ++i) {
     progress_[i].waypoint.planned_arrival_s = waypoints_[i + 1].planned_arrival;
@@ -122,12 +133,12 @@ void DispatchNode::build_mission_sample() {
   }
   sample_.mission_id = mission_.mission_id;
   sample_.start_time = 0.0;
-  sample_.waypoints = {static_cast<uint32_t>(waypoints_.size()), static_cast<uint32_t>(waypoints_.size()),
-                       waypoints_.data(), false};
+  sample_.waypoints = {static_cast<uint32_t>(waypoints_.size()),
+                       static_cast<uint32_t>(waypoints_.size()), waypoints_.data(), false};
   sample_.formation.shape = shape_msg(mission_.formation.shape);
   sample_.formation.scale = mission_.formation.edge_length_m;
-  sample_.formation.slots = {static_cast<uint32_t>(slots_.size()), static_cast<uint32_t>(slots_.size()),
-                             slots_.data(), false};
+  sample_.formation.slots = {static_cast<uint32_t>(slots_.size()),
+                             static_cast<uint32_t>(slots_.size()), slots_.data(), false};
   sample_.central_uav_id = central;
   sample_.cruise_speed = mission_.cruise_speed_mps;
   sample_.flight_time_budget = mission_.flight_time_budget_s;
@@ -144,6 +155,10 @@ void DispatchNode::take_inputs() {
     }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
+    if (hb.is_central && !a.is_central && execute_sim_time_ >= 0) {
+      spdlog::warn("groundstation: t={:.2f} s agent {} reports the central role", sim_time_,
+                   hb.uav_id);
+    }
     a.is_central = hb.is_central;
     a.last_heartbeat_wall = wall;
   });
@@ -153,14 +168,22 @@ void DispatchNode::take_inputs() {
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
     std::ostringstream line;
-    constexpr const char* kKinds[] = {"collision_obstacle", "collision_uav", "collision_ground", "spawned",
-                                      "landed",             "failed",        "crashed",          "sim_end"};
+    constexpr const char* kKinds[] = {"collision_obstacle",
+                                      "collision_uav",
+                                      "collision_ground",
+                                      "spawned",
+                                      "landed",
+                                      "failed",
+                                      "crashed",
+                                      "sim_end"};
     static_assert(swarm_msgs_EVENT_SIM_END == 7, "keep event names in step with sim.idl");
     line << "t=" << e.stamp << " s " << kKinds[static_cast<int>(e.kind)] << " uav=" << e.uav_id
          << " other=" << e.other_uav_id << " obstacle=" << e.obstacle_index << " " << e.detail;
     event_lines_.push_back(line.str());
     switch (e.kind) {
-      case swarm_msgs_EVENT_SIM_END: sim_ended_ = true; break;
+      case swarm_msgs_EVENT_SIM_END:
+        sim_ended_ = true;
+        break;
       case swarm_msgs_EVENT_FAILED:
         if (agents_.count(e.uav_id)) agents_[e.uav_id].failed = true;
         spdlog::warn("groundstation: simworld declared agent {} failed: {}", e.uav_id, e.detail);
@@ -171,35 +194,103 @@ void DispatchNode::take_inputs() {
         ++collisions_;
         spdlog::warn("groundstation: collision reported: {}", line.str());
         break;
-      default: break;
+      default:
+        break;
     }
   });
+  const uint16_t central = current_central();
   odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
     // POIs are visited in order; the central UAV's arrival is the swarm's.
-    if (o.uav_id != scenario_.swarm().central_id || execute_sim_time_ < 0 || next_poi_ >= progress_.size()) {
+    if (o.uav_id != central || !following() || next_poi_ >= progress_.size()) {
+      return;
+    }
+    // A central elected after a loss keeps its own slot (docs/resilience.md):
+    // it passes a POI at its slot offset from the formation's reference.
+    const double radius = params_.arrival_radius_m + slot_offset_norm(central);
+    if (recovered_) {
+      // Restarted mid-route: the first POI reached, in route order from
+      // where the ground station stands, counts; the earlier ones passed
+      // unseen.
+      for (std::size_t j = next_poi_; j < progress_.size(); ++j) {
+        PoiProgress& q = progress_[j];
+        if ((dds::from_msg(o.position) - q.waypoint.position).norm() > radius) continue;
+        q.arrival_sim_s = o.stamp;
+        spdlog::info(
+            "groundstation: POI {} {} reached at t={:.1f} s (simulated; mission time unknown "
+            "after the restart)",
+            q.waypoint.poi_id, q.waypoint.name, o.stamp);
+        next_poi_ = j + 1;
+        break;
+      }
       return;
     }
     PoiProgress& p = progress_[next_poi_];
-    if ((dds::from_msg(o.position) - p.waypoint.position).norm() <= params_.arrival_radius_m) {
+    if ((dds::from_msg(o.position) - p.waypoint.position).norm() <= radius) {
       p.arrival_s = o.stamp - execute_sim_time_;  // mission time 0 = EXECUTE effective
-      spdlog::info("groundstation: POI {} {} reached at t={:.1f} s (mission time; window {:.0f}..{:.0f} s){}",
-                   p.waypoint.poi_id, p.waypoint.name, p.arrival_s, p.waypoint.window_open_s,
-                   p.waypoint.window_close_s, p.in_window() ? "" : " OUTSIDE ITS WINDOW");
+      spdlog::info(
+          "groundstation: POI {} {} reached at t={:.1f} s (mission time; window {:.0f}..{:.0f} "
+          "s){}",
+          p.waypoint.poi_id, p.waypoint.name, p.arrival_s, p.waypoint.window_open_s,
+          p.waypoint.window_close_s, p.in_window() ? "" : " OUTSIDE ITS WINDOW");
       ++next_poi_;
     }
   });
   for (auto& [id, a] : agents_) {
-    if (!a.failed && a.last_heartbeat_wall >= 0 && wall - a.last_heartbeat_wall > params_.heartbeat_timeout_s) {
+    // Restarted mid-mission: an agent not heard since is gone (simworld's
+    // earlier events are not replayed to a late joiner).
+    if (recovered_ && !a.failed && a.last_heartbeat_wall < 0 &&
+        wall - recovered_wall_ > params_.heartbeat_timeout_s) {
       a.failed = true;
-      spdlog::warn("groundstation: agent {} lost (no heartbeat for {} s)", id, params_.heartbeat_timeout_s);
+      spdlog::warn("groundstation: agent {} not heard since the restart; counted as lost", id);
+    }
+    if (!a.failed && a.last_heartbeat_wall >= 0 &&
+        wall - a.last_heartbeat_wall > params_.heartbeat_timeout_s) {
+      a.failed = true;
+      spdlog::warn("groundstation: agent {} lost (no heartbeat for {} s)", id,
+                   params_.heartbeat_timeout_s);
     }
   }
+}
+
+uint16_t DispatchNode::current_central() const {
+  // The live agent that reports the role (the agents elect a new one when
+  // the central is lost); the mission's central until anyone does.
+  for (const auto& [id, a] : agents_) {
+    if (a.is_central && !a.failed) return id;
+  }
+  return scenario_.swarm().central_id;
+}
+
+double DispatchNode::slot_offset_norm(uint16_t id) const {
+  for (const swarm_msgs_FormationSlot& s : slots_) {
+    if (s.uav_id == id) return dds::from_msg(s.offset).norm();
+  }
+  return 0.0;
+}
+
+bool DispatchNode::mission_in_progress() const {
+  for (const auto& [id, a] : agents_) {
+    if (a.failed || a.mission_id != mission_.mission_id) continue;
+    switch (a.state) {
+      case swarm_msgs_AGENT_TAKEOFF:
+      case swarm_msgs_AGENT_EXECUTING:
+      case swarm_msgs_AGENT_RETURN_HOME:
+      case swarm_msgs_AGENT_LANDING:
+      case swarm_msgs_AGENT_FAILSAFE:
+      case swarm_msgs_AGENT_ABORTED:
+        return true;
+      default:
+        break;
+    }
+  }
+  return false;
 }
 
 bool DispatchNode::all_have_mission() const {
   for (const auto& [id, a] : agents_) {
     if (a.failed) continue;
-    if (a.mission_id != mission_.mission_id || a.state != swarm_msgs_AGENT_MISSION_RECEIVED) return false;
+    if (a.mission_id != mission_.mission_id || a.state != swarm_msgs_AGENT_MISSION_RECEIVED)
+      return false;
   }
   return true;
 }
@@ -237,12 +328,14 @@ double DispatchNode::prize_collected() const {
 void DispatchNode::print_progress() {
   std::ostringstream s;
   for (const auto& [id, a] : agents_) {
-    s << " " << id << (a.is_central ? "*" : "") << ":" << (a.failed ? "LOST" : dds::agent_state_name(a.state));
+    s << " " << id << (a.is_central ? "*" : "") << ":"
+      << (a.failed ? "LOST" : dds::agent_state_name(a.state));
   }
   const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
-  spdlog::info("groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
-               sim_time_, next_poi_, progress_.size(), prize_collected(),
-               std::max(0.0, route_end_planned_s_ - mission_time), collisions_, s.str());
+  spdlog::info(
+      "groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
+      sim_time_, next_poi_, progress_.size(), prize_collected(),
+      std::max(0.0, route_end_planned_s_ - mission_time), collisions_, s.str());
 }
 
 MissionOutcome DispatchNode::run(const std::string& report_path) {
@@ -257,10 +350,22 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
   while (!shutdown_.requested() && !sim_ended_) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
-    if (execute_sim_time_ < 0) {
+    if (!following() && mission_in_progress()) {
+      recovered_ = true;
+      recovered_wall_ = wall_now();
+      spdlog::warn(
+          "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
+          "mission, following it without sending EXECUTE again",
+          mission_.mission_id, sim_time_);
+    }
+    if (!following()) {
       const bool ready = all_have_mission();
       if (ready || wall_now() > ready_deadline) {
-        if (!ready) spdlog::warn("groundstation: not every agent reported the mission within {} s; executing with those that did", params_.ready_timeout_s);
+        if (!ready)
+          spdlog::warn(
+              "groundstation: not every agent reported the mission within {} s; executing with "
+              "those that did",
+              params_.ready_timeout_s);
         send_command(swarm_msgs_CMD_EXECUTE);
         spdlog::info("groundstation: EXECUTE sent, effective at t={:.2f} s", execute_sim_time_);
       }
@@ -283,13 +388,13 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     }
   }
   take_inputs();  // the last heartbeats may have come with the end of the simulation
-  if (outcome != MissionOutcome::kCompleted && execute_sim_time_ >= 0 && all_done()) {
+  if (outcome != MissionOutcome::kCompleted && following() && all_done()) {
     outcome = MissionOutcome::kCompleted;
   }
   if (outcome != MissionOutcome::kCompleted) {
     outcome = shutdown_.requested() ? MissionOutcome::kInterrupted
-              : execute_sim_time_ < 0 ? MissionOutcome::kNotStarted
-                                      : MissionOutcome::kIncomplete;
+              : !following()        ? MissionOutcome::kNotStarted
+                                    : MissionOutcome::kIncomplete;
   }
   print_progress();
   spdlog::info("groundstation: mission {} {}", mission_.mission_id, to_string(outcome));
@@ -307,27 +412,36 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "- scenario: " << scenario_.path() << "\n";
   out << "- outcome: " << to_string(outcome) << "\n";
   out << "- simulated time at the end: " << sim_time_ << " s\n";
-  out << "- collisions reported by simworld: " << collisions_ << "\n\n";
+  out << "- collisions reported by simworld: " << collisions_ << "\n";
+  if (recovered_) {
+    out << "- the ground station was restarted during the mission: POIs before the restart "
+           "are not known, later arrivals are in simulated time (window not judged)\n";
+  }
+  out << "\n";
   out << "| UAV | role | final state |\n|---|---|---|\n";
   for (const auto& [id, a] : agents_) {
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
         << (a.failed ? "LOST" : dds::agent_state_name(a.state)) << " |\n";
   }
-  out << "\n## POIs (mission time, s; arrival of the central UAV within " << params_.arrival_radius_m
-      << " m)\n\n";
-  out << "| POI | name | prize | window | planned | arrival | in window |\n|---|---|---|---|---|---|---|\n";
+  out << "\n## POIs (mission time, s; arrival of the central UAV within "
+      << params_.arrival_radius_m << " m)\n\n";
+  out << "| POI | name | prize | window | planned | arrival | in window "
+         "|\n|---|---|---|---|---|---|---|\n";
   for (const PoiProgress& p : progress_) {
-    out << "| " << p.waypoint.poi_id << " | " << p.waypoint.name << " | " << p.waypoint.prize << " | "
-        << p.waypoint.window_open_s << "-" << p.waypoint.window_close_s << " | "
+    out << "| " << p.waypoint.poi_id << " | " << p.waypoint.name << " | " << p.waypoint.prize
+        << " | " << p.waypoint.window_open_s << "-" << p.waypoint.window_close_s << " | "
         << p.waypoint.planned_arrival_s << " | ";
     if (p.arrival_s >= 0) {
       out << p.arrival_s << " | " << (p.in_window() ? "yes" : "NO") << " |\n";
+    } else if (p.arrival_sim_s >= 0) {
+      out << "sim t=" << p.arrival_sim_s << " | unknown |\n";
     } else {
       out << "- | not visited |\n";
     }
   }
   out << "\n- POIs visited in their window: "
-      << std::count_if(progress_.begin(), progress_.end(), [](const PoiProgress& p) { return p.in_window(); })
+      << std::count_if(progress_.begin(), progress_.end(),
+                       [](const PoiProgress& p) { return p.in_window(); })
       << " of " << progress_.size() << "\n- prize collected: " << prize_collected() << "\n";
   out << "\n## simworld events\n\n";
   for (const std::string& l : event_lines_) out << "- " << l << "\n";

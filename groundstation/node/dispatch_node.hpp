@@ -39,6 +39,15 @@ class DispatchNode {
   void take_inputs();
   bool all_have_mission() const;
   bool all_done() const;
+  // The central UAV as the heartbeats report it (issue 9: re-elected when
+  // the central is lost).
+  uint16_t current_central() const;
+  double slot_offset_norm(uint16_t id) const;  // m, 0 when not slotted
+  // A restarted ground station finds its mission already flying (heartbeats
+  // with its mission id in a flight state): it follows it instead of
+  // sending EXECUTE again (docs/resilience.md).
+  bool mission_in_progress() const;
+  bool following() const { return execute_sim_time_ >= 0 || recovered_; }
   void send_command(swarm_msgs_CommandKind kind);
   void print_progress();
   void write_report(const std::string& path, MissionOutcome outcome) const;
@@ -72,6 +81,9 @@ class DispatchNode {
   struct PoiProgress {
     RouteWaypoint waypoint;
     double arrival_s = -1.0;  // mission time of the first arrival, -1: not yet
+    // s (sim) of an arrival seen by a restarted ground station, which does
+    // not know mission time zero (-1: none).
+    double arrival_sim_s = -1.0;
     bool in_window() const {
       return arrival_s >= 0 && arrival_s >= waypoint.window_open_s - 1e-6 &&
              arrival_s <= waypoint.window_close_s + 1e-6;
@@ -90,6 +102,8 @@ class DispatchNode {
   uint32_t command_seq_ = 0;
   uint64_t collisions_ = 0;
   double execute_sim_time_ = -1.0;
+  bool recovered_ = false;  // restarted during the mission: following it
+  double recovered_wall_ = 0.0;
   std::vector<std::string> event_lines_;
 };
 

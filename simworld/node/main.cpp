@@ -1,8 +1,8 @@
 // simworld: multirotor physics, synthetic depth and the simulation clock for
 // every UAV of a scenario, over DDS.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <optional>
 
 #include "simworld_node.hpp"
@@ -16,7 +16,9 @@ int main(int argc, char** argv) {
       "simworld: simulates the world of a scenario (obstacles, 6-DOF multirotor physics, depth "
       "cameras, collisions) and drives the simulation clock. In lockstep mode (default) tick k+1 "
       "starts only after every live agent answered tick k; an agent silent for "
-      "simworld.lockstep.answer_timeout_s is declared failed and its UAV lands."};
+      "simworld.lockstep.answer_timeout_s whose DDS liveliness is lost, or silent for "
+      "simworld.lockstep.stall_timeout_s, is declared failed and its UAV lands "
+      "(docs/resilience.md)."};
   std::string config = "config/scenarios/default.yaml";
   std::optional<int> agents;
   std::string mode;
@@ -27,22 +29,28 @@ int main(int argc, char** argv) {
   std::string truth_log;
   swarm::LoggingOptions log;
   log.process_name = "simworld";
-  app.add_option("-c,--config", config, "Scenario YAML file (its 'simworld' section configures this process)")
+  app.add_option("-c,--config", config,
+                 "Scenario YAML file (its 'simworld' section configures this process)")
       ->capture_default_str();
   app.add_option("--agents", agents, "Number of UAVs (overrides swarm.count of the scenario)")
       ->check(CLI::Range(1, 64));
   app.add_option("--mode", mode, "Clock mode: lockstep or realtime (overrides simworld.mode)")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
-  app.add_option("--rate", rate, "Real-time factor, simulated s per wall s; implies --mode realtime")
+  app.add_option("--rate", rate,
+                 "Real-time factor, simulated s per wall s; implies --mode realtime")
       ->check(CLI::Range(0.01, 100.0));
-  app.add_option("--duration", duration, "Stop after this many simulated seconds (overrides simworld.max_duration_s)")
+  app.add_option("--duration", duration,
+                 "Stop after this many simulated seconds (overrides simworld.max_duration_s)")
       ->check(CLI::Range(0.01, 1.0e6));
   app.add_option("--start-on", start_on,
                  "Start the clock once every agent is there ('agents') or also after the ground "
                  "station's EXECUTE ('execute'); overrides simworld.start_on")
       ->check(CLI::IsMember({"agents", "execute"}));
-  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
-  app.add_option("--truth-log", truth_log, "Directory for the ground-truth log (states.csv, events.csv); empty: none");
+  app.add_option("--domain-id", domain_id, "DDS domain id")
+      ->check(CLI::Range(0, 230))
+      ->capture_default_str();
+  app.add_option("--truth-log", truth_log,
+                 "Directory for the ground-truth log (states.csv, events.csv); empty: none");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
@@ -72,10 +80,11 @@ int main(int argc, char** argv) {
       swarm::simworld::SimworldNode node(scenario, params, domain_id, shutdown, truth_log);
       summary = node.run();
     }  // participant deleted here
-    spdlog::info("simworld: {} after {} ticks, {:.2f} s simulated in {:.2f} s wall, {} failed agents, "
-                 "{} collisions",
-                 summary.interrupted ? "stopped by signal" : "finished", summary.ticks,
-                 summary.sim_time_s, summary.wall_time_s, summary.failed.size(), summary.collisions);
+    spdlog::info(
+        "simworld: {} after {} ticks, {:.2f} s simulated in {:.2f} s wall, {} failed agents, "
+        "{} collisions",
+        summary.interrupted ? "stopped by signal" : "finished", summary.ticks, summary.sim_time_s,
+        summary.wall_time_s, summary.failed.size(), summary.collisions);
     spdlog::shutdown();
     return 0;
   } catch (const std::exception& e) {

@@ -22,13 +22,20 @@ constexpr std::chrono::milliseconds kMaxWaitSlice{50};
 
 swarm_msgs_SimEventKind event_kind_msg(SimEvent::Kind k) {
   switch (k) {
-    case SimEvent::Kind::kCollisionObstacle: return swarm_msgs_EVENT_COLLISION_OBSTACLE;
-    case SimEvent::Kind::kCollisionUav: return swarm_msgs_EVENT_COLLISION_UAV;
-    case SimEvent::Kind::kCollisionGround: return swarm_msgs_EVENT_COLLISION_GROUND;
-    case SimEvent::Kind::kSpawned: return swarm_msgs_EVENT_SPAWNED;
-    case SimEvent::Kind::kLanded: return swarm_msgs_EVENT_LANDED;
-    case SimEvent::Kind::kFailed: return swarm_msgs_EVENT_FAILED;
-    case SimEvent::Kind::kCrashed: return swarm_msgs_EVENT_CRASHED;
+    case SimEvent::Kind::kCollisionObstacle:
+      return swarm_msgs_EVENT_COLLISION_OBSTACLE;
+    case SimEvent::Kind::kCollisionUav:
+      return swarm_msgs_EVENT_COLLISION_UAV;
+    case SimEvent::Kind::kCollisionGround:
+      return swarm_msgs_EVENT_COLLISION_GROUND;
+    case SimEvent::Kind::kSpawned:
+      return swarm_msgs_EVENT_SPAWNED;
+    case SimEvent::Kind::kLanded:
+      return swarm_msgs_EVENT_LANDED;
+    case SimEvent::Kind::kFailed:
+      return swarm_msgs_EVENT_FAILED;
+    case SimEvent::Kind::kCrashed:
+      return swarm_msgs_EVENT_CRASHED;
   }
   return swarm_msgs_EVENT_FAILED;
 }
@@ -51,12 +58,14 @@ Simulation make_simulation(const Scenario& scenario, const SimulationParams& par
 }  // namespace
 
 void SimworldNodeParams::load(const ConfigNode& node) {
-  node.read_enum("mode", mode, {{"lockstep", ClockMode::kLockstep}, {"realtime", ClockMode::kRealTime}});
+  node.read_enum("mode", mode,
+                 {{"lockstep", ClockMode::kLockstep}, {"realtime", ClockMode::kRealTime}});
   node.read("real_time_factor", real_time_factor, Bounds<double>{0.01, 100.0});
   node.read("max_duration_s", max_duration_s, Bounds<double>{0.01, 1.0e6});
   node.read("realtime_command_timeout_s", realtime_command_timeout_s, Bounds<double>{0.01, 600.0});
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 1.0e6});
-  node.read_enum("start_on", start_on, {{"agents", StartOn::kAgents}, {"execute", StartOn::kExecute}});
+  node.read_enum("start_on", start_on,
+                 {{"agents", StartOn::kAgents}, {"execute", StartOn::kExecute}});
   node.read("startup_state_period_s", startup_state_period_s, Bounds<double>{0.01, 10.0});
   node.read("end_after_all_landed_s", end_after_all_landed_s, Bounds<double>{0.0, 3600.0});
   if (auto c = node.optional_child("lockstep")) lockstep.load(*c);
@@ -96,14 +105,17 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
       wall_origin_(std::chrono::steady_clock::now()),
       depth_seq_(ids_.size(), 0),
       last_command_wall_(ids_.size(), 0.0) {
-  if (!truth_log_path.empty()) truth_log_ = std::make_unique<truthlog::TruthLogWriter>(truth_log_path);
+  if (!truth_log_path.empty())
+    truth_log_ = std::make_unique<truthlog::TruthLogWriter>(truth_log_path);
+  heartbeat_status_.attach(heartbeat_reader_.handle());
   waitset_.attach(actuators_reader_);
   waitset_.attach(heartbeat_reader_);
   waitset_.attach(command_reader_);
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
   spdlog::info("simworld: {} UAVs, world {}, mode {}, control {} Hz, max {} s", ids_.size(),
-               scenario.world_file(), params_.mode == ClockMode::kLockstep ? "lockstep" : "realtime",
+               scenario.world_file(),
+               params_.mode == ClockMode::kLockstep ? "lockstep" : "realtime",
                1.0 / sim_.control_dt(), params_.max_duration_s);
 }
 
@@ -128,9 +140,11 @@ void SimworldNode::wait_for_agents() {
       next_states = wall_now() + params_.startup_state_period_s;
     }
     waitset_.wait(kMaxWaitSlice);
-    heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
+    heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
+      record_heartbeat_writer(hb, info);
       lockstep_.mark_joined(hb.uav_id);
     });
+    apply_liveliness();
     command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
       execute_seen = execute_seen || c.kind == swarm_msgs_CMD_EXECUTE;
     });
@@ -151,7 +165,8 @@ void SimworldNode::declare_failed(uint16_t id, const std::string& why) {
   spdlog::warn("simworld: agent {} declared failed at t={:.3f} s: {}", id, sim_.time(), why);
 }
 
-void SimworldNode::publish_event(swarm_msgs_SimEventKind kind, uint16_t id, const std::string& detail) {
+void SimworldNode::publish_event(swarm_msgs_SimEventKind kind, uint16_t id,
+                                 const std::string& detail) {
   swarm_msgs_SimEvent e{};
   e.tick = tick_;
   e.stamp = sim_.time();
@@ -215,20 +230,50 @@ void SimworldNode::publish_tick_outputs() {
     }
   }
   publish_states();
-  swarm_msgs_TrajectoryMark marks[swarm_msgs_MAX_UAVS];
   uint32_t n = 0;
-  for (uint16_t id : lockstep_.live()) marks[n++] = {id, lockstep_.trajectory_seq(id)};
-  swarm_msgs_Clock c{};
+  for (uint16_t id : lockstep_.live()) clock_marks_[n++] = {id, lockstep_.trajectory_seq(id)};
+  swarm_msgs_Clock& c = clock_sample_;
+  c = swarm_msgs_Clock{};
   c.tick = tick_;
   c.sim_time = sim_.time();
   c.dt = sim_.control_dt();
   c.lockstep = params_.mode == ClockMode::kLockstep;
-  c.live._buffer = marks;
+  c.live._buffer = clock_marks_;
   c.live._length = n;
   c.live._maximum = n;
   c.live._release = false;
-  if (const dds_return_t rc = clock_writer_.write(c); rc < 0) {
+  publish_clock();
+}
+
+void SimworldNode::publish_clock() {
+  if (const dds_return_t rc = clock_writer_.write(clock_sample_); rc < 0) {
     spdlog::error("simworld: writing sim/clock failed: {}", dds::retcode_text(rc));
+  }
+  last_clock_wall_ = wall_now();
+}
+
+void SimworldNode::record_heartbeat_writer(const swarm_msgs_Heartbeat& hb,
+                                           const dds_sample_info_t& info) {
+  auto [it, inserted] = heartbeat_writer_uav_.emplace(info.publication_handle, hb.uav_id);
+  if (inserted || it->second != hb.uav_id) {
+    it->second = hb.uav_id;
+    // A new writer for this UAV (e.g. a restarted agent) is alive.
+    lockstep_.set_writer_alive(hb.uav_id, true);
+  }
+}
+
+void SimworldNode::apply_liveliness() {
+  std::vector<dds::LivelinessReport> liveliness;
+  std::vector<dds::DeadlineReport> deadlines;  // not used: a slow agent misses them too
+  heartbeat_status_.drain(liveliness, deadlines);
+  for (const dds::LivelinessReport& r : liveliness) {
+    auto it = heartbeat_writer_uav_.find(r.writer);
+    if (it == heartbeat_writer_uav_.end()) continue;  // no heartbeat seen yet
+    if (lockstep_.writer_alive(it->second) != r.alive) {
+      spdlog::info("simworld: agent {}'s heartbeat writer {} (DDS liveliness) at t={:.3f} s",
+                   it->second, r.alive ? "is alive again" : "lost its liveliness", sim_.time());
+    }
+    lockstep_.set_writer_alive(it->second, r.alive);
   }
 }
 
@@ -247,7 +292,8 @@ void SimworldNode::publish_states() {
     m.orientation = to_msg(s.orientation);
     m.angular_velocity = to_msg(s.angular_velocity_body);
     m.specific_force = to_msg(s.specific_force_body);
-    m.flags = (s.landed ? swarm_msgs_SIM_FLAG_LANDED : 0) | (s.crashed ? swarm_msgs_SIM_FLAG_CRASHED : 0) |
+    m.flags = (s.landed ? swarm_msgs_SIM_FLAG_LANDED : 0) |
+              (s.crashed ? swarm_msgs_SIM_FLAG_CRASHED : 0) |
               (s.failsafe ? swarm_msgs_SIM_FLAG_FAILSAFE : 0);
     m.depth_seq = depth_seq_[i];
     if (const dds_return_t rc = state_writer_.write(m); rc < 0) {
@@ -261,9 +307,11 @@ void SimworldNode::collect_answers_lockstep() {
   while (!shutdown_.requested()) {
     drain_heartbeats();
     actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
-      const AnswerStatus st = lockstep_.record_answer(a.uav_id, a.tick, a.trajectory_seq);
+      const AnswerStatus st =
+          lockstep_.record_answer(a.uav_id, a.tick, a.trajectory_seq, wall_now());
       if (st == AnswerStatus::kAccepted) {
-        rotor_buffer_.assign(a.rotor_speeds._buffer, a.rotor_speeds._buffer + a.rotor_speeds._length);
+        rotor_buffer_.assign(a.rotor_speeds._buffer,
+                             a.rotor_speeds._buffer + a.rotor_speeds._length);
         if (!sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_)) {
           spdlog::warn("simworld: agent {} sent an unusable command ({} rotor speeds)", a.uav_id,
                        a.rotor_speeds._length);
@@ -274,21 +322,35 @@ void SimworldNode::collect_answers_lockstep() {
       }
     });
     if (lockstep_.all_answered()) return;
-    for (uint16_t id : lockstep_.expire(wall_now())) {
-      declare_failed(id, "no answer to tick " + std::to_string(tick_) + " within " +
-                             std::to_string(params_.lockstep.answer_timeout_s) + " s");
+    const double wall = wall_now();
+    const double silent = wall - lockstep_.tick_opened();  // on this tick
+    std::vector<std::pair<uint16_t, bool>> expiring;       // id, writer alive
+    for (uint16_t id : lockstep_.live()) expiring.emplace_back(id, lockstep_.writer_alive(id));
+    for (uint16_t id : lockstep_.expire(wall)) {
+      const bool alive =
+          std::find(expiring.begin(), expiring.end(), std::pair{id, true}) != expiring.end();
+      declare_failed(id, fmt::format("no answer to tick {} for {:.2f} s ({})", tick_, silent,
+                                     alive ? "stall timeout, DDS still reports it alive"
+                                           : "its heartbeat writer lost DDS liveliness"));
     }
     if (lockstep_.all_answered()) return;
-    const double left = lockstep_.deadline() - wall_now();
+    // Keep the clock alive: agents waiting on this tick must not take the
+    // wait for a lost simulator.
+    if (wall - last_clock_wall_ >= params_.lockstep.keepalive_period_s) publish_clock();
+    const double left = last_clock_wall_ + params_.lockstep.keepalive_period_s - wall_now();
     waitset_.wait(std::min<std::chrono::nanoseconds>(
         kMaxWaitSlice, std::chrono::nanoseconds(static_cast<int64_t>(std::max(left, 0.0) * 1e9))));
   }
 }
 
 void SimworldNode::drain_heartbeats() {
-  // Heartbeats matter only at start-up; taking them keeps the waitset's read
-  // condition from firing on them for the rest of the run.
-  heartbeat_reader_.take([](const swarm_msgs_Heartbeat&, const dds_sample_info_t&) {});
+  // Heartbeats name each agent's writer, whose DDS liveliness is part of
+  // the failure rule (lockstep.hpp); taking them also keeps the waitset's
+  // read condition from firing on them.
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
+    record_heartbeat_writer(hb, info);
+  });
+  apply_liveliness();
 }
 
 void SimworldNode::collect_commands_realtime(double wall) {
@@ -296,13 +358,17 @@ void SimworldNode::collect_commands_realtime(double wall) {
   actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
     if (!lockstep_.live().count(a.uav_id)) return;
     rotor_buffer_.assign(a.rotor_speeds._buffer, a.rotor_speeds._buffer + a.rotor_speeds._length);
-    if (sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_)) last_command_wall_[a.uav_id - 1] = wall;
+    if (sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_))
+      last_command_wall_[a.uav_id - 1] = wall;
   });
   std::vector<uint16_t> silent;
   for (uint16_t id : lockstep_.live()) {
-    if (wall - last_command_wall_[id - 1] > params_.realtime_command_timeout_s) silent.push_back(id);
+    if (wall - last_command_wall_[id - 1] > params_.realtime_command_timeout_s)
+      silent.push_back(id);
   }
-  for (uint16_t id : silent) declare_failed(id, "no command for " + std::to_string(params_.realtime_command_timeout_s) + " s");
+  for (uint16_t id : silent)
+    declare_failed(id,
+                   "no command for " + std::to_string(params_.realtime_command_timeout_s) + " s");
 }
 
 bool SimworldNode::mission_over() {
@@ -357,13 +423,15 @@ SimworldRunSummary SimworldNode::run() {
     if (sim_.time() >= next_progress) {
       next_progress += params_.progress_period_s;
       const double wall = wall_now() - wall_start;
-      spdlog::info("simworld: t={:.1f} s, tick {}, {} live agents, {} collisions, {:.2f}x real time",
-                   sim_.time(), tick_, lockstep_.live().size(), collisions_,
-                   wall > 0 ? sim_.time() / wall : 0.0);
+      spdlog::info(
+          "simworld: t={:.1f} s, tick {}, {} live agents, {} collisions, {:.2f}x real time",
+          sim_.time(), tick_, lockstep_.live().size(), collisions_,
+          wall > 0 ? sim_.time() / wall : 0.0);
     }
   }
   if (!shutdown_.requested()) {
-    publish_event(swarm_msgs_EVENT_SIM_END, 0, all_landed_ended_ ? "every UAV landed" : "max_duration_s reached");
+    publish_event(swarm_msgs_EVENT_SIM_END, 0,
+                  all_landed_ended_ ? "every UAV landed" : "max_duration_s reached");
   }
   if (truth_log_) truth_log_->flush();
   SimworldRunSummary summary;

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +15,7 @@
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
 #include "swarm/dds/entities.hpp"
+#include "swarm/dds/status_listener.hpp"
 #include "swarm/simworld/lockstep.hpp"
 #include "swarm/simworld/simulation.hpp"
 
@@ -82,6 +84,10 @@ class SimworldNode {
   void collect_answers_lockstep();
   void collect_commands_realtime(double wall_now);
   void drain_heartbeats();
+  // DDS liveliness of the agents' heartbeat writers -> lockstep bookkeeping.
+  void record_heartbeat_writer(const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info);
+  void apply_liveliness();
+  void publish_clock();
   bool mission_over();
   void declare_failed(uint16_t id, const std::string& why);
   void publish_events(const std::vector<SimEvent>& events);
@@ -95,6 +101,9 @@ class SimworldNode {
   LockstepCoordinator lockstep_;
   std::unique_ptr<truthlog::TruthLogWriter> truth_log_;
 
+  // Declared before the participant: Cyclone may call it until the
+  // participant (and the reader it is attached to) is deleted.
+  dds::StatusListener heartbeat_status_;
   dds::Participant participant_;
   dds::Topic<swarm_msgs_Clock> clock_topic_;
   dds::Topic<swarm_msgs_SimState> state_topic_;
@@ -119,9 +128,16 @@ class SimworldNode {
   bool any_flew_ = false;
   double all_landed_since_ = -1.0;
   bool all_landed_ended_ = false;
-  std::vector<uint32_t> depth_seq_;          // per UAV index
-  std::vector<double> last_command_wall_;    // per UAV index, real-time mode
+  std::vector<uint32_t> depth_seq_;        // per UAV index
+  std::vector<double> last_command_wall_;  // per UAV index, real-time mode
   std::vector<double> rotor_buffer_;
+  // Writer (publication handle) of each agent's heartbeats.
+  std::map<dds_instance_handle_t, uint16_t> heartbeat_writer_uav_;
+  // The current tick's sim/clock sample, republished unchanged while
+  // simworld waits for answers (lockstep.keepalive_period_s).
+  swarm_msgs_Clock clock_sample_{};
+  swarm_msgs_TrajectoryMark clock_marks_[swarm_msgs_MAX_UAVS] = {};
+  double last_clock_wall_ = 0.0;
 };
 
 }  // namespace swarm::simworld

@@ -75,3 +75,20 @@ def launch_mission(bin_dir, scenario, run_dir, domain_id, agents=5, timeout_s=12
         [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", str(agents), "--config", scenario,
          "--run-dir", run_dir, "--domain-id", str(domain_id), "--build-dir", bin_dir],
         capture_output=True, text=True, timeout=timeout_s)
+
+
+def start_launcher(bin_dir, scenario, run_dir, domain_id, agents=5, extra=()):
+    """Starts the launcher in its own session (so that a test can signal
+    single processes and, if needed, the whole group); returns the Popen.
+    Stop it with stop_group(proc, signal.SIGTERM)."""
+    return subprocess.Popen(
+        [os.path.join(REPO, "deploy", "launch_local.sh"), "--agents", str(agents), "--config", scenario,
+         "--run-dir", run_dir, "--domain-id", str(domain_id), "--build-dir", bin_dir, *extra],
+        stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, start_new_session=True)
+
+
+def log_time(line):
+    """Wall time (epoch s) of a spdlog line '[2026-12-12 14:24:13.783] ...'."""
+    import datetime
+    stamp = line[1:line.index("]")]
+    return datetime.datetime.strptime(stamp, "%Y-%m-%d %H:%M:%S.%f").timestamp()

@@ -72,6 +72,19 @@ def main():
         f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
                 "agent:\n  heartbeat_period: 0.2\n")
     check_fails([f"{b}/agent", "--id", "1", "--config", bad, "--domain-id", "152"], "'agent.heartbeat_period'", 2)
+    # The lockstep failure rule's timing (docs/resilience.md) is checked at start-up.
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "simworld:\n  lockstep: {answer_timeout_s: 3.0, stall_timeout_s: 2.0}\n")
+    check_fails([f"{b}/simworld", "--config", bad, "--domain-id", "152"], "stall_timeout_s", 2)
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "simworld:\n  lockstep: {keepalive_period_s: 0.5}\n")
+    check_fails([f"{b}/simworld", "--config", bad, "--domain-id", "152"], "keepalive_period_s", 2)
+    with open(bad, "w") as f:
+        f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
+                "agent:\n  input_timeout_s: 0.2\n")
+    check_fails([f"{b}/agent", "--id", "1", "--config", bad, "--domain-id", "152"], "'agent.input_timeout_s'", 2)
     with open(bad, "w") as f:
         f.write(f"world: {REPO}/config/worlds/empty.yaml\nvehicle: {REPO}/config/vehicles/hummingbird.yaml\n"
                 "mission:\n  waypoints:\n    - {position: [1, 2]}\n")

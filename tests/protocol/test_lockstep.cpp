@@ -10,6 +10,7 @@ namespace {
 LockstepParams params() {
   LockstepParams p;
   p.answer_timeout_s = 1.0;
+  p.stall_timeout_s = 4.0;
   p.startup_timeout_s = 5.0;
   return p;
 }
@@ -50,13 +51,14 @@ TEST(Lockstep, TickCompletesOnlyWhenEveryLiveAgentAnswered) {
   EXPECT_EQ(c.record_answer(9, 2, 0), AnswerStatus::kUnknownAgent);
 }
 
-TEST(Lockstep, SilentAgentFailsAfterTimeoutOthersGoOn) {
+TEST(Lockstep, SilentAgentWithDeadWriterFailsAfterAnswerTimeoutOthersGoOn) {
   LockstepCoordinator c({1, 2, 3}, params());
   for (uint16_t id : {1, 2, 3}) c.mark_joined(id);
   c.finish_startup();
   c.begin_tick(1, 0.0);
   c.record_answer(1, 1, 0);
   c.record_answer(3, 1, 0);
+  c.set_writer_alive(2, false);         // DDS: its heartbeat writer's lease expired
   EXPECT_TRUE(c.expire(0.99).empty());  // not yet
   EXPECT_EQ(c.expire(1.0), std::vector<uint16_t>{2});
   EXPECT_TRUE(c.all_answered());
@@ -67,6 +69,62 @@ TEST(Lockstep, SilentAgentFailsAfterTimeoutOthersGoOn) {
   c.record_answer(1, 2, 0);
   c.record_answer(3, 2, 0);
   EXPECT_TRUE(c.all_answered());
+}
+
+TEST(Lockstep, SecondOfTwoDeadAgentsIsNotWaitedForTwice) {
+  // Agents 2 and 3 die together; 3 had answered tick 1 just before. 2 fails
+  // on tick 1; on tick 2 agent 3 has already been quiet for the timeout.
+  LockstepCoordinator c({1, 2, 3}, params());
+  for (uint16_t id : {1, 2, 3}) c.mark_joined(id);
+  c.finish_startup();
+  c.begin_tick(1, 0.0);
+  c.record_answer(1, 1, 0, 0.05);
+  c.record_answer(3, 1, 0, 0.1);
+  c.set_writer_alive(2, false);
+  c.set_writer_alive(3, false);
+  EXPECT_EQ(c.expire(1.0), std::vector<uint16_t>{2});
+  c.begin_tick(2, 1.0);
+  c.record_answer(1, 2, 0, 1.01);
+  EXPECT_EQ(c.expire(1.1), std::vector<uint16_t>{3});
+}
+
+TEST(Lockstep, SlowAgentWithLiveWriterIsWaitedForUntilTheStallTimeout) {
+  // Heavy load: agent 2 takes 3 s for a tick but its process runs, so DDS
+  // keeps its liveliness. It is not failed at the answer timeout.
+  LockstepCoordinator c({1, 2}, params());
+  c.mark_joined(1);
+  c.mark_joined(2);
+  c.finish_startup();
+  c.begin_tick(1, 10.0);
+  c.record_answer(1, 1, 0);
+  EXPECT_TRUE(c.expire(11.5).empty());
+  EXPECT_TRUE(c.expire(13.9).empty());
+  EXPECT_EQ(c.record_answer(2, 1, 0), AnswerStatus::kAccepted);
+  EXPECT_TRUE(c.all_answered());
+  EXPECT_TRUE(c.failed().empty());
+  // A hung agent (alive for DDS, never answering) fails at the stall timeout.
+  c.begin_tick(2, 20.0);
+  c.record_answer(1, 2, 0);
+  EXPECT_TRUE(c.expire(23.99).empty());
+  EXPECT_EQ(c.expire(24.0), std::vector<uint16_t>{2});
+}
+
+TEST(Lockstep, AnsweringAgentIsNotFailedWhateverItsLiveliness) {
+  LockstepCoordinator c({1, 2}, params());
+  c.mark_joined(1);
+  c.mark_joined(2);
+  c.finish_startup();
+  c.set_writer_alive(2, false);
+  c.begin_tick(1, 0.0);
+  c.record_answer(1, 1, 0);
+  c.record_answer(2, 1, 0);
+  EXPECT_TRUE(c.expire(10.0).empty());
+  // Liveliness back (e.g. a continued process): the fast rule no longer applies.
+  c.set_writer_alive(2, true);
+  EXPECT_TRUE(c.writer_alive(2));
+  c.begin_tick(2, 10.0);
+  c.record_answer(1, 2, 0);
+  EXPECT_TRUE(c.expire(12.0).empty());
 }
 
 TEST(Lockstep, TrajectorySeqNeverGoesBack) {
@@ -86,6 +144,11 @@ TEST(LockstepParams, LoadsAndRejectsBadValues) {
   EXPECT_DOUBLE_EQ(p.answer_timeout_s, 0.5);
   EXPECT_THROW(p.load(ConfigNode::from_string("answer_timeout_s: -1\n", "l.yaml")), ConfigError);
   EXPECT_THROW(p.load(ConfigNode::from_string("answer_timeout: 1\n", "l.yaml")), ConfigError);
+  // The stall rule must not be shorter than the liveliness rule.
+  EXPECT_THROW(
+      p.load(ConfigNode::from_string("answer_timeout_s: 3\nstall_timeout_s: 2\n", "l.yaml")),
+      ConfigError);
+  EXPECT_THROW(p.load(ConfigNode::from_string("keepalive_period_s: 0.5\n", "l.yaml")), ConfigError);
 }
 
 }  // namespace

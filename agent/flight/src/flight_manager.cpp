@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "swarm/agent/swarm_membership.hpp"
 #include "swarm/planner/executed_reference.hpp"
 
 namespace swarm::agent {
@@ -186,7 +187,7 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
     yaw_command_ = entry_yaw_;
   } else if (state == MissionState::kReturnHome) {
     const double end = m.central.trajectory.end_time();
-    home_slot_ = m.frame->slot_reference(end, m.slot_offset).position;
+    home_slot_ = clear_landing_spot(m.frame->slot_reference(end, m.slot_offset).position);
     transfer_ = {estimate.position, home_slot_, t,
                  transfer_time((home_slot_ - estimate.position).norm())};
     // With the planner the way home avoids obstacles too: a UAV that fell
@@ -198,6 +199,20 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
       yaw_command_ = entry_yaw_;
     }
   }
+}
+
+void FlightManager::set_landing_obstacles(std::vector<Eigen::Vector3d> spots, double clearance_m) {
+  landing_obstacles_ = std::move(spots);
+  landing_clearance_m_ = clearance_m;
+  if (current_ != MissionState::kReturnHome || !mission_ || !planner_) return;
+  const PreparedMission& m = *mission_;
+  home_slot_ = clear_landing_spot(
+      m.frame->slot_reference(m.central.trajectory.end_time(), m.slot_offset).position);
+  slot_source_ = std::make_unique<FixedReference>(home_slot_);
+}
+
+Eigen::Vector3d FlightManager::clear_landing_spot(Eigen::Vector3d slot) const {
+  return landing_spot_clear_of(slot, landing_obstacles_, landing_clearance_m_);
 }
 
 std::optional<Eigen::Vector3d> FlightManager::global_reference(double t) const {

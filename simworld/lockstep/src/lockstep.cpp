@@ -4,18 +4,35 @@ namespace swarm::simworld {
 
 void LockstepParams::load(const ConfigNode& node) {
   node.read("answer_timeout_s", answer_timeout_s, Bounds<double>{0.01, 600.0});
+  node.read("stall_timeout_s", stall_timeout_s, Bounds<double>{0.01, 3600.0});
+  node.read("keepalive_period_s", keepalive_period_s, Bounds<double>{0.01, 0.25});
   node.read("startup_timeout_s", startup_timeout_s, Bounds<double>{0.1, 3600.0});
   node.reject_unknown_keys();
+  validate();
+}
+
+void LockstepParams::validate() const {
+  if (stall_timeout_s < answer_timeout_s) {
+    throw ConfigError("lockstep.stall_timeout_s (" + std::to_string(stall_timeout_s) +
+                      " s) must be >= lockstep.answer_timeout_s (" +
+                      std::to_string(answer_timeout_s) + " s)");
+  }
 }
 
 const char* to_string(AnswerStatus status) {
   switch (status) {
-    case AnswerStatus::kAccepted: return "accepted";
-    case AnswerStatus::kDuplicate: return "duplicate";
-    case AnswerStatus::kStale: return "stale";
-    case AnswerStatus::kFuture: return "future tick";
-    case AnswerStatus::kFailedAgent: return "from a failed agent";
-    case AnswerStatus::kUnknownAgent: return "from an unknown agent";
+    case AnswerStatus::kAccepted:
+      return "accepted";
+    case AnswerStatus::kDuplicate:
+      return "duplicate";
+    case AnswerStatus::kStale:
+      return "stale";
+    case AnswerStatus::kFuture:
+      return "future tick";
+    case AnswerStatus::kFailedAgent:
+      return "from a failed agent";
+    case AnswerStatus::kUnknownAgent:
+      return "from an unknown agent";
   }
   return "unknown";
 }
@@ -51,16 +68,25 @@ std::vector<uint16_t> LockstepCoordinator::finish_startup() {
 void LockstepCoordinator::begin_tick(uint64_t tick, double wall_now) {
   tick_ = tick;
   answered_.clear();
-  deadline_ = wall_now + params_.answer_timeout_s;
+  tick_opened_ = wall_now;
 }
 
-AnswerStatus LockstepCoordinator::record_answer(uint16_t id, uint64_t tick,
-                                                uint32_t trajectory_seq) {
+void LockstepCoordinator::set_writer_alive(uint16_t id, bool alive) {
+  if (alive) {
+    writer_dead_.erase(id);
+  } else if (expected_.count(id)) {
+    writer_dead_.insert(id);
+  }
+}
+
+AnswerStatus LockstepCoordinator::record_answer(uint16_t id, uint64_t tick, uint32_t trajectory_seq,
+                                                double wall_now) {
   if (!expected_.count(id)) return AnswerStatus::kUnknownAgent;
   if (failed_.count(id)) return AnswerStatus::kFailedAgent;
   if (tick > tick_) return AnswerStatus::kFuture;
   if (tick < tick_) return AnswerStatus::kStale;
   if (!answered_.insert(id).second) return AnswerStatus::kDuplicate;
+  last_answer_wall_[id] = wall_now < 0.0 ? tick_opened_ : wall_now;
   uint32_t& seq = trajectory_seq_[id];
   if (trajectory_seq > seq) seq = trajectory_seq;
   return AnswerStatus::kAccepted;
@@ -75,9 +101,19 @@ bool LockstepCoordinator::all_answered() const {
 
 std::vector<uint16_t> LockstepCoordinator::expire(double wall_now) {
   std::vector<uint16_t> newly_failed;
-  if (wall_now < deadline_) return newly_failed;
+  // The stall rule counts from the tick's opening (a healthy agent has
+  // nothing to answer before it); the liveliness rule from the agent's last
+  // answer (a dead agent has been silent since then, whenever the tick
+  // opened: the second of two agents killed at once is not waited for twice).
+  const double open_for = wall_now - tick_opened_;
   for (uint16_t id : live_) {
-    if (!answered_.count(id)) newly_failed.push_back(id);
+    if (answered_.count(id)) continue;
+    auto last = last_answer_wall_.find(id);
+    const double quiet_for = last == last_answer_wall_.end() ? open_for : wall_now - last->second;
+    if (open_for >= params_.stall_timeout_s ||
+        (!writer_alive(id) && quiet_for >= params_.answer_timeout_s)) {
+      newly_failed.push_back(id);
+    }
   }
   for (uint16_t id : newly_failed) declare_failed(id);
   return newly_failed;

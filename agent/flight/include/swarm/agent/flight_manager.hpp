@@ -131,6 +131,12 @@ class FlightManager {
   FlightOutput step(MissionState state, double t, double dt, const ControllerState& estimate,
                     bool landed, FlightProgress& progress, const FlightWorld& world = {});
 
+  // Ground spots this UAV must not land on (lost UAVs' bodies, issue 9):
+  // the home slot moves horizontally to clearance_m from any spot closer
+  // than that (docs/resilience.md). Applies from the next RETURN_HOME, or at
+  // once when already returning with the local planner.
+  void set_landing_obstacles(std::vector<Eigen::Vector3d> spots, double clearance_m);
+
   // This UAV's initial (pre-replanning) global reference at simulation time
   // t: the slot reference while the route runs, nullopt outside it. The
   // trajectory-deviation metric (DESIGN.md) is measured against it.
@@ -148,6 +154,7 @@ class FlightManager {
   // Turns the yaw toward the executed plan's direction (yaw_steering.hpp).
   void steer_camera(double t, double dt, ControlReference& ref);
   double transfer_time(double distance) const;
+  Eigen::Vector3d clear_landing_spot(Eigen::Vector3d slot) const;
 
   vehicle::VehicleParams vehicle_;
   AgentFlightParams flight_;
@@ -162,6 +169,8 @@ class FlightManager {
   double yaw_command_ = 0.0;  // EXECUTING with the planner: steered yaw (yaw_steering.hpp)
   Transfer transfer_;
   Eigen::Vector3d home_slot_ = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> landing_obstacles_;  // set_landing_obstacles
+  double landing_clearance_m_ = 0.0;
 
   // Local planning.
   uint16_t uav_id_;

@@ -1,9 +1,17 @@
 // The lockstep clock protocol (DESIGN.md "Clocks"), without DDS.
 //
 // simworld publishes tick k, then waits until every live agent has answered
-// tick k before it integrates physics to k+1. An agent that does not answer
-// within a wall-clock timeout is declared failed and the others go on. The
-// coordinator only keeps the books; the node feeds it answers and wall time.
+// tick k before it integrates physics to k+1. A silent agent is declared
+// failed, and the others go on, by the rule of docs/resilience.md:
+//   - no answer for answer_timeout_s since its last answer, with the
+//     current tick unanswered, while DDS reports its heartbeat writer not
+//     alive (liveliness lease expired: killed, stopped, cut off), or
+//   - silent for stall_timeout_s whatever DDS reports (hung process).
+// A slow but running agent (a heavy replan on a loaded machine) keeps its
+// writer's liveliness, which DDS asserts from its own threads, so it is only
+// failed after stall_timeout_s: load does not fail healthy agents. The
+// coordinator only keeps the books; the node feeds it answers, liveliness and
+// wall time.
 #pragma once
 
 #include <cstdint>
@@ -17,24 +25,36 @@
 namespace swarm::simworld {
 
 struct LockstepParams {
-  // s (wall): how long simworld waits for one tick's answers before it
-  // declares the silent agents failed. Long enough for a replan on a loaded
-  // 2-core machine, short enough to notice a killed agent quickly.
-  double answer_timeout_s = 2.0;
+  // s (wall): a live agent that has not answered the current tick, has not
+  // answered at all for this long and whose heartbeat writer has lost DDS
+  // liveliness is declared failed. Detection of a killed agent takes about
+  // max(this, the 1 s liveliness lease).
+  double answer_timeout_s = 0.5;
+  // s (wall): a live agent silent this long is declared failed even though
+  // DDS reports it alive (a hung process). Far above any replan on a loaded
+  // 2-core machine; >= answer_timeout_s.
+  double stall_timeout_s = 20.0;
+  // s (wall): while it waits for answers simworld republishes the current
+  // tick's sim/clock sample this often, so that an agent's input timeout
+  // measures simworld's silence, not the length of a lockstep wait. At most
+  // 0.25 s, below the agents' smallest allowed input timeout (0.5 s).
+  double keepalive_period_s = 0.1;
   // s (wall): how long simworld waits at start-up for every expected agent
   // to announce itself (heartbeat) before it starts without the missing ones.
   double startup_timeout_s = 60.0;
 
   void load(const ConfigNode& node);
+  // Cross-field checks; throws ConfigError naming the keys.
+  void validate() const;
 };
 
 enum class AnswerStatus {
-  kAccepted,    // first answer of a live agent to the current tick
-  kDuplicate,   // already answered this tick
-  kStale,       // answer to an earlier tick (arrived late)
-  kFuture,      // answer to a tick not yet published: a protocol violation
-  kFailedAgent, // from an agent already declared failed
-  kUnknownAgent // not in the expected set
+  kAccepted,     // first answer of a live agent to the current tick
+  kDuplicate,    // already answered this tick
+  kStale,        // answer to an earlier tick (arrived late)
+  kFuture,       // answer to a tick not yet published: a protocol violation
+  kFailedAgent,  // from an agent already declared failed
+  kUnknownAgent  // not in the expected set
 };
 
 const char* to_string(AnswerStatus status);
@@ -54,12 +74,18 @@ class LockstepCoordinator {
 
   // Opens tick k (k increases by one each call) at wall time `wall_now`.
   void begin_tick(uint64_t tick, double wall_now);
-  AnswerStatus record_answer(uint16_t id, uint64_t tick, uint32_t trajectory_seq);
+  // wall_now: when the answer arrived (negative: when the tick opened).
+  AnswerStatus record_answer(uint16_t id, uint64_t tick, uint32_t trajectory_seq,
+                             double wall_now = -1.0);
   bool all_answered() const;
-  // Wall time at which unanswered agents of the current tick fail.
-  double deadline() const { return deadline_; }
-  // If the deadline has passed, declares every live agent that has not
-  // answered the current tick failed and returns them (else returns none).
+  // DDS liveliness of an agent's heartbeat writer (default: alive).
+  void set_writer_alive(uint16_t id, bool alive);
+  bool writer_alive(uint16_t id) const { return !writer_dead_.count(id); }
+  // Wall time at which tick k was opened.
+  double tick_opened() const { return tick_opened_; }
+  // Declares failed, and returns, every live agent that has not answered the
+  // current tick and is past its timeout (answer_timeout_s with its writer
+  // not alive, stall_timeout_s otherwise).
   std::vector<uint16_t> expire(double wall_now);
   // Declares an agent failed for another reason (e.g. its UAV crashed).
   void declare_failed(uint16_t id);
@@ -78,9 +104,11 @@ class LockstepCoordinator {
   std::set<uint16_t> failed_;
   std::set<uint16_t> answered_;
   std::map<uint16_t, uint32_t> trajectory_seq_;
+  std::map<uint16_t, double> last_answer_wall_;
   std::optional<double> startup_began_;
+  std::set<uint16_t> writer_dead_;
   uint64_t tick_ = 0;
-  double deadline_ = 0.0;
+  double tick_opened_ = 0.0;
 };
 
 }  // namespace swarm::simworld

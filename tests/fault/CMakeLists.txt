@@ -1,0 +1,24 @@
+# Fault injection (issue 9): real processes on loopback, one mission per
+# test with a seeded fault during the route (test_fault.py says what each
+# case asserts). tests/fault owns DDS domains 190-199; each test has its own.
+# Label fault: ctest -L fault. Each mission takes well under a minute.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+function(swarm_add_fault_test name case domain_id seed)
+  add_test(NAME fault.${name}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_fault.py
+            --bin-dir ${CMAKE_BINARY_DIR}/bin --case ${case} --domain-id ${domain_id} --seed ${seed})
+  # One mission at a time: the machine has 2 cores and lockstep runs as
+  # fast as they allow.
+  set_tests_properties(fault.${name} PROPERTIES
+    LABELS fault TIMEOUT 200 RUN_SERIAL TRUE
+    ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
+endfunction()
+
+swarm_add_fault_test(kill_member kill_member 190 1)
+swarm_add_fault_test(kill_central kill_central 191 2)
+swarm_add_fault_test(kill_two kill_two 192 3)
+swarm_add_fault_test(freeze freeze 193 4)
+swarm_add_fault_test(gs_restart gs_restart 194 5)
+swarm_add_fault_test(realtime_central realtime_central 195 6)
+swarm_add_fault_test(kill_long_wait kill_long_wait 196 7)
