@@ -14,6 +14,7 @@ integration:
   max_range_m: 5.0             # depth along the optical axis; free up to here [m]
   pixel_stride: 1              # every n-th pixel for obstacle endpoints
   invalid_as_max_range: false  # depth 0 = no information (true: free up to max range)
+  occlusion_padding_m: 0.5     # unseen voxels this far behind a surface count occupied until seen [m]
 esdf:
   unknown_policy: free         # free | occupied: unseen voxels in the ESDF
   max_distance_m: 2.0          # distances saturate here [m]; keep above the planner's tau

@@ -44,8 +44,9 @@ guide:                       # A* initial guess around obstacles when the straig
   enabled: true
   resolution_m: 0.2          # grid cell [m]
   clearance_m: 0.6           # free cells keep this distance [m] (>= check.min_obstacle_distance_m)
-  margin_m: 2.0              # grid beyond start and goal [m]
+  margin_m: 3.0              # grid beyond start and goal [m]
   max_expansions: 20000      # A* node budget
+  min_progress_m: 1.0        # goal blocked/unreachable: end at the nearest reachable cell if this much nearer [m]
 check:                       # an optimized plan is used only if it passes these
   min_obstacle_distance_m: 0.4  # centre to obstacle surface [m] (UAV radius 0.3 + margin)
   min_peer_distance_m: 0.7      # centre to centre [m] (2 x radius 0.3 + margin)

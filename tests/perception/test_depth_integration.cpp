@@ -32,7 +32,8 @@ TEST(DepthIntegration, WallIsOccupiedSpaceInFrontFreeBehindUnknown) {
   for (const double y : {-2.0, 0.0, 1.5}) {
     for (const double z : {-1.5, 0.0, 1.2}) {
       EXPECT_EQ(map.voxel_class({3.05, y, z}), VoxelClass::kOccupied) << y << " " << z;
-      EXPECT_EQ(map.voxel_class({3.5, y, z}), VoxelClass::kUnknown) << y << " " << z;
+      // Beyond the occlusion padding (0.5 m along the ray) behind the wall.
+      EXPECT_EQ(map.voxel_class({3.65, y, z}), VoxelClass::kUnknown) << y << " " << z;
     }
   }
   for (const double x : {0.5, 1.5, 2.85}) {
@@ -71,6 +72,46 @@ TEST(DepthIntegration, YawedCameraSeesAlongItsOpticalAxis) {
   ASSERT_TRUE(low.integrate_frame(lower_only).ok);
   EXPECT_EQ(low.voxel_class({0.0, 2.05, -1.0}), VoxelClass::kOccupied);
   EXPECT_EQ(low.voxel_class({0.0, 2.05, 1.0}), VoxelClass::kUnknown);
+}
+
+TEST(DepthIntegration, OcclusionPaddingMarksTheHiddenSideUntilSeen) {
+  // Wall at x = 3.02 (voxel layer [3.0, 3.1)); padding 0.5 m along the rays.
+  LocalMap map(default_params());
+  const FrameUpdate update = map.integrate_frame(wall_frame(3.02));
+  ASSERT_TRUE(update.ok);
+  EXPECT_GT(update.integration.padded_voxels, 1000u);
+  for (const double x : {3.15, 3.25, 3.45}) {
+    EXPECT_EQ(map.voxel_class({x, 0.0, 0.0}), VoxelClass::kOccupied) << x;
+  }
+  EXPECT_EQ(map.voxel_class({3.65, 0.0, 0.0}), VoxelClass::kUnknown);
+  // One hit's worth of evidence, like a measured surface.
+  const WindowGeometry& g = map.window();
+  const std::size_t padded = g.index(g.global_index({3.45, 0.0, 0.0}));
+  EXPECT_NEAR(map.occupancy().log_odds(padded), std::log(0.7 / 0.3), 1e-6);
+  // Off axis the padding follows the ray: at 45 deg it reaches 0.5 / sqrt(2) deeper in x.
+  EXPECT_EQ(map.voxel_class({3.25, 3.25, 0.0}), VoxelClass::kOccupied);
+  EXPECT_EQ(map.voxel_class({3.55, 3.55, 0.0}), VoxelClass::kUnknown);
+
+  // The wall goes away: rays now observe the padded voxels free (three misses
+  // outweigh one hit, as for a measured surface).
+  for (int k = 0; k < 3; ++k) ASSERT_TRUE(map.integrate_frame(wall_frame(7.0)).ok);
+  EXPECT_EQ(map.voxel_class({3.45, 0.0, 0.0}), VoxelClass::kFree);
+
+  // Space observed free before is never padded.
+  LocalMap seen(default_params());
+  ASSERT_TRUE(seen.integrate_frame(wall_frame(4.52)).ok);
+  ASSERT_EQ(seen.voxel_class({3.25, 0.0, 0.0}), VoxelClass::kFree);
+  const FrameUpdate second = seen.integrate_frame(wall_frame(3.02));
+  EXPECT_EQ(seen.voxel_class({3.25, 0.0, 0.0}), VoxelClass::kFree);
+  // Only voxels at the frustum's border, which the first frame did not see, are padded.
+  EXPECT_LT(second.integration.padded_voxels, update.integration.padded_voxels / 10);
+
+  // Padding 0 leaves the hidden side unknown.
+  LocalMapParams off = default_params();
+  off.integration.occlusion_padding_m = 0.0;
+  LocalMap plain(off);
+  EXPECT_EQ(plain.integrate_frame(wall_frame(3.02)).integration.padded_voxels, 0u);
+  EXPECT_EQ(plain.voxel_class({3.25, 0.0, 0.0}), VoxelClass::kUnknown);
 }
 
 TEST(DepthIntegration, BeyondMaxRangeClearsUpToMaxRangeOnly) {
@@ -168,7 +209,7 @@ TEST(PerceptionParams, LoadsEveryKeyAndRejectsMistakes) {
 window: {resolution_m: 0.2, size_m: [8, 6, 4], recenter_threshold_m: 0.5}
 integration: {prob_hit: 0.8, prob_miss: 0.35, clamp_min: 0.1, clamp_max: 0.95,
               occupied_threshold: 0.6, min_range_m: 0.2, max_range_m: 6.0,
-              pixel_stride: 2, invalid_as_max_range: true}
+              pixel_stride: 2, invalid_as_max_range: true, occlusion_padding_m: 0.3}
 esdf: {unknown_policy: occupied, max_distance_m: 1.5}
 )";
   LocalMapParams p;
@@ -177,6 +218,7 @@ esdf: {unknown_policy: occupied, max_distance_m: 1.5}
   EXPECT_DOUBLE_EQ(p.integration.prob_hit, 0.8);
   EXPECT_EQ(p.integration.pixel_stride, 2);
   EXPECT_TRUE(p.integration.invalid_as_max_range);
+  EXPECT_DOUBLE_EQ(p.integration.occlusion_padding_m, 0.3);
   EXPECT_EQ(p.esdf.unknown_policy, UnknownPolicy::kOccupied);
   EXPECT_DOUBLE_EQ(p.esdf.max_distance_m, 1.5);
 
@@ -199,6 +241,10 @@ TEST(PerceptionParams, ShippedConfigLoads) {
   p.load(
       ConfigNode::load_file(std::string(SWARM_SOURCE_DIR) + "/config/perception/local_map.yaml"));
   EXPECT_EQ(p.window.size_cells(), Eigen::Vector3i(100, 100, 40));
+  // The file documents the defaults: every value equals the compiled one.
+  const IntegrationParams d;
+  EXPECT_DOUBLE_EQ(p.integration.occlusion_padding_m, d.occlusion_padding_m);
+  EXPECT_DOUBLE_EQ(p.integration.max_range_m, d.max_range_m);
 }
 
 }  // namespace

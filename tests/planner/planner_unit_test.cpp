@@ -34,6 +34,8 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.limits.max_jerk_mps3, compiled.limits.max_jerk_mps3);
   EXPECT_EQ(file.check.min_obstacle_distance_m, compiled.check.min_obstacle_distance_m);
   EXPECT_EQ(file.peers.drop_age_s, compiled.peers.drop_age_s);
+  EXPECT_EQ(file.guide.margin_m, compiled.guide.margin_m);
+  EXPECT_EQ(file.guide.min_progress_m, compiled.guide.min_progress_m);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
 
@@ -402,15 +404,37 @@ TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
   EXPECT_LT((point_along(*path, 1.0) - goal).norm(), 1e-12);
 }
 
-TEST(GuidePath, NoPathWhenTheGoalIsBlockedOrWalledOff) {
+TEST(GuidePath, EndsAtTheReachableCellNearestABlockedGoal) {
   const GuideParams params;
+  // The goal lies inside a trunk: the path stops where the clearance begins.
   const AnalyticDistanceField trunk({{Eigen::Vector2d(6, 0), 0.6, 0.0, 8.0}}, {});
-  EXPECT_FALSE(
-      find_guide_path(trunk, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6.2, 0, 2), params));
-  // A wall wider than the search grid (start/goal box + margin).
+  const Eigen::Vector3d start(0, 0, 2), goal(6.2, 0, 2.5);
+  const auto path = find_guide_path(trunk, start, goal, params);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), start);
+  const Eigen::Vector3d end = path->back();
+  EXPECT_DOUBLE_EQ(end.z(), goal.z());  // the goal's altitude
+  // Nearest reachable: on the clearance ring of the trunk (within a cell).
+  const double end_distance = trunk.query(end).distance;
+  EXPECT_GE(end_distance, params.clearance_m - 1e-9);
+  EXPECT_LT(end_distance, params.clearance_m + params.resolution_m);
+  EXPECT_LT((end - goal).head<2>().norm(), 0.2 + 0.6 + params.clearance_m + params.resolution_m);
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    EXPECT_TRUE(segment_clear(trunk, (*path)[i - 1], (*path)[i], params.clearance_m, 0.01));
+  }
+}
+
+TEST(GuidePath, WalledOffGoalGivesTheWayToTheWallOrNothing) {
+  const GuideParams params;
+  // A wall wider than the search grid (start/goal box + margin) between start and goal.
   const AnalyticDistanceField wall({},
                                    {{Eigen::Vector3d(2.5, -50, 0), Eigen::Vector3d(3.5, 50, 8)}});
-  EXPECT_FALSE(find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params));
+  const auto path = find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_NEAR(path->back().x(), 2.5 - params.clearance_m, params.resolution_m);
+  // Already at the wall: no cell is min_progress_m nearer, so there is no path.
+  EXPECT_FALSE(
+      find_guide_path(wall, Eigen::Vector3d(1.6, 0, 2), Eigen::Vector3d(6, 0, 2), params));
 }
 
 TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {

@@ -61,6 +61,7 @@ IntegrationStats DepthIntegrator::integrate(const DepthImage& image, OccupancyGr
   stats.hit_voxels = hits_.size();
 
   integrate_free_space(image, camera_to_world, grid, changed, stats);
+  pad_occluded(grid, changed, stats);
 
   for (const std::uint32_t index : hits_) grid.clear_mark(index);
   hits_.clear();
@@ -72,6 +73,9 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
                                      const Eigen::Matrix3d& camera_to_world, OccupancyGrid& grid) {
   const WindowGeometry& geometry = grid.geometry();
   const int stride = params_.pixel_stride;
+  // Half-voxel steps along the ray so that no voxel behind the surface is skipped.
+  const double padding_step = 0.5 * geometry.resolution();
+  const int padding_steps = static_cast<int>(std::floor(params_.occlusion_padding_m / padding_step));
   for (int v = 0; v < image.height; v += stride) {
     const double ray_y = (v - image.cy) / image.fy;
     for (int u = 0; u < image.width; u += stride) {
@@ -80,8 +84,17 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
       const double z = raw * kMetresPerDepthUnit;
       if (z < params_.min_range_m || z > params_.max_range_m) continue;
       const Eigen::Vector3d p_camera((u - image.cx) / image.fx * z, ray_y * z, z);
-      const Eigen::Vector3i g =
-          geometry.global_index(camera_to_world * p_camera + image.camera_position);
+      const Eigen::Vector3d p_world = camera_to_world * p_camera + image.camera_position;
+      if (padding_steps > 0) {
+        const Eigen::Vector3d step = camera_to_world * p_camera.normalized() * padding_step;
+        for (int k = 1; k <= padding_steps; ++k) {
+          const Eigen::Vector3i behind = geometry.global_index(p_world + k * step);
+          if (geometry.contains(behind)) {
+            occluded_.push_back(static_cast<std::uint32_t>(geometry.index(behind)));
+          }
+        }
+      }
+      const Eigen::Vector3i g = geometry.global_index(p_world);
       if (!geometry.contains(g)) continue;
       const std::size_t index = geometry.index(g);
       if (grid.marked(index)) continue;
@@ -89,6 +102,19 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
       hits_.push_back(static_cast<std::uint32_t>(index));
     }
   }
+}
+
+void DepthIntegrator::pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
+                                   IntegrationStats& stats) {
+  // After this frame's hits and misses: a voxel observed now or before is
+  // no longer unknown, and the first padding hit makes it occupied, so each
+  // voxel is padded at most once however many rays pass behind it.
+  for (const std::uint32_t index : occluded_) {
+    if (grid.voxel_class(index) != VoxelClass::kUnknown) continue;
+    ++stats.padded_voxels;
+    if (grid.observe_hit(index)) changed.push_back(index);
+  }
+  occluded_.clear();
 }
 
 void DepthIntegrator::integrate_free_space(const DepthImage& image,

@@ -68,6 +68,7 @@ void IntegrationParams::load(const ConfigNode& node) {
   node.read("max_range_m", max_range_m, Bounds<double>{0.01, 100.0});
   node.read("pixel_stride", pixel_stride, Bounds<int>{1, 64});
   node.read("invalid_as_max_range", invalid_as_max_range);
+  node.read("occlusion_padding_m", occlusion_padding_m, Bounds<double>{0.0, 5.0});
   node.reject_unknown_keys();
   validate();
 }

@@ -35,6 +35,7 @@ void GuideParams::load(const ConfigNode& node) {
   node.read("clearance_m", clearance_m, Bounds<double>{0.0, 10.0});
   node.read("margin_m", margin_m, Bounds<double>{0.0, 50.0});
   node.read("max_expansions", max_expansions, Bounds<int>{1, 10000000});
+  node.read("min_progress_m", min_progress_m, Bounds<double>{0.0, 100.0});
   node.reject_unknown_keys();
 }
 
@@ -72,7 +73,6 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
   const double z = start.z();  // the search plane
   const double start_distance = field.query(start).distance;
   const double clearance = std::min(params.clearance_m, start_distance - kStartTolerance);
-  if (field.query(Eigen::Vector3d(goal.x(), goal.y(), z)).distance < clearance) return std::nullopt;
 
   Grid grid;
   grid.cell = params.resolution_m;
@@ -110,6 +110,10 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
   open.emplace(heuristic(sx, sy), start_index);
   int expansions = 0;
   bool found = false;
+  // The expanded cell nearest the goal: where the path ends when the goal
+  // itself is blocked or cannot be reached.
+  int nearest_index = start_index;
+  double nearest_distance = heuristic(sx, sy);
   while (!open.empty() && expansions < params.max_expansions) {
     const int current = open.top().second;
     open.pop();
@@ -121,6 +125,10 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
       break;
     }
     const int cx = current % grid.nx, cy = current / grid.nx;
+    if (const double h = heuristic(cx, cy); h < nearest_distance) {
+      nearest_distance = h;
+      nearest_index = current;
+    }
     for (const auto& m : kMoves) {
       const int nx = cx + m[0], ny = cy + m[1];
       if (!grid.contains(nx, ny)) continue;
@@ -134,18 +142,20 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
       }
     }
   }
-  if (!found) return std::nullopt;
+  const int end_index = found ? goal_index : nearest_index;
+  if (!found && heuristic(sx, sy) - nearest_distance < params.min_progress_m) return std::nullopt;
 
-  // Cells from start to goal; the end points are the exact start and goal.
+  // Cells from start to the end; the end points are the exact start and goal
+  // (or the end cell when the goal was not reached).
   std::vector<Eigen::Vector3d> cells_path;
-  for (int c = goal_index; c >= 0; c = parent[c]) {
+  for (int c = end_index; c >= 0; c = parent[c]) {
     const Eigen::Vector2d p = grid.center(c % grid.nx, c / grid.nx);
     cells_path.emplace_back(p.x(), p.y(), z);
     if (c == start_index) break;
   }
   std::reverse(cells_path.begin(), cells_path.end());
   cells_path.front() = start;
-  cells_path.back() = Eigen::Vector3d(goal.x(), goal.y(), z);
+  if (found) cells_path.back() = Eigen::Vector3d(goal.x(), goal.y(), z);
 
   // Line-of-sight shortcuts: from each kept point, jump to the farthest
   // visible one (checked at half-cell steps, at the same clearance).
@@ -161,7 +171,11 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
     i = j;
   }
   // The goal's own altitude at the end (the search ran at the start's).
-  path.back() = goal;
+  if (found) {
+    path.back() = goal;
+  } else {
+    path.back().z() = goal.z();
+  }
   return path;
 }
 

@@ -7,7 +7,10 @@
 //  - miss: the voxel centre lies in the camera frustum between min_range and
 //    max_range and at least one voxel in front of the depth measured at the
 //    pixel it projects to (or the pixel's depth exceeds max_range, or the
-//    pixel is invalid and invalid_as_max_range is set).
+//    pixel is invalid and invalid_as_max_range is set);
+//  - padding: a voxel still unknown after the hits and misses, within
+//    occlusion_padding_m behind a hit along its ray, gets one hit (the hidden
+//    side of the obstacle).
 // Free space is found by projecting voxel centres into the image rather than
 // by tracing rays: every voxel of the frustum is visited exactly once, in
 // storage order, instead of up to thousands of times by overlapping rays near
@@ -30,6 +33,7 @@ struct IntegrationStats {
   std::size_t hit_voxels = 0;
   std::size_t miss_voxels = 0;
   std::size_t changed_voxels = 0;  // voxels whose class changed
+  std::size_t padded_voxels = 0;   // unknown voxels behind a surface marked occupied
 };
 
 class DepthIntegrator {
@@ -48,10 +52,14 @@ class DepthIntegrator {
   void integrate_free_space(const DepthImage& image, const Eigen::Matrix3d& camera_to_world,
                             OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
                             IntegrationStats& stats);
+  // Marks the still-unknown voxels of occluded_ occupied (occlusion_padding_m).
+  void pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
+                    IntegrationStats& stats);
 
   IntegrationParams params_;
   std::vector<std::uint32_t> hits_;  // scratch: voxels hit in the current frame
   std::vector<float> free_depth_;    // scratch: per pixel, free up to this depth [m]
+  std::vector<std::uint32_t> occluded_;  // scratch: voxels just behind this frame's hits
 };
 
 }  // namespace swarm::perception

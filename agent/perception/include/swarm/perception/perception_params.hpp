@@ -41,6 +41,13 @@ struct IntegrationParams {
   // When true, invalid pixels (depth 0) count as "nothing within max range"
   // and clear space up to max_range_m; when false they carry no information.
   bool invalid_as_max_range = false;
+  // Never-observed voxels up to this distance behind a measured surface point
+  // (along its ray) are marked occupied with one hit, until rays observe them
+  // free [m]; 0 = off. A depth camera sees only the near side of an obstacle:
+  // without this the ESDF puts a trunk seen from one side up to its diameter
+  // too far away for a UAV coming round it, which is how UAVs grazed trunks
+  // they turned back towards (issue 6). Observations in the same frame win.
+  double occlusion_padding_m = 0.5;
 
   void load(const ConfigNode& node);
   void validate() const;

@@ -26,15 +26,24 @@ struct GuideParams {
   bool enabled = true;
   double resolution_m = 0.2;   // grid cell edge [m] (2 ESDF voxels)
   double clearance_m = 0.6;    // free cells keep this distance [m] (check distance + margin)
-  double margin_m = 2.0;       // grid extends this far beyond start and goal [m]
+  double margin_m = 3.0;       // grid extends this far beyond start and goal [m]
   int max_expansions = 20000;  // A* node budget (a 16 m x 12 m grid has 4800 cells)
+  // When the goal is blocked or unreachable, the path ends at the reachable
+  // cell nearest the goal if that is at least this much nearer than the
+  // start [m]; otherwise there is no path.
+  double min_progress_m = 1.0;
   void load(const ConfigNode& node);
 };
 
-// Polyline from start to goal (both included) keeping params.clearance_m,
-// or nothing when the goal is blocked or unreachable within the budget. The
-// start may lie inside the clearance (a UAV close to a trunk): cells at
-// least as clear as the start count as free, so the path leads out.
+// Polyline from start to goal (both included) keeping params.clearance_m.
+// When the goal is blocked (inside the clearance) or unreachable within the
+// grid and budget, the polyline ends instead at the reachable cell nearest the
+// goal, if that brings the UAV params.min_progress_m nearer; otherwise there
+// is nothing. A goal behind a cluster of trunks, or inside an obstacle's
+// clearance, must still yield a way round: without it the UAV hovered
+// behind the cluster, braking on every replan. The start may lie inside the
+// clearance (a UAV close to a trunk): cells at least as clear as the start
+// count as free, so the path leads out.
 std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField& field,
                                                             const Eigen::Vector3d& start,
                                                             const Eigen::Vector3d& goal,
