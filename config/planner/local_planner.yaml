@@ -32,6 +32,11 @@ altitude:                    # lambda_alt * integral of the squared excess outsi
   weight: 50.0               # lambda_alt [1/(m^2 s)]; the formation metric is 3D-rotation invariant
   max_deviation_m: 1.0       # band: reference altitude +- this [m]
   min_altitude_m: 1.0        # and never below this above the ground z = 0 [m]
+visibility:                  # lambda_vis * integral of max(e - free_speed, 0)^2 (not in Eq. 1), e = speed outside
+  weight: 20.0               #   the cone the camera can have swept: half_fov + yaw_rate * (t - t0) [s/m^2]
+  half_fov_rad: 0.785398     # half the camera's horizontal FOV [rad] (simworld camera: 90 deg)
+  yaw_rate_radps: 3.0        # yaw turn rate [rad/s] (agent flight_manager.yaw.max_rate_radps)
+  free_speed_mps: 0.5        # speed outside the cone left free [m/s]
 optimizer:                   # L-BFGS with strong-Wolfe line search
   penalty_rounds: 2          # on a failed check: raise the violated term's weight, continue
   penalty_growth: 4.0        # weight multiplier per round [-]

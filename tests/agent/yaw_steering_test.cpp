@@ -7,6 +7,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "swarm/agent/flight_manager.hpp"
+
 namespace swarm::agent {
 namespace {
 
@@ -14,9 +16,9 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kDt = 0.01;  // s, the control period
 
 TEST(YawSteering, ReachesTheVelocityHeadingAtTheRateBound) {
-  const YawSteeringParams params;  // 1.5 rad/s
+  const YawSteeringParams params;  // 3 rad/s
   // Flying along +y from yaw 0: the target is pi/2, reached after
-  // (pi/2) / 1.5 s, monotonically, never overshooting.
+  // (pi/2) / max_rate s, monotonically, never overshooting.
   double yaw = 0.0;
   int steps = 0;
   while (std::abs(yaw - kPi / 2) > 1e-12 && steps < 1000) {
@@ -44,6 +46,22 @@ TEST(YawSteering, HoldsWhenSlowOrVertical) {
   EXPECT_EQ(steer_yaw(0.7, Eigen::Vector3d(0.1, 0.1, 0), kDt, params).yaw_rad, 0.7);
   EXPECT_EQ(steer_yaw(0.7, Eigen::Vector3d(0, 0, 2.0), kDt, params).yaw_rad, 0.7);
   EXPECT_EQ(steer_yaw(0.7, Eigen::Vector3d(1, 0, 0), 0.0, params).yaw_rad, 0.7);
+}
+
+TEST(YawSteering, PlannerVisibilityConeMayNotOutrunTheYaw) {
+  // The planner's visibility cone widens at visibility.yaw_rate_radps; the
+  // flight manager refuses a cone faster than the yaw it steers.
+  const vehicle::VehicleParams vehicle;
+  const AgentFlightParams flight;
+  FlightManagerParams manager;
+  planner::PlannerParams planner;
+  planner.visibility.yaw_rate_radps = manager.yaw.max_rate_radps;
+  EXPECT_NO_THROW(FlightManager(1, vehicle, flight, manager, planner));
+  planner.visibility.yaw_rate_radps = manager.yaw.max_rate_radps + 0.5;
+  EXPECT_THROW(FlightManager(1, vehicle, flight, manager, planner), ConfigError);
+  // No yaw steering or no visibility term: nothing to check.
+  planner.visibility.weight = 0.0;
+  EXPECT_NO_THROW(FlightManager(1, vehicle, flight, manager, planner));
 }
 
 }  // namespace

@@ -56,6 +56,10 @@ PlannerParams test_params() {
   p.limits.max_speed_mps = 2.0;
   p.limits.max_acceleration_mps2 = 6.0;
   p.limits.max_jerk_mps3 = 30.0;
+  // A slowly widening cone and no free speed keep the visibility term active
+  // over most of the horizon for any random heading.
+  p.visibility.yaw_rate_radps = 0.5;
+  p.visibility.free_speed_mps = 0.0;
   p.limits.exponent_cap = 2.0;
   return p;
 }
@@ -94,6 +98,10 @@ void fill_problem(PlanningCost& cost, formation::LaplacianSimilarity& metric,
     setup.altitude_low.push_back(k % 2 == 0 ? 1.7 : 0.5);
     setup.altitude_high.push_back(k % 2 == 0 ? 2.5 : 1.3);
   }
+  // Camera heading drawn at random: the random velocities leave its cone.
+  std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
+  const double yaw = angle(rng);
+  setup.camera_heading = Eigen::Vector2d(std::cos(yaw), std::sin(yaw));
   setup.formation_metric = &metric;
   setup.formation_own_column = 2;
   for (int j = 0; j <= cost.segment_count(); ++j) {
@@ -140,7 +148,7 @@ void check_gradient(PlanningCost& cost, const Eigen::VectorXd& x, const TermCase
 class CostGradientTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
-  static_assert(kAllTerms == 0x7f);
+  static_assert(kAllTerms == 0xff);
   const EsdfScene scene;
   const EsdfDistanceField field(scene.esdf());
   const PlannerParams params = test_params();
@@ -149,10 +157,15 @@ TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
   std::mt19937_64 rng(1000 + GetParam());
   Eigen::VectorXd x;
   fill_problem(cost, metric, &field, rng, x);
-  const TermCase terms[] = {{kCollisionTerm, "collision"}, {kEndpointTerm, "endpoint"},
-                            {kLimitTerm, "limits"},        {kFormationTerm, "formation"},
-                            {kAvoidanceTerm, "avoidance"}, {kSmoothnessTerm, "smoothness"},
-                            {kAltitudeTerm, "altitude"},   {kAllTerms, "all"}};
+  const TermCase terms[] = {{kCollisionTerm, "collision"},
+                            {kEndpointTerm, "endpoint"},
+                            {kLimitTerm, "limits"},
+                            {kFormationTerm, "formation"},
+                            {kAvoidanceTerm, "avoidance"},
+                            {kSmoothnessTerm, "smoothness"},
+                            {kAltitudeTerm, "altitude"},
+                            {kVisibilityTerm, "visibility"},
+                            {kAllTerms, "all"}};
   for (const auto& term : terms) {
     double value = 0.0;
     check_gradient(cost, x, term, &value);
@@ -192,6 +205,60 @@ TEST(CostBreakdown, TermsAddUpToTotal) {
   }
   EXPECT_NEAR(total, parts.total(), 1e-12 * std::abs(total));
   EXPECT_NEAR(total, sum_single, 1e-9 * std::abs(total));
+}
+
+TEST(VisibilityTerm, MatchesTheClosedFormForAStraightFlightAwayFromTheCamera) {
+  // Constant velocity (-2, 0) m/s (evenly spaced control points) while the
+  // camera looks along +x: at sample time s after t0 the speed outside the
+  // cone of half-angle a = half_fov + yaw_rate * s is 2 cos(a) + 2, penalized
+  // past free_speed while a < pi.
+  PlannerParams params = test_params();
+  PlanningCost cost(params);
+  const double t_knot = params.spline.knot_interval_s;
+  const Eigen::Vector3d velocity(-2.0, 0.0, 0.0);
+  auto point = [&](int i) -> Eigen::Vector3d {
+    return Eigen::Vector3d(0, 0, 1.5) + velocity * t_knot * i;
+  };
+  ProblemSetup setup;
+  setup.start_time_s = 10.0;
+  setup.fixed_points.resize(3, cost.degree());
+  for (int i = 0; i < cost.degree(); ++i) setup.fixed_points.col(i) = point(i);
+  setup.camera_heading = Eigen::Vector2d(1.0, 0.0);
+  cost.set_problem(std::move(setup));
+  Eigen::VectorXd x(cost.variable_count());
+  for (int i = 0; i < cost.free_point_count(); ++i) x.segment<3>(3 * i) = point(cost.degree() + i);
+  cost.set_terms(kVisibilityTerm);
+  Eigen::VectorXd g;
+  CostBreakdown parts;
+  cost.evaluate_terms(x, g, parts);
+
+  const VisibilityParams& vis = params.visibility;
+  const double h = t_knot / params.spline.samples_per_segment;
+  double expected = 0.0;
+  for (int k = 0; k < cost.sample_count(); ++k) {
+    const double a = vis.half_fov_rad + vis.yaw_rate_radps * (cost.sample_time(k) - 10.0);
+    if (a >= M_PI) continue;
+    const double excess = 2.0 * std::cos(a) + 2.0 - vis.free_speed_mps;
+    if (excess > 0.0) expected += vis.weight * h * excess * excess;
+  }
+  ASSERT_GT(expected, 0.0);
+  EXPECT_NEAR(parts.visibility, expected, 1e-9 * expected);
+
+  // Flying along the camera's heading costs nothing; no heading, no term.
+  for (int i = 0; i < cost.free_point_count(); ++i) {
+    x.segment<3>(3 * i) = Eigen::Vector3d(0, 0, 1.5) - velocity * t_knot * (cost.degree() + i);
+  }
+  ProblemSetup forward = cost.problem();
+  for (int i = 0; i < cost.degree(); ++i) {
+    forward.fixed_points.col(i) = Eigen::Vector3d(0, 0, 1.5) - velocity * t_knot * i;
+  }
+  cost.set_problem(forward);
+  EXPECT_EQ(cost.evaluate(x, g), 0.0);
+  forward.camera_heading.setZero();
+  for (int i = 0; i < cost.degree(); ++i) forward.fixed_points.col(i) = point(i);
+  cost.set_problem(forward);
+  for (int i = 0; i < cost.free_point_count(); ++i) x.segment<3>(3 * i) = point(cost.degree() + i);
+  EXPECT_EQ(cost.evaluate(x, g), 0.0);
 }
 
 TEST(SoftLimitBarrier, ContinuousC1AndMatchesDefinition) {

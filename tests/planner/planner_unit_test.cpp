@@ -35,6 +35,10 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.check.min_obstacle_distance_m, compiled.check.min_obstacle_distance_m);
   EXPECT_EQ(file.peers.drop_age_s, compiled.peers.drop_age_s);
   EXPECT_EQ(file.guide.margin_m, compiled.guide.margin_m);
+  EXPECT_EQ(file.visibility.weight, compiled.visibility.weight);
+  EXPECT_EQ(file.visibility.half_fov_rad, compiled.visibility.half_fov_rad);
+  EXPECT_EQ(file.visibility.yaw_rate_radps, compiled.visibility.yaw_rate_radps);
+  EXPECT_EQ(file.visibility.free_speed_mps, compiled.visibility.free_speed_mps);
   EXPECT_EQ(file.guide.min_progress_m, compiled.guide.min_progress_m);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
@@ -369,7 +373,8 @@ TEST(GoalOutOfObstacles, PushesTheGoalClearOfACylinder) {
 }
 
 // Length of a polyline [m].
-double polyline_length(const std::vector<Eigen::Vector3d>& path) {
+// Independent of the library's polyline_length, which the test checks against it.
+double summed_length(const std::vector<Eigen::Vector3d>& path) {
   double length = 0.0;
   for (std::size_t i = 1; i < path.size(); ++i) length += (path[i] - path[i - 1]).norm();
   return length;
@@ -393,7 +398,7 @@ TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
   // Lower bound: the straight way is 6 m; the detour must leave the trunk's
   // clearance disc (radius 1.2 m) aside, so the path is longer. Upper bound:
   // the tangent detour around the disc plus grid slack (one cell per piece).
-  const double length = polyline_length(*path);
+  const double length = summed_length(*path);
   const double r = 0.6 + params.clearance_m;
   const double tangent = std::sqrt(3.0 * 3.0 - r * r);
   const double detour = 2.0 * tangent + 2.0 * r * std::asin(r / 3.0);
@@ -402,6 +407,19 @@ TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
   // point_along walks the polyline by arc length.
   EXPECT_LT((point_along(*path, 0.0) - start).norm(), 1e-12);
   EXPECT_LT((point_along(*path, 1.0) - goal).norm(), 1e-12);
+  EXPECT_DOUBLE_EQ(polyline_length(*path), length);
+}
+
+TEST(GuidePath, PointAndDirectionAlongAnLShapedPolyline) {
+  // 3 m east, then 1 m north: total 4 m.
+  const std::vector<Eigen::Vector3d> l = {{0, 0, 1}, {3, 0, 1}, {3, 1, 1}};
+  EXPECT_DOUBLE_EQ(polyline_length(l), 4.0);
+  EXPECT_LT((point_along(l, 0.5) - Eigen::Vector3d(2, 0, 1)).norm(), 1e-12);
+  EXPECT_LT((point_along(l, 0.875) - Eigen::Vector3d(3, 0.5, 1)).norm(), 1e-12);
+  EXPECT_LT((direction_along(l, 0.5) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
+  EXPECT_LT((direction_along(l, 0.875) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+  EXPECT_LT((direction_along(l, 1.0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
+  EXPECT_EQ(direction_along({{1, 1, 1}}, 0.5), Eigen::Vector3d::Zero());
 }
 
 TEST(GuidePath, EndsAtTheReachableCellNearestABlockedGoal) {
@@ -429,12 +447,12 @@ TEST(GuidePath, WalledOffGoalGivesTheWayToTheWallOrNothing) {
   // A wall wider than the search grid (start/goal box + margin) between start and goal.
   const AnalyticDistanceField wall({},
                                    {{Eigen::Vector3d(2.5, -50, 0), Eigen::Vector3d(3.5, 50, 8)}});
-  const auto path = find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params);
+  const auto path =
+      find_guide_path(wall, Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(6, 0, 2), params);
   ASSERT_TRUE(path.has_value());
   EXPECT_NEAR(path->back().x(), 2.5 - params.clearance_m, params.resolution_m);
   // Already at the wall: no cell is min_progress_m nearer, so there is no path.
-  EXPECT_FALSE(
-      find_guide_path(wall, Eigen::Vector3d(1.6, 0, 2), Eigen::Vector3d(6, 0, 2), params));
+  EXPECT_FALSE(find_guide_path(wall, Eigen::Vector3d(1.6, 0, 2), Eigen::Vector3d(6, 0, 2), params));
 }
 
 TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {
@@ -496,6 +514,46 @@ TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
   EXPECT_TRUE(r.guided);
   ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
   EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
+}
+
+TEST_F(PlannerTest, GuidedPlanGoesRoundAPairOfTrunksWithANarrowGap) {
+  // Hovering before two trunks whose 0.3 m gap lies on the reference line:
+  // too narrow for the 0.4 m check, so the plan has to take the way round
+  // and make headway, not settle in the gap.
+  const AnalyticDistanceField field(
+      {{Eigen::Vector2d(2.5, 0.75), 0.6, 0.0, 8.0}, {Eigen::Vector2d(2.5, -0.75), 0.6, 0.0, 8.0}},
+      {});
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.state.position = Eigen::Vector3d(0.3, 0.0, 1.5);
+  in.reference = &reference_;
+  in.field = &field;
+  const PlanResult r = planner.replan(in);
+  EXPECT_TRUE(r.guided);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
+  EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
+  // Headway over the horizon, round the outside of a trunk.
+  const Eigen::Vector3d end = r.trajectory.evaluate(r.trajectory.end_time(), 0);
+  EXPECT_GT((end - in.state.position).norm(), 1.0);
+  for (double t = 0.0; t <= r.trajectory.end_time(); t += 0.02) {
+    const Eigen::Vector3d p = r.trajectory.evaluate(t, 0);
+    if (std::abs(p.x() - 2.5) < 0.1) {
+      EXPECT_GT(std::abs(p.y()), 1.35) << "t " << t;
+    }
+  }
+}
+
+TEST(ReachableGoal, ClampsAFarGoalToTheReachableDistance) {
+  const PlannerParams params;
+  const double reach = reachable_goal_distance(params);
+  ASSERT_NEAR(reach, 0.7 * 3.0 * 3.2, 1e-12);
+  const ReferenceSample far{Eigen::Vector3d(20, 0, 2), Eigen::Vector3d(2, 0, 0)};
+  const ReferenceSample g = reachable_goal(far, Eigen::Vector3d(0, 0, 2), params);
+  EXPECT_LT((g.position - Eigen::Vector3d(reach, 0, 2)).norm(), 1e-12);
+  EXPECT_EQ(g.velocity, far.velocity);
+  const ReferenceSample near{Eigen::Vector3d(3, 1, 2), Eigen::Vector3d(2, 0, 0)};
+  EXPECT_EQ(reachable_goal(near, Eigen::Vector3d(0, 0, 2), params).position, near.position);
 }
 
 }  // namespace

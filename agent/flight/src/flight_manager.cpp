@@ -124,7 +124,17 @@ FlightManager::FlightManager(uint16_t uav_id, const vehicle::VehicleParams& vehi
       params_(params),
       controller_(vehicle, flight.controller),
       uav_id_(uav_id),
-      planner_params_(std::move(planner_params)) {}
+      planner_params_(std::move(planner_params)) {
+  // The planner's visibility cone widens at the rate the yaw can turn; a
+  // faster cone than the yaw would let plans outrun the camera.
+  if (params_.yaw.follow_velocity && planner_params_.visibility.weight > 0.0 &&
+      planner_params_.visibility.yaw_rate_radps > params_.yaw.max_rate_radps) {
+    throw ConfigError("planner visibility.yaw_rate_radps (" +
+                      std::to_string(planner_params_.visibility.yaw_rate_radps) +
+                      ") exceeds flight_manager yaw.max_rate_radps (" +
+                      std::to_string(params_.yaw.max_rate_radps) + ")");
+  }
+}
 
 void FlightManager::set_mission(PreparedMission mission) {
   mission_ = std::move(mission);
@@ -234,6 +244,10 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
     in.reference = slot_source_.get();
     in.field = world.field;
     in.peers = world.peers;
+    // The camera turns with the yaw command (yaw_steering.hpp). Without
+    // steering the yaw never turns toward the flight direction, so the
+    // visibility cone does not model it and the term stays off.
+    if (params_.yaw.follow_velocity) in.camera_yaw_rad = yaw_command_;
     // No deadline: in lockstep the result must not depend on the machine;
     // the optimizer's iteration cap bounds the work.
     const auto started = std::chrono::steady_clock::now();

@@ -75,7 +75,8 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
   const int stride = params_.pixel_stride;
   // Half-voxel steps along the ray so that no voxel behind the surface is skipped.
   const double padding_step = 0.5 * geometry.resolution();
-  const int padding_steps = static_cast<int>(std::floor(params_.occlusion_padding_m / padding_step));
+  const int padding_steps =
+      static_cast<int>(std::floor(params_.occlusion_padding_m / padding_step));
   for (int v = 0; v < image.height; v += stride) {
     const double ray_y = (v - image.cy) / image.fy;
     for (int u = 0; u < image.width; u += stride) {

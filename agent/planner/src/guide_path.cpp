@@ -53,9 +53,7 @@ bool segment_clear(const DistanceField& field, const Eigen::Vector3d& a, const E
 
 Eigen::Vector3d point_along(const std::vector<Eigen::Vector3d>& polyline, double s) {
   if (polyline.empty()) return Eigen::Vector3d::Zero();
-  double total = 0.0;
-  for (std::size_t i = 1; i < polyline.size(); ++i) total += (polyline[i] - polyline[i - 1]).norm();
-  double remaining = std::clamp(s, 0.0, 1.0) * total;
+  double remaining = std::clamp(s, 0.0, 1.0) * polyline_length(polyline);
   for (std::size_t i = 1; i < polyline.size(); ++i) {
     const double piece = (polyline[i] - polyline[i - 1]).norm();
     if (remaining <= piece && piece > 0.0) {
@@ -64,6 +62,26 @@ Eigen::Vector3d point_along(const std::vector<Eigen::Vector3d>& polyline, double
     remaining -= piece;
   }
   return polyline.back();
+}
+
+double polyline_length(const std::vector<Eigen::Vector3d>& polyline) {
+  double total = 0.0;
+  for (std::size_t i = 1; i < polyline.size(); ++i) total += (polyline[i] - polyline[i - 1]).norm();
+  return total;
+}
+
+Eigen::Vector3d direction_along(const std::vector<Eigen::Vector3d>& polyline, double s) {
+  double remaining = std::clamp(s, 0.0, 1.0) * polyline_length(polyline);
+  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
+  for (std::size_t i = 1; i < polyline.size(); ++i) {
+    const Eigen::Vector3d piece = polyline[i] - polyline[i - 1];
+    const double length = piece.norm();
+    if (length <= 0.0) continue;
+    direction = piece / length;
+    if (remaining <= length) break;
+    remaining -= length;
+  }
+  return direction;
 }
 
 std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField& field,

@@ -33,11 +33,14 @@ LbfgsParams solver_params(const OptimizerParams& p) {
 
 }  // namespace
 
+double reachable_goal_distance(const PlannerParams& params) {
+  return params.endpoint.max_goal_speed_fraction * params.limits.max_speed_mps * params.horizon_s();
+}
+
 ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
                                const Eigen::Vector3d& position, const PlannerParams& params) {
   ReferenceSample goal = reference_goal;
-  const double reach =
-      params.endpoint.max_goal_speed_fraction * params.limits.max_speed_mps * params.horizon_s();
+  const double reach = reachable_goal_distance(params);
   const Eigen::Vector3d offset = reference_goal.position - position;
   const double distance = offset.norm();
   if (distance > reach) goal.position = position + offset * (reach / distance);
@@ -217,6 +220,10 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       const double z = inputs.reference->sample(cost_.sample_time(k)).position.z();
       problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
+    }
+    if (std::isfinite(inputs.camera_yaw_rad)) {
+      problem.camera_heading =
+          Eigen::Vector2d(std::cos(inputs.camera_yaw_rad), std::sin(inputs.camera_yaw_rad));
     }
   }
 

@@ -73,6 +73,14 @@ void AltitudeParams::load(const ConfigNode& node) {
   node.reject_unknown_keys();
 }
 
+void VisibilityParams::load(const ConfigNode& node) {
+  node.read("weight", weight, kNonNegative);
+  node.read("half_fov_rad", half_fov_rad, Bounds<double>{0.01, 3.1416});
+  node.read("yaw_rate_radps", yaw_rate_radps, Bounds<double>{0.0, 100.0});
+  node.read("free_speed_mps", free_speed_mps, Bounds<double>{0.0, 100.0});
+  node.reject_unknown_keys();
+}
+
 void OptimizerParams::load(const ConfigNode& node) {
   node.read("penalty_rounds", penalty_rounds, Bounds<int>{0, 10});
   node.read("penalty_growth", penalty_growth, Bounds<double>{1.0, 100.0});
@@ -122,6 +130,7 @@ void PlannerParams::load(const ConfigNode& node) {
   load_child(node, "avoidance", avoidance);
   load_child(node, "smoothness", smoothness);
   load_child(node, "altitude", altitude);
+  load_child(node, "visibility", visibility);
   load_child(node, "optimizer", optimizer);
   load_child(node, "guide", guide);
   load_child(node, "check", check);

@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <cmath>
+#include <numbers>
 
 namespace swarm::planner {
 
@@ -106,7 +107,9 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const bool smoothness = (terms_ & kSmoothnessTerm) && params_.smoothness.jerk_weight > 0.0;
   const bool altitude =
       (terms_ & kAltitudeTerm) && !setup_.altitude_low.empty() && params_.altitude.weight > 0.0;
-  if (!collision && !limits && !avoidance && !smoothness && !altitude) return;
+  const bool visibility = (terms_ & kVisibilityTerm) && params_.visibility.weight > 0.0 &&
+                          setup_.camera_heading.squaredNorm() > 0.0;
+  if (!collision && !limits && !avoidance && !smoothness && !altitude && !visibility) return;
 
   const double h = quadrature_weight_;
   const double tau = params_.collision.clearance_m;
@@ -122,6 +125,8 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const double lambda_fa = params_.avoidance.weight * penalty_.avoidance / samples_per_segment_;
   const double lambda_j = params_.smoothness.jerk_weight;
   const double lambda_alt = params_.altitude.weight;
+  const VisibilityParams& vis = params_.visibility;
+  const Eigen::Vector2d heading = setup_.camera_heading;
 
   for (int i = 0; i < segments_; ++i) {
     const auto block = points_.middleCols(i, degree_ + 1);
@@ -162,6 +167,24 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
           if (excess > 0.0) {
             c.avoidance += lambda_fa * excess * excess * excess;
             derivative_gradient[0] += lambda_fa * 3.0 * excess * excess * (-2.0) * offset;
+            touched = true;
+          }
+        }
+      }
+      if (visibility) {
+        // The cone the camera can have swept by this sample's time.
+        const double alpha =
+            vis.half_fov_rad + vis.yaw_rate_radps * (sample_time(k) - setup_.start_time_s);
+        const Eigen::Vector3d velocity = block * w[1];
+        const Eigen::Vector2d v = velocity.head<2>();
+        const double speed = v.norm();
+        if (alpha < std::numbers::pi && speed > 0.0) {
+          const double cos_alpha = std::cos(alpha);
+          const double excess = speed * cos_alpha - heading.dot(v) - vis.free_speed_mps;
+          if (excess > 0.0) {
+            c.visibility += vis.weight * h * excess * excess;
+            derivative_gradient[1].head<2>() +=
+                2.0 * vis.weight * h * excess * (cos_alpha * v / speed - heading);
             touched = true;
           }
         }

@@ -18,7 +18,7 @@ struct YawSteeringParams {
   bool follow_velocity = true;  // false: keep the formation heading
   double lookahead_s = 0.5;     // direction of the plan this far ahead [s]
   double min_speed_mps = 0.3;   // slower: hold the current yaw [m/s]
-  double max_rate_radps = 1.5;  // turn rate bound [rad/s]
+  double max_rate_radps = 3.0;  // turn rate bound [rad/s] (planner visibility.yaw_rate_radps)
   void load(const ConfigNode& node);
 };
 

@@ -57,8 +57,8 @@ class DepthIntegrator {
                     IntegrationStats& stats);
 
   IntegrationParams params_;
-  std::vector<std::uint32_t> hits_;  // scratch: voxels hit in the current frame
-  std::vector<float> free_depth_;    // scratch: per pixel, free up to this depth [m]
+  std::vector<std::uint32_t> hits_;      // scratch: voxels hit in the current frame
+  std::vector<float> free_depth_;        // scratch: per pixel, free up to this depth [m]
   std::vector<std::uint32_t> occluded_;  // scratch: voxels just behind this frame's hits
 };
 

@@ -20,6 +20,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <map>
 #include <span>
 #include <vector>
@@ -60,6 +61,8 @@ struct PlannerInputs {
   const ReferenceSource* reference = nullptr;  // required: own global reference
   const DistanceField* field = nullptr;        // null: no obstacle information
   std::span<const PeerTrajectory> peers;       // latest broadcast of every other UAV
+  // Yaw the depth camera looks along now [rad] (NaN: unknown, no visibility term).
+  double camera_yaw_rad = std::numeric_limits<double>::quiet_NaN();
   // Checked between optimizer iterations (the caller's wall-clock deadline);
   // returning true ends the optimization with the best point so far.
   std::function<bool()> stop_requested;
@@ -89,12 +92,14 @@ struct PlanResult {
 
 // The endpoint target of L_ep: the global reference at t_f (Eq. 3), pulled
 // toward the current position when it is farther than
-// endpoint.max_goal_speed_fraction * max_speed * horizon. A UAV that fell
-// behind (a detour, a brake) would otherwise be asked for a plan beyond its
-// limits, fail the check, brake again and fall further behind; with the
-// clamp it catches up at a bounded speed.
+// reachable_goal_distance(). A UAV that fell behind (a detour, a brake)
+// would otherwise be asked for a plan beyond its limits, fail the check,
+// brake again and fall further behind; with the clamp it catches up at a
+// bounded speed.
 ReferenceSample reachable_goal(const ReferenceSample& reference_goal,
                                const Eigen::Vector3d& position, const PlannerParams& params);
+// That distance [m]: max_goal_speed_fraction * max_speed * horizon.
+double reachable_goal_distance(const PlannerParams& params);
 
 // Moves `goal` out of obstacles: up to `steps` steps along the distance
 // gradient, each by the missing clearance, until it is `clearance_m` clear.

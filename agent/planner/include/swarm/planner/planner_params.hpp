@@ -86,6 +86,25 @@ struct AltitudeParams {
   void load(const ConfigNode& node);
 };
 
+// Visibility (not in Eq. 1): the depth camera looks along the UAV's yaw,
+// and the yaw turns toward the direction of flight at a bounded rate
+// (flight.yaml yaw.max_rate_radps). Flying fast where the camera has not
+// looked yet is flying blind: a UAV whose plan reversed its direction at
+// 3 m/s flew 1.5 s sideways into a trunk it never saw (issue 6). At sample
+// time t the camera can have turned at most yaw_rate * (t - t0) from its
+// heading at t0, so the horizontal velocity should stay within
+// half_fov + yaw_rate * (t - t0) of that heading; the speed outside that
+// cone, e = |v| cos(alpha) - heading . v, is penalized beyond free_speed:
+//   L_vis = lambda_vis sum_k h max(e_k - free_speed, 0)^2.
+struct VisibilityParams {
+  double weight = 20.0;            // lambda_vis [s/m^2]
+  double half_fov_rad = 0.785398;  // half the camera's horizontal FOV [rad] (simworld: 90 deg)
+  double yaw_rate_radps =
+      3.0;  // the yaw's turn rate [rad/s] (agent flight_manager.yaw.max_rate_radps)
+  double free_speed_mps = 0.5;  // speed outside the cone not penalized [m/s]
+  void load(const ConfigNode& node);
+};
+
 struct OptimizerParams {
   // Penalty rounds: when an attempt's result fails the check on obstacles,
   // limits or peers, the weight of that term is multiplied by
@@ -153,6 +172,7 @@ struct PlannerParams {
   AvoidanceParams avoidance;
   SmoothnessParams smoothness;
   AltitudeParams altitude;
+  VisibilityParams visibility;
   OptimizerParams optimizer;
   GuideParams guide;  // A* initial guess around obstacles (guide_path.hpp)
   CheckParams check;

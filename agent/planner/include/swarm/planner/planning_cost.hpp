@@ -7,6 +7,7 @@
 //   L_fs = lambda_fs sum_{j=0}^{K} f(p(t0 + jT), peers(t0 + jT))              (Eq. 5)
 //   L_fa = lambda_fa (1/m) sum_k sum_peers max(D_r^2 - |p_k - p_peer,k|^2, 0)^3 (Eq. 6)
 //   L_j  = lambda_j sum_k h |jerk_k|^2        (smoothness; Fast-Planner family)
+//   L_alt, L_vis: altitude band and camera visibility (planner_params.hpp)
 // The integrals use the midpoint rule: m samples per segment at
 // s = (q + 1/2) / m, weight h = T / m. L_fa uses the same samples, scaled by
 // 1/m so that lambda_fa keeps the meaning of the paper's sum over the K + 1
@@ -46,7 +47,8 @@ enum CostTerm : unsigned {
   kAvoidanceTerm = 1u << 4,
   kSmoothnessTerm = 1u << 5,
   kAltitudeTerm = 1u << 6,
-  kAllTerms = (1u << 7) - 1,
+  kVisibilityTerm = 1u << 7,
+  kAllTerms = (1u << 8) - 1,
 };
 
 struct CostBreakdown {
@@ -57,8 +59,10 @@ struct CostBreakdown {
   double avoidance = 0.0;
   double smoothness = 0.0;
   double altitude = 0.0;
+  double visibility = 0.0;
   double total() const {
-    return collision + endpoint + limits + formation + avoidance + smoothness + altitude;
+    return collision + endpoint + limits + formation + avoidance + smoothness + altitude +
+           visibility;
   }
 };
 
@@ -83,6 +87,9 @@ struct ProblemSetup {
   // plan should stay in (empty: no altitude term).
   std::vector<double> altitude_low;
   std::vector<double> altitude_high;
+  // Visibility: unit horizontal direction the camera looks along at t0
+  // (zero: unknown, no visibility term).
+  Eigen::Vector2d camera_heading = Eigen::Vector2d::Zero();
 };
 
 class PlanningCost final : public Objective {
