@@ -16,8 +16,10 @@ simworld:
   mode: lockstep
   max_duration_s: 600.0
   progress_period_s: 10.0
-  lockstep:
-    answer_timeout_s: 2.0
+  lockstep:                  # failure rule: docs/resilience.md
+    answer_timeout_s: 0.5    # s wall silent, with DDS liveliness lost -> failed
+    stall_timeout_s: 20.0    # s wall silent, though alive for DDS (hung) -> failed
+    keepalive_period_s: 0.1  # s wall: the waiting tick is republished this often
     startup_timeout_s: 120.0
 
 agent:
