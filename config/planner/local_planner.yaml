@@ -45,6 +45,7 @@ optimizer:                   # L-BFGS with strong-Wolfe line search
   memory: 8                  # correction pairs
   gradient_tolerance: 1.0e-5 # |grad|_inf to stop [cost/m]
   relative_decrease_tolerance: 1.0e-7
+  stall_speed_mps: 0.3       # warm plan slower than this at its first knot, goal far: compare all guesses [m/s]
 guide:                       # A* initial guess around obstacles when the straight way is blocked
   enabled: true
   resolution_m: 0.2          # grid cell [m]

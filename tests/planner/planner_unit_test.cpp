@@ -35,6 +35,7 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.check.min_obstacle_distance_m, compiled.check.min_obstacle_distance_m);
   EXPECT_EQ(file.peers.drop_age_s, compiled.peers.drop_age_s);
   EXPECT_EQ(file.guide.margin_m, compiled.guide.margin_m);
+  EXPECT_EQ(file.optimizer.stall_speed_mps, compiled.optimizer.stall_speed_mps);
   EXPECT_EQ(file.visibility.weight, compiled.visibility.weight);
   EXPECT_EQ(file.visibility.half_fov_rad, compiled.visibility.half_fov_rad);
   EXPECT_EQ(file.visibility.yaw_rate_radps, compiled.visibility.yaw_rate_radps);
@@ -514,6 +515,32 @@ TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
   EXPECT_TRUE(r.guided);
   ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
   EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
+}
+
+TEST_F(PlannerTest, PlanFromAWaitThenGoTrajectoryMakesHeadway) {
+  // The trajectory being executed holds still for 1.2 s, then moves off at
+  // 2 m/s; the goal (the reference 3.2 s ahead) is far. A plan that kept the
+  // wait, replaced every tick, would never leave: the plan used must make
+  // headway in its first knot interval (speed at the first knot above the
+  // stall speed). In this scene the warm start already does; the stall rule
+  // that compares the guesses was found in the paper forest (seed 20250105).
+  const double dt = params_.spline.knot_interval_s;
+  Eigen::Matrix3Xd points(3, 11);
+  for (int i = 0; i < 11; ++i) {
+    points.col(i) = Eigen::Vector3d(std::max(0, i - 4) * 2.0 * dt, 0, 1.5);
+  }
+  const bspline::UniformBSpline wait_then_go(3, 0.0, dt, points);
+  const testing::LineReference ahead(Eigen::Vector3d(4, 0, 1.5), Eigen::Vector3d(40, 0, 1.5), 2.0,
+                                     0.01);
+  LocalPlanner planner(params_, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 0.0;
+  in.current = &wait_then_go;
+  in.reference = &ahead;
+  const PlanResult r = planner.replan(in);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
+  EXPECT_GE(r.trajectory.evaluate(dt, 1).norm(), params_.optimizer.stall_speed_mps)
+      << "warm started " << r.warm_started;
 }
 
 TEST_F(PlannerTest, GuidedPlanGoesRoundAPairOfTrunksWithANarrowGap) {

@@ -235,8 +235,17 @@ std::optional<Eigen::Vector3d> FlightManager::global_reference(double t) const {
 
 void FlightManager::steer_camera(double t, double dt, ControlReference& ref) {
   if (!params_.yaw.follow_velocity || executing_.empty()) return;
-  const double ahead = std::min(t + params_.yaw.lookahead_s, executing_.end_time());
-  const YawCommand yaw = steer_yaw(yaw_command_, executing_.evaluate(ahead, 1), dt, params_.yaw);
+  const double end = executing_.end_time();
+  const double ahead = std::min(t + params_.yaw.lookahead_s, end);
+  Eigen::Vector3d direction = executing_.evaluate(ahead, 1);
+  if (direction.head<2>().norm() < params_.yaw.min_speed_mps && end > t) {
+    // A plan that starts slowly but goes somewhere: the planner's visibility
+    // cone keeps the start slow where the camera has not looked, so waiting
+    // for speed before turning would hold both (a UAV hovered 100 s that
+    // way). Turn toward where the plan ends, at its mean velocity.
+    direction = (executing_.evaluate(end, 0) - executing_.evaluate(t, 0)) / (end - t);
+  }
+  const YawCommand yaw = steer_yaw(yaw_command_, direction, dt, params_.yaw);
   yaw_command_ = yaw.yaw_rad;
   ref.yaw_rad = yaw.yaw_rad;
   ref.yaw_rate_radps = yaw.rate_radps;

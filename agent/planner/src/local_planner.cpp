@@ -270,6 +270,28 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   };
   const OptimizerParams& opt = params_.optimizer;
   std::optional<bspline::UniformBSpline> emergency;  // safe but over the limits
+  // A warm start that passes but stalls is compared with the other guesses
+  // by their cost at the configured weights; the cheapest passing plan wins.
+  struct Accepted {
+    bspline::UniformBSpline trajectory;
+    CostBreakdown cost;
+    CheckReport check;
+    bool warm_started = false;
+    double unit_cost = 0.0;
+  };
+  std::optional<Accepted> best;
+  bool comparing = false;
+  // Stalled: slower than stall_speed at the end of the first knot interval
+  // while the goal is farther than that speed covers in a horizon. Replanned every
+  // 10 ms from its own slow start, such a plan ("wait half a second, then
+  // go") is a fixed point of warm starting: a UAV hovered 100 s behind two
+  // trunks with every plan accepted.
+  const double stall_speed = opt.stall_speed_mps;
+  auto stalls = [&](const bspline::UniformBSpline& plan, double start) {
+    const Eigen::Vector3d p0 = plan.evaluate(start, 0);
+    return plan.evaluate(start + dt, 1).norm() < stall_speed &&
+           (goal_position - p0).norm() > stall_speed * horizon;
+  };
   for (std::size_t g = 0; g < guesses.size(); ++g) {
     Eigen::VectorXd x = guesses[g];
     cost_.set_penalty_scale({});
@@ -287,10 +309,23 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
         emergency = candidate;
       }
       if (result.check.ok()) {
-        result.status = PlanStatus::kOptimized;
-        result.warm_started = has_current && g == 0;
-        result.trajectory = std::move(candidate);
-        return result;
+        const bool warm = has_current && g == 0;
+        if (!comparing && !(warm && stalls(candidate, t0))) {
+          result.status = PlanStatus::kOptimized;
+          result.warm_started = warm;
+          result.trajectory = std::move(candidate);
+          return result;
+        }
+        comparing = true;
+        const PlanningCost::PenaltyScale scale = cost_.penalty_scale();
+        cost_.set_penalty_scale({});
+        CostBreakdown unit;
+        cost_.evaluate_terms(x, gradient, unit);
+        cost_.set_penalty_scale(scale);
+        if (!best || unit.total() < best->unit_cost) {
+          best = Accepted{std::move(candidate), result.cost, result.check, warm, unit.total()};
+        }
+        break;  // next guess
       }
       if (inputs.stop_requested && inputs.stop_requested()) break;
       // Raise the weight of the violated term and continue from x.
@@ -314,6 +349,14 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     if (inputs.stop_requested && inputs.stop_requested()) break;
   }
 
+  if (best) {
+    result.status = PlanStatus::kOptimized;
+    result.warm_started = best->warm_started;
+    result.trajectory = std::move(best->trajectory);
+    result.cost = best->cost;
+    result.check = best->check;
+    return result;
+  }
   result.status = PlanStatus::kFallbackBrake;
   result.trajectory = brake_trajectory(has_current ? inputs.current : nullptr, t0, state[0],
                                        state[1], cost_.problem().fixed_points, params_);

@@ -89,6 +89,7 @@ void OptimizerParams::load(const ConfigNode& node) {
   node.read("memory", memory, Bounds<int>{1, 64});
   node.read("gradient_tolerance", gradient_tolerance, Bounds<double>{0.0, 1e3});
   node.read("relative_decrease_tolerance", relative_decrease_tolerance, Bounds<double>{0.0, 1.0});
+  node.read("stall_speed_mps", stall_speed_mps, Bounds<double>{0.0, 100.0});
   node.reject_unknown_keys();
 }
 

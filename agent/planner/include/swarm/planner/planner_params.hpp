@@ -118,6 +118,10 @@ struct OptimizerParams {
   int memory = 8;                             // L-BFGS correction pairs
   double gradient_tolerance = 1e-5;           // stop when |grad|_inf below this [cost/m]
   double relative_decrease_tolerance = 1e-7;  // stop when an iteration gains less [-]
+  // A warm-started plan slower than this at the end of its first knot interval, with
+  // the goal farther than this speed covers in a horizon, is compared with
+  // the other guesses; the cheapest passing plan is used [m/s].
+  double stall_speed_mps = 0.3;
   void load(const ConfigNode& node);
 };
 
