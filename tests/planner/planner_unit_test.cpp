@@ -411,16 +411,12 @@ TEST(GuidePath, GoesAroundATrunkOnTheLineWithClearance) {
   EXPECT_DOUBLE_EQ(polyline_length(*path), length);
 }
 
-TEST(GuidePath, PointAndDirectionAlongAnLShapedPolyline) {
+TEST(GuidePath, PointAlongAnLShapedPolyline) {
   // 3 m east, then 1 m north: total 4 m.
   const std::vector<Eigen::Vector3d> l = {{0, 0, 1}, {3, 0, 1}, {3, 1, 1}};
   EXPECT_DOUBLE_EQ(polyline_length(l), 4.0);
   EXPECT_LT((point_along(l, 0.5) - Eigen::Vector3d(2, 0, 1)).norm(), 1e-12);
   EXPECT_LT((point_along(l, 0.875) - Eigen::Vector3d(3, 0.5, 1)).norm(), 1e-12);
-  EXPECT_LT((direction_along(l, 0.5) - Eigen::Vector3d(1, 0, 0)).norm(), 1e-12);
-  EXPECT_LT((direction_along(l, 0.875) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
-  EXPECT_LT((direction_along(l, 1.0) - Eigen::Vector3d(0, 1, 0)).norm(), 1e-12);
-  EXPECT_EQ(direction_along({{1, 1, 1}}, 0.5), Eigen::Vector3d::Zero());
 }
 
 TEST(GuidePath, EndsAtTheReachableCellNearestABlockedGoal) {

@@ -70,20 +70,6 @@ double polyline_length(const std::vector<Eigen::Vector3d>& polyline) {
   return total;
 }
 
-Eigen::Vector3d direction_along(const std::vector<Eigen::Vector3d>& polyline, double s) {
-  double remaining = std::clamp(s, 0.0, 1.0) * polyline_length(polyline);
-  Eigen::Vector3d direction = Eigen::Vector3d::Zero();
-  for (std::size_t i = 1; i < polyline.size(); ++i) {
-    const Eigen::Vector3d piece = polyline[i] - polyline[i - 1];
-    const double length = piece.norm();
-    if (length <= 0.0) continue;
-    direction = piece / length;
-    if (remaining <= length) break;
-    remaining -= length;
-  }
-  return direction;
-}
-
 std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField& field,
                                                             const Eigen::Vector3d& start,
                                                             const Eigen::Vector3d& goal,

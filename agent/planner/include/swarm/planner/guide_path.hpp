@@ -51,9 +51,6 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
 
 // Point at arc length fraction s in [0, 1] of a polyline.
 Eigen::Vector3d point_along(const std::vector<Eigen::Vector3d>& polyline, double s);
-// Unit direction of the piece at arc length fraction s (zero for a polyline
-// without length).
-Eigen::Vector3d direction_along(const std::vector<Eigen::Vector3d>& polyline, double s);
 double polyline_length(const std::vector<Eigen::Vector3d>& polyline);
 
 // Whether the straight segment keeps `clearance_m` (sampled every `step_m`).
