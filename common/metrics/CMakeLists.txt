@@ -7,6 +7,7 @@ add_library(swarm_metrics STATIC
   src/deviation_series.cpp
   src/mission_events.cpp
   src/mission_metrics.cpp
+  src/poi_arrivals.cpp
   src/replan_log.cpp
   src/statistics.cpp
 )

@@ -1,15 +1,17 @@
 #include "swarm/common/scenario.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
+#include <utility>
 
 namespace swarm {
 namespace {
 
 // Top-level keys of a scenario file; each process reads its own section and
 // ignores the others, but a key outside this list is a typo.
-const char* const kSections[] = {"simworld", "agent", "groundstation", "mission",
+const char* const kSections[] = {"simworld",   "agent",   "groundstation", "mission",
                                  "perception", "planner", "evaluation"};
 
 // Largest swarm the message bounds allow (idl/common.idl MAX_UAVS).
@@ -39,25 +41,45 @@ std::vector<uint16_t> SwarmSpec::ids() const {
   return out;
 }
 
-std::vector<SpawnPose> ring_spawn_layout(const SwarmSpec& spec, const Eigen::Vector3d& home) {
-  std::vector<SpawnPose> out;
+std::vector<SpawnPose> ring_spawn_layout(const SwarmSpec& spec, const Eigen::Vector3d& home,
+                                         const std::map<uint16_t, Eigen::Vector3d>& slot_offsets) {
   const int ring = spec.count - 1;
   // Chord between neighbours on a ring of radius r is 2 r sin(pi / ring).
   double radius = spec.spawn_radius_m;
   if (ring >= 2) {
     radius = std::max(radius, spec.min_spawn_spacing_m / (2.0 * std::sin(std::numbers::pi / ring)));
   }
-  int k = 0;
+  // Ring members in ring order, each with the angle of its slot in [0, 2 pi).
+  std::vector<std::pair<double, uint16_t>> members;
   for (uint16_t id : spec.ids()) {
-    if (id == spec.central_id) {
-      out.push_back({id, home, 0.0});
-      continue;
+    if (id == spec.central_id) continue;
+    double angle = 0.0;
+    if (!slot_offsets.empty()) {
+      const auto slot = slot_offsets.find(id);
+      if (slot == slot_offsets.end()) {
+        throw ConfigError("spawn layout: UAV " + std::to_string(id) + " has no formation slot");
+      }
+      angle = std::atan2(slot->second.y(), slot->second.x());
+      if (angle < 0.0) angle += 2.0 * std::numbers::pi;
     }
-    const double start = spec.spawn_start_angle_rad.value_or(std::numbers::pi / std::max(ring, 1));
-    const double a = start + 2.0 * std::numbers::pi * k / std::max(ring, 1);
-    out.push_back({id, home + Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), 0.0), 0.0});
-    ++k;
+    members.emplace_back(angle, id);
   }
+  std::stable_sort(members.begin(), members.end());  // ids ascending within equal angles
+  double start = std::numbers::pi / std::max(ring, 1);
+  if (!slot_offsets.empty() && !members.empty()) start = members.front().first;
+  start = spec.spawn_start_angle_rad.value_or(start);
+
+  std::vector<SpawnPose> out;
+  for (uint16_t id : spec.ids()) {
+    if (id == spec.central_id) out.push_back({id, home, 0.0});
+  }
+  for (std::size_t k = 0; k < members.size(); ++k) {
+    const double a = start + 2.0 * std::numbers::pi * static_cast<double>(k) / std::max(ring, 1);
+    out.push_back({members[k].second,
+                   home + Eigen::Vector3d(radius * std::cos(a), radius * std::sin(a), 0.0), 0.0});
+  }
+  std::sort(out.begin(), out.end(),
+            [](const SpawnPose& l, const SpawnPose& r) { return l.uav_id < r.uav_id; });
   return out;
 }
 
@@ -75,7 +97,8 @@ Scenario Scenario::load(const std::string& path, std::optional<int> agent_count)
   r.require("vehicle", vehicle);
   s.world_file_ = s.resolve(world);
   s.vehicle_file_ = s.resolve(vehicle);
-  if (!std::filesystem::exists(s.world_file_)) r.fail("world", "names a missing file: " + s.world_file_);
+  if (!std::filesystem::exists(s.world_file_))
+    r.fail("world", "names a missing file: " + s.world_file_);
   if (!std::filesystem::exists(s.vehicle_file_)) {
     r.fail("vehicle", "names a missing file: " + s.vehicle_file_);
   }

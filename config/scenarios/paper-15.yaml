@@ -5,8 +5,9 @@
 # paper's. Not the built-in prism: its two polygons stand exactly above each
 # other, and the agents land vertically from their slots (stacked slots would
 # land on each other); here neighbouring ground projections are 1.28 m apart.
-# All 14 members spawn on one ring; 1.5 m spacing keeps it inside the
-# 5 m keep-out disc around home. Cruise altitude 3 m: the lower ring flies at
+# All 14 members spawn on one ring, in the angular order of their slots
+# (common/scenario.hpp) so that the take-off moves of the two layers do not
+# cross; 1.5 m spacing keeps it inside the 5 m keep-out disc around home. Cruise altitude 3 m: the lower ring flies at
 # 1.75 m.
 # Same world family as paper.yaml (the forest is regenerated per run by
 # swarm-eval from ../worlds/paper_forest.gen.yaml), same POIs and settings.

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "swarm/dds/convert.hpp"
@@ -120,16 +121,16 @@ void DispatchNode::build_mission_sample() {
   for (std::size_t i = 0; i < progress_.size(); ++i) {
     progress_[i].waypoint.planned_arrival_s = waypoints_[i + 1].planned_arrival;
   }
+  arrivals_ = metrics::PoiArrivals(poi_targets(/*judge_windows=*/true));
 
   // Slot 0 (the geometric centre) is the central UAV; the others take the
   // remaining slots in id order.
-  const Eigen::Matrix3Xd offsets = agent::formation_offsets(mission_.formation);
   const uint16_t central = scenario_.swarm().central_id;
-  slots_.push_back({central, dds::to_msg(Eigen::Vector3d(offsets.col(0)))});
-  int slot = 1;
-  for (uint16_t id : ids_) {
-    if (id == central) continue;
-    slots_.push_back({id, dds::to_msg(Eigen::Vector3d(offsets.col(slot++)))});
+  const std::map<uint16_t, Eigen::Vector3d> slots =
+      agent::assign_formation_slots(ids_, central, agent::formation_offsets(mission_.formation));
+  slots_.push_back({central, dds::to_msg(slots.at(central))});
+  for (const auto& [id, offset] : slots) {
+    if (id != central) slots_.push_back({id, dds::to_msg(offset)});
   }
   sample_.mission_id = mission_.mission_id;
   sample_.start_time = 0.0;
@@ -200,39 +201,31 @@ void DispatchNode::take_inputs() {
   });
   const uint16_t central = current_central();
   odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
-    // POIs are visited in order; the central UAV's arrival is the swarm's.
-    if (o.uav_id != central || !following() || next_poi_ >= progress_.size()) {
-      return;
-    }
+    // The central UAV's arrival is the swarm's; every POI is judged on its
+    // own (a POI missed costs its prize only).
+    if (o.uav_id != central || !following()) return;
     // A central elected after a loss keeps its own slot (docs/resilience.md):
     // it passes a POI at its slot offset from the formation's reference.
     const double radius = params_.arrival_radius_m + slot_offset_norm(central);
-    if (recovered_) {
-      // Restarted mid-route: the first POI reached, in route order from
-      // where the ground station stands, counts; the earlier ones passed
-      // unseen.
-      for (std::size_t j = next_poi_; j < progress_.size(); ++j) {
-        PoiProgress& q = progress_[j];
-        if ((dds::from_msg(o.position) - q.waypoint.position).norm() > radius) continue;
-        q.arrival_sim_s = o.stamp;
+    // Restarted mid-route, the ground station does not know mission time
+    // zero: arrivals are kept in simulated time.
+    const double t = recovered_ ? o.stamp : o.stamp - execute_sim_time_;
+    for (const std::size_t i : arrivals_.observe(dds::from_msg(o.position), radius, t)) {
+      PoiProgress& p = progress_[i];
+      if (recovered_) {
+        p.arrival_sim_s = t;
         spdlog::info(
             "groundstation: POI {} {} reached at t={:.1f} s (simulated; mission time unknown "
             "after the restart)",
-            q.waypoint.poi_id, q.waypoint.name, o.stamp);
-        next_poi_ = j + 1;
-        break;
+            p.waypoint.poi_id, p.waypoint.name, t);
+        continue;
       }
-      return;
-    }
-    PoiProgress& p = progress_[next_poi_];
-    if ((dds::from_msg(o.position) - p.waypoint.position).norm() <= radius) {
-      p.arrival_s = o.stamp - execute_sim_time_;  // mission time 0 = EXECUTE effective
+      p.arrival_s = t;
       spdlog::info(
           "groundstation: POI {} {} reached at t={:.1f} s (mission time; window {:.0f}..{:.0f} "
           "s){}",
           p.waypoint.poi_id, p.waypoint.name, p.arrival_s, p.waypoint.window_open_s,
           p.waypoint.window_close_s, p.in_window() ? "" : " OUTSIDE ITS WINDOW");
-      ++next_poi_;
     }
   });
   for (auto& [id, a] : agents_) {
@@ -250,6 +243,17 @@ void DispatchNode::take_inputs() {
                    params_.heartbeat_timeout_s);
     }
   }
+}
+
+std::vector<metrics::PoiTarget> DispatchNode::poi_targets(bool judge_windows) const {
+  constexpr double kAlways = std::numeric_limits<double>::infinity();
+  std::vector<metrics::PoiTarget> out;
+  for (const PoiProgress& p : progress_) {
+    const RouteWaypoint& w = p.waypoint;
+    out.push_back({w.position, judge_windows ? w.window_open_s : -kAlways,
+                   judge_windows ? w.window_close_s : kAlways});
+  }
+  return out;
 }
 
 uint16_t DispatchNode::current_central() const {
@@ -334,7 +338,7 @@ void DispatchNode::print_progress() {
   const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
   spdlog::info(
       "groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
-      sim_time_, next_poi_, progress_.size(), prize_collected(),
+      sim_time_, arrivals_.reached_count(), progress_.size(), prize_collected(),
       std::max(0.0, route_end_planned_s_ - mission_time), collisions_, s.str());
 }
 
@@ -353,6 +357,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     if (!following() && mission_in_progress()) {
       recovered_ = true;
       recovered_wall_ = wall_now();
+      arrivals_ = metrics::PoiArrivals(poi_targets(/*judge_windows=*/false));
       spdlog::warn(
           "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
           "mission, following it without sending EXECUTE again",

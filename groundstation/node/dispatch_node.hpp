@@ -13,6 +13,7 @@
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
 #include "swarm/dds/entities.hpp"
+#include "swarm/metrics/poi_arrivals.hpp"
 
 namespace swarm::groundstation {
 
@@ -90,9 +91,14 @@ class DispatchNode {
     }
   };
   std::vector<PoiProgress> progress_;
-  std::size_t next_poi_ = 0;
+  // Which POIs the central has reached (swarm/metrics/poi_arrivals.hpp), in
+  // mission time; after a restart in simulated time, windows not judged.
+  metrics::PoiArrivals arrivals_{{}};
   double route_end_planned_s_ = 0.0;
   double prize_collected() const;
+  // The route's POIs for arrivals_; without judge_windows every time is
+  // inside the window (a restarted ground station lacks mission time).
+  std::vector<metrics::PoiTarget> poi_targets(bool judge_windows) const;
   std::vector<swarm_msgs_FormationSlot> slots_;
   swarm_msgs_Mission sample_{};
   std::chrono::steady_clock::time_point wall_origin_;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <thread>
 
+#include "swarm/agent/formation_shape.hpp"
 #include "swarm/dds/convert.hpp"
 #include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
@@ -45,10 +46,21 @@ bool is_collision(SimEvent::Kind k) {
          k == SimEvent::Kind::kCollisionGround;
 }
 
+// Every UAV's formation slot by the mission's slot rule, for the spawn ring
+// to follow (ring_spawn_layout). Throws ConfigError on a bad formation.
+std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
+  agent::FormationSpec formation;
+  formation.uav_count = scenario.swarm().count;
+  if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
+  return agent::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
+                                       agent::formation_offsets(formation));
+}
+
 Simulation make_simulation(const Scenario& scenario, const SimulationParams& params) {
   WorldSpec world = WorldSpec::load_file(scenario.world_file());
   std::vector<Spawn> spawns;
-  for (const SpawnPose& p : ring_spawn_layout(scenario.swarm(), world.home)) {
+  for (const SpawnPose& p :
+       ring_spawn_layout(scenario.swarm(), world.home, mission_slots(scenario))) {
     spawns.push_back(Spawn{p.uav_id, p.position, p.yaw});
   }
   return Simulation(params, std::move(world),

@@ -200,5 +200,21 @@ TEST(FormationFrame, TurnsSmoothlyAndSlotDerivativesAreConsistent) {
   }
 }
 
+TEST(FormationSlots, CentralTakesTheCentreAndTheOthersFollowInIdOrder) {
+  Eigen::Matrix3Xd offsets(3, 4);
+  offsets << 0, 1, 2, 3,  //
+      0, 0, 0, 0,         //
+      0, 0, 0, 0;
+  // Ids unsorted, central not the lowest: 3 is central, then 1, 2, 7.
+  const auto slots = assign_formation_slots({7, 3, 1, 2}, 3, offsets);
+  ASSERT_EQ(slots.size(), 4u);
+  EXPECT_EQ(slots.at(3).x(), 0.0);
+  EXPECT_EQ(slots.at(1).x(), 1.0);
+  EXPECT_EQ(slots.at(2).x(), 2.0);
+  EXPECT_EQ(slots.at(7).x(), 3.0);
+  EXPECT_THROW(assign_formation_slots({1, 2, 3}, 1, offsets), ConfigError);
+  EXPECT_THROW(assign_formation_slots({1, 2, 3, 4}, 9, offsets), ConfigError);
+}
+
 }  // namespace
 }  // namespace swarm::agent

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 
 #include "swarm/common/scenario.hpp"
 
@@ -33,9 +34,9 @@ TEST(Scenario, UnknownTopLevelKeyAndMissingFileAreErrors) {
   const auto dir = std::filesystem::temp_directory_path() / "swarm_scenario_test";
   std::filesystem::create_directories(dir);
   {
-    std::ofstream(dir / "bad.yaml") << "world: " << source_dir()
-                                    << "/config/worlds/empty.yaml\nvehicle: " << source_dir()
-                                    << "/config/vehicles/hummingbird.yaml\nsimwrold: {}\n";
+    std::ofstream(dir / "bad.yaml")
+        << "world: " << source_dir() << "/config/worlds/empty.yaml\nvehicle: " << source_dir()
+        << "/config/vehicles/hummingbird.yaml\nsimwrold: {}\n";
   }
   try {
     Scenario::load((dir / "bad.yaml").string());
@@ -78,6 +79,33 @@ TEST(SpawnLayout, LargeSwarmsKeepTheMinimumSpacing) {
     }
   }
   EXPECT_GE(closest, spec.min_spawn_spacing_m - 1e-9);
+}
+
+TEST(SpawnLayout, RingFollowsTheAngularOrderOfTheSlots) {
+  SwarmSpec spec;  // 5 UAVs on a 2.83 m ring
+  // Slots at 270, 90, 0 and 180 deg for UAVs 2..5: the ring starts at the
+  // first slot angle (0 deg, UAV 4) and goes round in slot order.
+  const std::map<uint16_t, Eigen::Vector3d> slots = {
+      {1, {0, 0, 0}}, {2, {0, -2, 1}}, {3, {0, 2, -1}}, {4, {2, 0, 0}}, {5, {-2, 0, 0}}};
+  const auto spawns = ring_spawn_layout(spec, Eigen::Vector3d::Zero(), slots);
+  ASSERT_EQ(spawns.size(), 5u);
+  for (const SpawnPose& p : spawns) {
+    if (p.uav_id == 1) {
+      EXPECT_TRUE(p.position.isZero());
+      continue;
+    }
+    const Eigen::Vector3d& slot = slots.at(p.uav_id);
+    EXPECT_NEAR(p.position.norm(), 2.83, 1e-9) << "UAV " << p.uav_id;
+    // Same direction as the slot: the normalized horizontal vectors agree.
+    EXPECT_LT((p.position.head<2>().normalized() - slot.head<2>().normalized()).norm(), 1e-9)
+        << "UAV " << p.uav_id;
+  }
+}
+
+TEST(SpawnLayout, AMemberWithoutASlotIsAnError) {
+  SwarmSpec spec;
+  EXPECT_THROW(ring_spawn_layout(spec, Eigen::Vector3d::Zero(), {{1, {0, 0, 0}}, {2, {1, 0, 0}}}),
+               ConfigError);
 }
 
 }  // namespace

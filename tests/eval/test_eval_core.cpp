@@ -3,9 +3,12 @@
 // report parser, the per-run scenario copy and the shipped size variants.
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
@@ -296,9 +299,39 @@ TEST_P(ScenarioVariant, LoadsAndSpawnsClearOfTheForest) {
   for (const auto& k : world.keep_out) {
     if (k.label == "home") home_radius = k.radius;
   }
-  for (const SpawnPose& pose : ring_spawn_layout(s.swarm(), s.home())) {
+  const std::map<uint16_t, Eigen::Vector3d> slots =
+      agent::assign_formation_slots(s.swarm().ids(), s.swarm().central_id, offsets);
+  const std::vector<SpawnPose> spawns = ring_spawn_layout(s.swarm(), s.home(), slots);
+  for (const SpawnPose& pose : spawns) {
     EXPECT_LE((pose.position - s.home()).head<2>().norm(), home_radius) << "UAV " << pose.uav_id;
   }
+  // Take-off: every UAV flies the same rest-to-rest quintic in the same
+  // time from its spawn to its slot at cruise altitude, turned by the
+  // formation's first heading (the paper's first legs head within 45 deg of
+  // +x). Positions at one instant are then the same fraction h of each
+  // straight move; no two may come closer than two bodies plus the
+  // controller's tracking margin. (With the ring in id order the two
+  // layers of the 15- and 25-UAV shapes crossed: 0.07 m and 0.015 m.)
+  constexpr double kTakeoffSeparation_m = 2.0 * 0.3 + 0.4;
+  constexpr double kPi = 3.14159265358979323846;
+  double closest = 1e9;
+  for (double heading = -kPi / 4; heading <= kPi / 4 + 1e-9; heading += kPi / 12) {
+    const Eigen::Matrix3d turn = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).matrix();
+    for (double h = 0.0; h <= 1.0 + 1e-9; h += 0.01) {
+      std::vector<Eigen::Vector3d> at;
+      for (const SpawnPose& pose : spawns) {
+        const Eigen::Vector3d slot =
+            s.home() + turn * slots.at(pose.uav_id) + Eigen::Vector3d(0, 0, cruise);
+        at.push_back(pose.position + h * (slot - pose.position));
+      }
+      for (std::size_t i = 0; i < at.size(); ++i) {
+        for (std::size_t j = i + 1; j < at.size(); ++j) {
+          closest = std::min(closest, (at[i] - at[j]).norm());
+        }
+      }
+    }
+  }
+  EXPECT_GE(closest, kTakeoffSeparation_m);
   EXPECT_TRUE(EvaluationParams::from_scenario(s).world_generator.size() > 0);
 }
 

@@ -42,27 +42,35 @@ TEST(MonitorMissionProgress, ArrivalsInRouteOrderWithWindows) {
   for (double t = 0.0; t <= 45.0; t += 0.01) p.on_central_odometry(100.0 + t, flight(t));
   ASSERT_EQ(p.passed_count(), 3);
   // Analytic arrivals: within 1 m of a corner 0.5 s (1 m at 2 m/s) before it:
-  // POI 11 at 10 + 4.5 = 14.5 s, POI 12 at 19.5 s, POI 13 at 24.5 s.
+  // POI 11 at 10 + 4.5 = 14.5 s, POI 12 at 19.5 s. POI 13 is entered at
+  // 24.5 s, 0.5 s before its window [25, 40]; the central is still within
+  // 1 m when the window opens, and the arrival inside the window replaces
+  // the early one.
   EXPECT_NEAR(*p.pois()[0].arrival, 14.5, 0.011);
   EXPECT_NEAR(*p.pois()[1].arrival, 19.5, 0.011);
-  EXPECT_NEAR(*p.pois()[2].arrival, 24.5, 0.011);
-  EXPECT_TRUE(p.pois()[0].in_window());   // [12, 20]
-  EXPECT_TRUE(p.pois()[1].in_window());   // [0, 21]
-  EXPECT_FALSE(p.pois()[2].in_window());  // [25, 40]: 0.5 s early
-  EXPECT_EQ(p.in_window_count(), 2);
+  EXPECT_NEAR(*p.pois()[2].arrival, 25.0, 0.011);
+  EXPECT_TRUE(p.pois()[0].in_window());  // [12, 20]
+  EXPECT_TRUE(p.pois()[1].in_window());  // [0, 21]
+  EXPECT_TRUE(p.pois()[2].in_window());  // [25, 40]
+  EXPECT_EQ(p.in_window_count(), 3);
   EXPECT_EQ(p.fraction(), 1.0);
   EXPECT_FALSE(p.next_poi().has_value());
   EXPECT_FALSE(p.joined_late());
 }
 
-TEST(MonitorMissionProgress, OutOfOrderPoiIsNotCountedWhenWatchingFromTheStart) {
+TEST(MonitorMissionProgress, AMissedPoiCostsOnlyItself) {
   MissionProgress p(1.0);
   p.on_mission(route());
   p.on_execute(0.0);
-  p.on_central_odometry(1.0, {0, 0, 2});    // during takeoff: not late
-  p.on_central_odometry(20.0, {0, 10, 2});  // at POI 13 first
+  p.on_central_odometry(1.0, {0, 0, 2});      // during takeoff: not late
+  p.on_central_odometry(14.5, {10, 1.5, 2});  // passes POI 11 1.5 m away
   EXPECT_EQ(p.passed_count(), 0);
   EXPECT_EQ(p.next_poi(), 11u);
+  p.on_central_odometry(20.0, {10, 10, 2});  // reaches POI 12
+  EXPECT_EQ(p.passed_count(), 1);
+  EXPECT_FALSE(p.pois()[0].passed);
+  EXPECT_NEAR(*p.pois()[1].arrival, 20.0, 1e-12);
+  EXPECT_EQ(p.next_poi(), 13u);
 }
 
 TEST(MonitorMissionProgress, LateJoinerSkipsToTheFirstPoiItSees) {
@@ -75,7 +83,7 @@ TEST(MonitorMissionProgress, LateJoinerSkipsToTheFirstPoiItSees) {
   EXPECT_EQ(p.passed_count(), 3);
   EXPECT_FALSE(p.pois()[0].arrival.has_value());
   EXPECT_TRUE(p.pois()[0].passed);
-  EXPECT_NEAR(*p.pois()[2].arrival, 24.5, 0.011);
+  EXPECT_NEAR(*p.pois()[2].arrival, 25.0, 0.011);  // the window opens at 25 s
 }
 
 TEST(MonitorMissionProgress, NewMissionResets) {

@@ -1,5 +1,6 @@
 #include "swarm/agent/formation_shape.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
@@ -165,6 +166,24 @@ Eigen::Matrix3Xd formation_offsets(const FormationSpec& spec) {
       for (int i = 0; i < n; ++i)
         out.col(i) = e * (spec.custom_offsets[i] - spec.custom_offsets[0]);
       break;
+  }
+  return out;
+}
+
+std::map<uint16_t, Eigen::Vector3d> assign_formation_slots(const std::vector<uint16_t>& ids,
+                                                           uint16_t central_id,
+                                                           const Eigen::Matrix3Xd& offsets) {
+  require(static_cast<Eigen::Index>(ids.size()) == offsets.cols(),
+          std::to_string(ids.size()) + " UAVs for " + std::to_string(offsets.cols()) + " slots");
+  require(std::find(ids.begin(), ids.end(), central_id) != ids.end(),
+          "the central UAV " + std::to_string(central_id) + " is not in the swarm");
+  std::vector<uint16_t> sorted = ids;
+  std::sort(sorted.begin(), sorted.end());
+  std::map<uint16_t, Eigen::Vector3d> out;
+  out[central_id] = offsets.col(0);
+  Eigen::Index slot = 1;
+  for (uint16_t id : sorted) {
+    if (id != central_id) out[id] = offsets.col(slot++);
   }
   return out;
 }

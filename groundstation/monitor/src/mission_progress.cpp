@@ -1,15 +1,17 @@
 #include "swarm/monitor/mission_progress.hpp"
 
+#include <utility>
+
 namespace swarm::monitor {
 
 void MissionProgress::on_mission(const MissionInput& mission) {
   pois_.clear();
-  positions_.clear();
-  next_ = 0;
   first_odometry_seen_ = false;
+  any_arrival_seen_ = false;
   joined_late_ = false;
   have_mission_ = true;
   takeoff_duration_s_ = mission.takeoff_duration_s;
+  std::vector<metrics::PoiTarget> targets;
   // Home is the first and the last waypoint (idl/gs.idl); the POIs are between.
   for (std::size_t i = 1; i + 1 < mission.waypoints.size(); ++i) {
     const WaypointInput& w = mission.waypoints[i];
@@ -19,29 +21,33 @@ void MissionProgress::on_mission(const MissionInput& mission) {
     p.window_close = w.window_close;
     p.planned_arrival = w.planned_arrival;
     pois_.push_back(p);
-    positions_.push_back(w.position);
+    targets.push_back({w.position, w.window_open, w.window_close});
   }
+  arrivals_ = metrics::PoiArrivals(std::move(targets));
 }
 
 void MissionProgress::on_central_odometry(double stamp, const Eigen::Vector3d& position) {
-  if (!execute_time_ || next_ >= pois_.size()) return;
+  if (!execute_time_) return;
   const double mission_time = stamp - *execute_time_;
   if (!first_odometry_seen_) {
     first_odometry_seen_ = true;
     joined_late_ = mission_time > takeoff_duration_s_;
   }
-  const std::size_t last = joined_late_ && next_ == 0 ? pois_.size() : next_ + 1;
-  for (std::size_t i = next_; i < last; ++i) {
-    if ((position - positions_[i]).norm() > arrival_radius_m_) continue;
-    for (std::size_t k = next_; k < i; ++k) pois_[k].passed = true;  // arrivals not seen
+  for (const std::size_t i : arrivals_.observe(position, arrival_radius_m_, mission_time)) {
+    if (joined_late_ && !any_arrival_seen_) {
+      for (std::size_t k = 0; k < i; ++k) pois_[k].passed = true;  // arrivals not seen
+    }
+    any_arrival_seen_ = true;
     pois_[i].arrival = mission_time;
     pois_[i].passed = true;
-    next_ = i + 1;
-    return;
   }
 }
 
-int MissionProgress::passed_count() const { return static_cast<int>(next_); }
+int MissionProgress::passed_count() const {
+  int n = 0;
+  for (const PoiStatus& p : pois_) n += p.passed ? 1 : 0;
+  return n;
+}
 
 int MissionProgress::in_window_count() const {
   int n = 0;
@@ -52,12 +58,20 @@ int MissionProgress::in_window_count() const {
 std::optional<double> MissionProgress::fraction() const {
   if (!have_mission_) return std::nullopt;
   if (pois_.empty()) return 1.0;
-  return static_cast<double>(next_) / static_cast<double>(pois_.size());
+  return static_cast<double>(passed_count()) / static_cast<double>(pois_.size());
 }
 
 std::optional<uint32_t> MissionProgress::next_poi() const {
-  if (next_ >= pois_.size()) return std::nullopt;
-  return pois_[next_].poi_id;
+  // The route goes on after the last POI passed (seen or skipped by a late
+  // start); the first POI after it not passed yet is next.
+  std::size_t first = 0;
+  for (std::size_t i = 0; i < pois_.size(); ++i) {
+    if (pois_[i].passed) first = i + 1;
+  }
+  for (std::size_t i = first; i < pois_.size(); ++i) {
+    if (!pois_[i].passed) return pois_[i].poi_id;
+  }
+  return std::nullopt;
 }
 
 }  // namespace swarm::monitor

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -42,8 +43,17 @@ struct SpawnPose {
 };
 
 // The documented spawn rule: central UAV at home, the others evenly on a ring
-// around it (SwarmSpec), all facing +x.
-std::vector<SpawnPose> ring_spawn_layout(const SwarmSpec& spec, const Eigen::Vector3d& home);
+// around it (SwarmSpec), all facing +x. With `slot_offsets` (UAV id -> its
+// formation slot offset, every id but the central's) the ring takes the
+// members in the angular order of their slots (ties by id) and starts at the
+// first slot's angle unless spawn_start_angle_rad is set: each UAV then
+// stands below the side of the formation it flies in, and the straight
+// take-off moves to the slots do not cross (a ring in id order sent the two
+// layers of a 3D formation across each other: UAV-UAV contact at take-off
+// in the 15-UAV scenario). Throws ConfigError if an id has no slot.
+std::vector<SpawnPose> ring_spawn_layout(
+    const SwarmSpec& spec, const Eigen::Vector3d& home,
+    const std::map<uint16_t, Eigen::Vector3d>& slot_offsets = {});
 
 class Scenario {
  public:

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -42,5 +44,13 @@ struct FormationSpec {
 // 3 x N offsets (m), column i = slot i, column 0 = zero (the central UAV).
 // Calls validate() (throws ConfigError on an impossible spec).
 Eigen::Matrix3Xd formation_offsets(const FormationSpec& spec);
+
+// The mission's slot rule: slot 0 (the geometric centre) is the central
+// UAV's, the other ids take slots 1, 2, ... in ascending id order. Returns id
+// -> slot offset (m). Throws ConfigError if ids (central included) and
+// offsets differ in number or the central is not among the ids.
+std::map<uint16_t, Eigen::Vector3d> assign_formation_slots(const std::vector<uint16_t>& ids,
+                                                           uint16_t central_id,
+                                                           const Eigen::Matrix3Xd& offsets);
 
 }  // namespace swarm::agent

@@ -1,14 +1,16 @@
 // Mission progress as far as the monitor can tell it. No topic carries the
 // ground station's progress or the POIs' prizes (gs/mission's waypoints have
 // no prize), so the monitor redoes the ground station's rule
-// (groundstation/node/dispatch_node.cpp): POIs are visited in route order and
-// the central UAV within `arrival_radius_m` of the next POI arrives there;
-// mission time 0 is the EXECUTE command's effective time.
+// (swarm/metrics/poi_arrivals.hpp): the central UAV within `arrival_radius_m`
+// of a POI arrives there, every POI judged on its own; mission time 0 is the
+// EXECUTE command's effective time.
 //
 // A monitor started mid-mission has not seen the earlier arrivals: if its
 // first odometry of the central UAV comes after the route has begun
 // (effective time + takeoff duration), the first arrival may be at any POI of
 // the route and the POIs before it count as passed, arrival unknown.
+// Unlike the ground station, the monitor does not widen the radius by the
+// slot offset of a central elected after a loss.
 #pragma once
 
 #include <Eigen/Core>
@@ -16,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "swarm/metrics/poi_arrivals.hpp"
 #include "swarm/monitor/inputs.hpp"
 
 namespace swarm::monitor {
@@ -58,10 +61,10 @@ class MissionProgress {
   double takeoff_duration_s_ = 0.0;
   bool have_mission_ = false;
   std::vector<PoiStatus> pois_;
-  std::vector<Eigen::Vector3d> positions_;
-  std::size_t next_ = 0;
+  metrics::PoiArrivals arrivals_{{}};
   std::optional<double> execute_time_;
   bool first_odometry_seen_ = false;
+  bool any_arrival_seen_ = false;
   bool joined_late_ = false;
 };
 
