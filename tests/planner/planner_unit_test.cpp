@@ -466,6 +466,40 @@ TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {
   }
 }
 
+TEST(GuidePath, AStartInsideTheClearanceDoesNotOpenANarrowGapAhead) {
+  // As in a 7-UAV paper run: the UAV stopped 0.455 m from trunk A, which
+  // blocks the straight way; beside A, 0.91 m of air separate it from trunk
+  // B (0.455 m to each surface in the middle). The optimizer cannot pass
+  // that gap at the check's 0.4 m margin, so the guide must go round.
+  const AnalyticDistanceField field(
+      {{Eigen::Vector2d(0.9, -0.55), 0.6, 0.0, 8.0}, {Eigen::Vector2d(0.9, 1.56), 0.6, 0.0, 8.0}},
+      {});
+  const GuideParams params;
+  const Eigen::Vector3d start(0, 0, 2), goal(6, 0, 2);
+  const double start_distance = field.query(start).distance;
+  ASSERT_NEAR(start_distance, std::hypot(0.9, 0.55) - 0.6, 1e-9);
+  ASSERT_LT(start_distance, params.clearance_m);
+  const auto path = find_guide_path(field, start, goal, params);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->back(), goal);
+  // Re-sampled every 1 cm: near the start the path may be as close as the
+  // start (less 2 cm); from 1 m on it keeps the full clearance (less 1 cm:
+  // the guide checks its lines at half-cell steps), so it does not pass
+  // through the gap.
+  double far_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    const Eigen::Vector3d a = (*path)[i - 1], b = (*path)[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
+      const double d = field.query(p).distance;
+      EXPECT_GE(d, start_distance - 0.02 - 1e-9);
+      if ((p - start).head<2>().norm() >= 1.0) far_min = std::min(far_min, d);
+    }
+  }
+  EXPECT_GE(far_min, params.clearance_m - 0.01);
+}
+
 TEST_F(PlannerTest, FliesACollisionFreePlanOverTheLimitsWhenBrakingWouldCollide) {
   // At 3 m/s toward a trunk (radius 0.3 m, 0.3 m off the line) whose surface
   // is 1.9 m ahead: braking at 2.5 m/s^2 needs 1.8 m and ends inside the

@@ -13,6 +13,16 @@ constexpr int kMoves[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1},
 // How much closer than the start a leading-out path may pass [m]: the first
 // cells around a UAV inside the clearance are only slightly clearer.
 constexpr double kStartTolerance = 0.02;
+// A UAV inside the clearance leaves through cells less clear than the
+// clearance, but only near the start: the clearance asked of a cell grows
+// from the start's by this much per metre from the start [m/m], up to the
+// full clearance. Flying straight away from an obstacle gains 1 m per metre,
+// a slanted way out about half that. Searching the whole grid at the
+// start's clearance opened gaps the optimizer cannot pass: in a 7-UAV paper
+// run a UAV stopped 0.45 m from a trunk was guided into a 0.91 m gap
+// between two trunks, every plan failed the obstacle check, and it hovered
+// there for 46 s.
+constexpr double kClearanceRamp = 0.5;
 
 struct Grid {
   Eigen::Vector2d origin;  // centre of cell (0, 0)
@@ -76,7 +86,21 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
                                                             const GuideParams& params) {
   const double z = start.z();  // the search plane
   const double start_distance = field.query(start).distance;
-  const double clearance = std::min(params.clearance_m, start_distance - kStartTolerance);
+  const double start_clearance = std::min(params.clearance_m, start_distance - kStartTolerance);
+  auto clearance_at = [&](const Eigen::Vector2d& p) {
+    return std::min(params.clearance_m,
+                    start_clearance + kClearanceRamp * (p - start.head<2>()).norm());
+  };
+  // Line of sight at the clearance each point asks for (half-cell steps).
+  auto segment_free = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+    const double step = 0.5 * params.resolution_m;
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / step)));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
+      if (field.query(p).distance < clearance_at(p.head<2>())) return false;
+    }
+    return true;
+  };
 
   Grid grid;
   grid.cell = params.resolution_m;
@@ -93,7 +117,7 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
     signed char& f = free_cell[grid.index(ix, iy)];
     if (f < 0) {
       const Eigen::Vector2d c = grid.center(ix, iy);
-      f = field.query(Eigen::Vector3d(c.x(), c.y(), z)).distance >= clearance ? 1 : 0;
+      f = field.query(Eigen::Vector3d(c.x(), c.y(), z)).distance >= clearance_at(c) ? 1 : 0;
     }
     return f == 1;
   };
@@ -162,15 +186,12 @@ std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField&
   if (found) cells_path.back() = Eigen::Vector3d(goal.x(), goal.y(), z);
 
   // Line-of-sight shortcuts: from each kept point, jump to the farthest
-  // visible one (checked at half-cell steps, at the same clearance).
+  // visible one (checked at half-cell steps, at the cells' clearance).
   std::vector<Eigen::Vector3d> path{cells_path.front()};
   std::size_t i = 0;
   while (i + 1 < cells_path.size()) {
     std::size_t j = cells_path.size() - 1;
-    while (j > i + 1 &&
-           !segment_clear(field, cells_path[i], cells_path[j], clearance, 0.5 * grid.cell)) {
-      --j;
-    }
+    while (j > i + 1 && !segment_free(cells_path[i], cells_path[j])) --j;
     path.push_back(cells_path[j]);
     i = j;
   }
