@@ -32,6 +32,7 @@ altitude:                    # lambda_alt * integral of the squared excess outsi
   weight: 50.0               # lambda_alt [1/(m^2 s)]; the formation metric is 3D-rotation invariant
   max_deviation_m: 1.0       # band: reference altitude +- this [m]
   min_altitude_m: 1.0        # and never below this above the ground z = 0 [m]
+  hold_weight: 0.0           # lambda_hold [1/(m^2 s)]: integral of (z - z_ref)^2 inside the band too
 visibility:                  # lambda_vis * integral of max(e - free_speed, 0)^2 (not in Eq. 1), e = speed outside
   weight: 20.0               #   the cone the camera can have swept: half_fov + yaw_rate * (t - t0) [s/m^2]
   half_fov_rad: 0.785398     # half the camera's horizontal FOV [rad] (simworld camera: 90 deg)
@@ -46,6 +47,7 @@ optimizer:                   # L-BFGS with strong-Wolfe line search
   gradient_tolerance: 1.0e-5 # |grad|_inf to stop [cost/m]
   relative_decrease_tolerance: 1.0e-7
   stall_speed_mps: 0.3       # warm plan slower than this at its first knot, goal far: compare all guesses [m/s]
+  rescue_hop_m: 2.0          # every guess failed, guide exists: try this far along the guide, no formation term [m] (0: off)
 guide:                       # A* initial guess around obstacles when the straight way is blocked
   enabled: true
   resolution_m: 0.2          # grid cell [m]

@@ -61,6 +61,7 @@ PlannerParams test_params() {
   p.visibility.yaw_rate_radps = 0.5;
   p.visibility.free_speed_mps = 0.0;
   p.limits.exponent_cap = 2.0;
+  p.altitude.hold_weight = 3.0;  // on whatever the shipped default, so the FD test covers it
   return p;
 }
 
@@ -97,6 +98,7 @@ void fill_problem(PlanningCost& cost, formation::LaplacianSimilarity& metric,
   for (int k = 0; k < cost.sample_count(); ++k) {
     setup.altitude_low.push_back(k % 2 == 0 ? 1.7 : 0.5);
     setup.altitude_high.push_back(k % 2 == 0 ? 2.5 : 1.3);
+    setup.altitude_target.push_back(k % 2 == 0 ? 2.1 : 0.9);
   }
   // Camera heading drawn at random: the random velocities leave its cone.
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
@@ -205,6 +207,37 @@ TEST(CostBreakdown, TermsAddUpToTotal) {
   }
   EXPECT_NEAR(total, parts.total(), 1e-12 * std::abs(total));
   EXPECT_NEAR(total, sum_single, 1e-9 * std::abs(total));
+}
+
+TEST(AltitudeTerm, HoldMatchesTheClosedFormInsideTheBand) {
+  // Every control point 0.3 m above a target of 2.0 m, inside a band of
+  // [1.0, 3.0]: no band excess, and the hold is lambda_hold * horizon * 0.3^2
+  // (a constant curve: every sample at z = 2.3).
+  PlannerParams params = test_params();
+  PlanningCost cost(params);
+  ProblemSetup setup;
+  setup.start_time_s = 4.0;
+  setup.fixed_points = Eigen::Matrix3Xd::Constant(3, cost.degree(), 0.0);
+  setup.fixed_points.row(2).setConstant(2.3);
+  setup.altitude_low.assign(cost.sample_count(), 1.0);
+  setup.altitude_high.assign(cost.sample_count(), 3.0);
+  setup.altitude_target.assign(cost.sample_count(), 2.0);
+  cost.set_problem(std::move(setup));
+  Eigen::VectorXd x = Eigen::VectorXd::Zero(cost.variable_count());
+  for (int i = 0; i < cost.free_point_count(); ++i) x(3 * i + 2) = 2.3;
+  cost.set_terms(kAltitudeTerm);
+  Eigen::VectorXd g;
+  CostBreakdown parts;
+  cost.evaluate_terms(x, g, parts);
+  const double horizon = params.spline.segment_count * params.spline.knot_interval_s;
+  EXPECT_NEAR(parts.altitude, params.altitude.hold_weight * horizon * 0.09, 1e-9);
+  // With the hold off only the band counts: nothing inside it.
+  params.altitude.hold_weight = 0.0;
+  PlanningCost no_hold(params);
+  no_hold.set_problem(cost.problem());
+  no_hold.set_terms(kAltitudeTerm);
+  no_hold.evaluate_terms(x, g, parts);
+  EXPECT_EQ(parts.altitude, 0.0);
 }
 
 TEST(VisibilityTerm, MatchesTheClosedFormForAStraightFlightAwayFromTheCamera) {

@@ -547,6 +547,51 @@ TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
   EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
 }
 
+TEST_F(PlannerTest, RescueHopLeavesAPocketOfTrunksWhenTheSlotIsFarAhead) {
+  // A 7-UAV paper run (seed 20250101, UAV 5, t = 49 s): at rest among three
+  // trunks (0.61, 1.14 and 1.61 m to their surfaces), its slot and the
+  // formation 20 m ahead past trunk B. The plans to the goal 6.7 m ahead
+  // all failed the obstacle check about 1 s out, and the UAV hovered there.
+  // The rescue hop flies 2 m along the guide and stops.
+  const Eigen::Vector3d start(19.18, 5.43, 2.74);
+  const AnalyticDistanceField field({{Eigen::Vector2d(21.1375, 4.2867), 0.6602, 0.0, 8.0},
+                                     {Eigen::Vector2d(20.7007, 6.5641), 0.7472, 0.0, 8.0},
+                                     {Eigen::Vector2d(18.5459, 4.3714), 0.6242, 0.0, 8.0},
+                                     {Eigen::Vector2d(22.3, 7.6), 0.6, 0.0, 8.0},
+                                     {Eigen::Vector2d(22.6, 5.5), 0.6, 0.0, 8.0}},
+                                    {});
+  const testing::LineReference slot(Eigen::Vector3d(39.0, 9.5, 2.5), Eigen::Vector3d(60, 9.5, 2.5),
+                                    2.0, 0.01, 49.0);
+  Eigen::Matrix3Xd offsets(3, 2);
+  offsets << 0, -3, 0, 0, 0, 0;
+  const std::vector<std::uint16_t> ids{1, 5};
+  const std::vector<PeerTrajectory> peers{
+      {1, straight_spline(Eigen::Vector3d(42.0, 9.5, 2.5), Eigen::Vector3d(2, 0, 0), 49.0), true}};
+  PlannerInputs in;
+  in.now_s = 49.0;
+  in.state.position = start;
+  in.reference = &slot;
+  in.field = &field;
+  in.peers = peers;
+  PlannerParams no_rescue = params_;
+  no_rescue.optimizer.rescue_hop_m = 0.0;
+  LocalPlanner plain(no_rescue, FormationSpec{5, ids, offsets});
+  const PlanResult stuck = plain.replan(in);
+  LocalPlanner planner(params_, FormationSpec{5, ids, offsets});
+  const PlanResult r = planner.replan(in);
+  // Without the hop the regular guesses fail here as in the run.
+  EXPECT_NE(stuck.status, PlanStatus::kOptimized);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
+  EXPECT_TRUE(r.rescued);
+  EXPECT_TRUE(check_trajectory(r.trajectory, 49.0, &field, {}, params_).ok());
+  // It ends near the hop's end, slowed down (the endpoint asks for rest,
+  // softly), having moved.
+  const double end = r.trajectory.end_time();
+  EXPECT_LT(r.trajectory.evaluate(end, 1).norm(), 0.5);
+  EXPECT_LT((r.trajectory.evaluate(end) - start).norm(), params_.optimizer.rescue_hop_m + 0.5);
+  EXPECT_GT((r.trajectory.evaluate(end) - start).norm(), 0.5);
+}
+
 TEST_F(PlannerTest, PlanFromAWaitThenGoTrajectoryMakesHeadway) {
   // The trajectory being executed holds still for 1.2 s, then moves off at
   // 2 m/s; the goal (the reference 3.2 s ahead) is far. A plan that kept the

@@ -216,10 +216,12 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     const AltitudeParams& alt = params_.altitude;
     problem.altitude_low.resize(cost_.sample_count());
     problem.altitude_high.resize(cost_.sample_count());
+    problem.altitude_target.resize(cost_.sample_count());
     for (int k = 0; k < cost_.sample_count(); ++k) {
       const double z = inputs.reference->sample(cost_.sample_time(k)).position.z();
       problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
+      problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
     }
     if (std::isfinite(inputs.camera_yaw_rad)) {
       problem.camera_heading =
@@ -253,12 +255,14 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   // Guided: around the obstacles between here and the goal (guide_path.hpp),
   // only when the straight way is blocked.
   const Eigen::Vector3d goal_position = cost_.problem().goal.position;
+  std::vector<Eigen::Vector3d> guide_polyline;  // empty: no guide
   if (params_.guide.enabled && inputs.field &&
       !segment_clear(*inputs.field, state[0], goal_position, params_.guide.clearance_m,
                      params_.guide.resolution_m)) {
     if (auto guide = find_guide_path(*inputs.field, state[0], goal_position, params_.guide)) {
       result.guided = true;
-      const std::vector<Eigen::Vector3d> polyline = std::move(*guide);
+      guide_polyline = std::move(*guide);
+      const std::vector<Eigen::Vector3d>& polyline = guide_polyline;
       guesses.push_back(
           initial_guess([&](double t) { return point_along(polyline, (t - t0) / horizon); }, t0));
     }
@@ -349,6 +353,15 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     if (inputs.stop_requested && inputs.stop_requested()) break;
   }
 
+  if (!best && !guide_polyline.empty() && opt.rescue_hop_m > 0.0 &&
+      !(inputs.stop_requested && inputs.stop_requested())) {
+    if (auto rescue = rescue_along_guide(guide_polyline, t0, peers, inputs, result)) {
+      result.status = PlanStatus::kOptimized;
+      result.rescued = true;
+      result.trajectory = std::move(*rescue);
+      return result;
+    }
+  }
   if (best) {
     result.status = PlanStatus::kOptimized;
     result.warm_started = best->warm_started;
@@ -371,6 +384,61 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     }
   }
   return result;
+}
+
+std::optional<bspline::UniformBSpline> LocalPlanner::rescue_along_guide(
+    const std::vector<Eigen::Vector3d>& polyline, double t0, std::span<const PeerPrediction> peers,
+    const PlannerInputs& inputs, PlanResult& result) {
+  const OptimizerParams& opt = params_.optimizer;
+  const double length = polyline_length(polyline);
+  if (length <= 0.0) return std::nullopt;
+  const double share = std::min(1.0, opt.rescue_hop_m / length);
+  const double horizon = params_.horizon_s();
+  // A short hop to rest on the guide: the goal and the guess follow the
+  // guide; the formation term stays out (it pulls straight at the slot).
+  ProblemSetup& problem = cost_.mutable_problem();
+  const ReferenceSample goal = problem.goal;
+  problem.goal.position = point_along(polyline, share);
+  problem.goal.velocity.setZero();
+  const unsigned terms = cost_.terms();
+  cost_.set_terms(terms & ~kFormationTerm);
+  cost_.set_penalty_scale({});
+  Eigen::VectorXd x = initial_guess(
+      [&](double t) { return point_along(polyline, share * std::min(1.0, (t - t0) / horizon)); },
+      t0);
+  const auto on_iteration = [&inputs](int, double) {
+    return !(inputs.stop_requested && inputs.stop_requested());
+  };
+  std::optional<bspline::UniformBSpline> accepted;
+  for (int round = 0; round <= opt.penalty_rounds; ++round) {
+    result.optimizer = solver_.minimize(cost_, x, on_iteration);
+    ++result.attempts;
+    if (!x.allFinite()) break;
+    Eigen::VectorXd gradient(cost_.variable_count());
+    cost_.evaluate_terms(x, gradient, result.cost);
+    bspline::UniformBSpline candidate(params_.spline.degree, t0, params_.spline.knot_interval_s,
+                                      cost_.control_points(x));
+    result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
+    result.attempt_failures.push_back(result.check.failure);
+    if (result.check.ok()) {
+      accepted = std::move(candidate);
+      break;
+    }
+    PlanningCost::PenaltyScale scale = cost_.penalty_scale();
+    if (result.check.failure == CheckFailure::kObstacle) {
+      scale.collision *= opt.penalty_growth;
+    } else if (result.check.failure == CheckFailure::kLimits) {
+      scale.limits *= opt.penalty_growth;
+    } else if (result.check.failure == CheckFailure::kPeer) {
+      scale.avoidance *= opt.penalty_growth;
+    } else {
+      break;
+    }
+    cost_.set_penalty_scale(scale);
+  }
+  cost_.set_terms(terms);
+  cost_.mutable_problem().goal = goal;
+  return accepted;
 }
 
 }  // namespace swarm::planner

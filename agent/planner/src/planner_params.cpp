@@ -70,6 +70,7 @@ void AltitudeParams::load(const ConfigNode& node) {
   node.read("weight", weight, kNonNegative);
   node.read("max_deviation_m", max_deviation_m, Bounds<double>{0.0, 100.0});
   node.read("min_altitude_m", min_altitude_m, Bounds<double>{0.0, 100.0});
+  node.read("hold_weight", hold_weight, kNonNegative);
   node.reject_unknown_keys();
 }
 
@@ -90,6 +91,7 @@ void OptimizerParams::load(const ConfigNode& node) {
   node.read("gradient_tolerance", gradient_tolerance, Bounds<double>{0.0, 1e3});
   node.read("relative_decrease_tolerance", relative_decrease_tolerance, Bounds<double>{0.0, 1.0});
   node.read("stall_speed_mps", stall_speed_mps, Bounds<double>{0.0, 100.0});
+  node.read("rescue_hop_m", rescue_hop_m, Bounds<double>{0.0, 50.0});
   node.reject_unknown_keys();
 }
 

@@ -56,6 +56,8 @@ void PlanningCost::set_problem(ProblemSetup setup) {
   assert(setup.altitude_low.size() == setup.altitude_high.size());
   assert(setup.altitude_low.empty() ||
          static_cast<int>(setup.altitude_low.size()) == sample_count());
+  assert(setup.altitude_target.empty() ||
+         static_cast<int>(setup.altitude_target.size()) == sample_count());
   if (setup.formation_metric) {
     assert(static_cast<int>(setup.formation_positions.size()) == segments_ + 1);
     formation_gradient_.setZero(3, setup.formation_metric->size());
@@ -107,9 +109,13 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const bool smoothness = (terms_ & kSmoothnessTerm) && params_.smoothness.jerk_weight > 0.0;
   const bool altitude =
       (terms_ & kAltitudeTerm) && !setup_.altitude_low.empty() && params_.altitude.weight > 0.0;
+  const bool hold = (terms_ & kAltitudeTerm) && !setup_.altitude_target.empty() &&
+                    params_.altitude.hold_weight > 0.0;
   const bool visibility = (terms_ & kVisibilityTerm) && params_.visibility.weight > 0.0 &&
                           setup_.camera_heading.squaredNorm() > 0.0;
-  if (!collision && !limits && !avoidance && !smoothness && !altitude && !visibility) return;
+  if (!collision && !limits && !avoidance && !smoothness && !altitude && !hold && !visibility) {
+    return;
+  }
 
   const double h = quadrature_weight_;
   const double tau = params_.collision.clearance_m;
@@ -125,6 +131,7 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const double lambda_fa = params_.avoidance.weight * penalty_.avoidance / samples_per_segment_;
   const double lambda_j = params_.smoothness.jerk_weight;
   const double lambda_alt = params_.altitude.weight;
+  const double lambda_hold = params_.altitude.hold_weight;
   const VisibilityParams& vis = params_.visibility;
   const Eigen::Vector2d heading = setup_.camera_heading;
 
@@ -159,6 +166,12 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
           derivative_gradient[0].z() -= 2.0 * lambda_alt * h * excess;
           touched = true;
         }
+      }
+      if (hold) {
+        const double dz = position.z() - setup_.altitude_target[k];
+        c.altitude += lambda_hold * h * dz * dz;
+        derivative_gradient[0].z() += 2.0 * lambda_hold * h * dz;
+        touched = true;
       }
       if (avoidance) {
         for (const auto& peer : setup_.peer_positions) {

@@ -22,6 +22,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -78,10 +79,11 @@ const char* to_string(PlanStatus status);
 
 struct PlanResult {
   PlanStatus status = PlanStatus::kInvalidInput;
-  bspline::UniformBSpline trajectory;          // to execute and broadcast
-  bool warm_started = false;                   // the accepted plan came from the warm start
-  int attempts = 0;                            // optimizations run (guesses x penalty rounds)
-  bool guided = false;                         // an A* guide guess was tried (guide_path.hpp)
+  bspline::UniformBSpline trajectory;  // to execute and broadcast
+  bool warm_started = false;           // the accepted plan came from the warm start
+  int attempts = 0;                    // optimizations run (guesses x penalty rounds)
+  bool guided = false;                 // an A* guide guess was tried (guide_path.hpp)
+  bool rescued = false;  // the plan is the rescue hop along the guide (OptimizerParams)
   std::vector<CheckFailure> attempt_failures;  // check outcome of each attempt, in order
   LbfgsResult optimizer;                       // of the last attempt
   CostBreakdown cost;                          // of the last optimized candidate
@@ -132,6 +134,11 @@ class LocalPlanner {
   int prepare_formation(std::span<const PeerPrediction> peers, double t0, ProblemSetup& setup);
   Eigen::VectorXd initial_guess(const std::function<Eigen::Vector3d(double)>& path,
                                 double t0) const;
+  // The rescue attempt (OptimizerParams::rescue_hop_m) on the prepared
+  // problem; restores its goal and terms. Counts attempts in `result`.
+  std::optional<bspline::UniformBSpline> rescue_along_guide(
+      const std::vector<Eigen::Vector3d>& polyline, double t0,
+      std::span<const PeerPrediction> peers, const PlannerInputs& inputs, PlanResult& result);
 
   PlannerParams params_;
   PlannerParams emergency_params_;       // params_ with check.limit_factor = emergency_limit_factor

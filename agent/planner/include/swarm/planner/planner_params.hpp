@@ -78,11 +78,16 @@ struct SmoothnessParams {
 // tilt the formation plane or dodge a tree downward into the ground. The
 // plan is asked to stay within max_deviation_m of its reference altitude and
 // never below min_altitude_m, with lambda_alt * integral of the squared
-// excess.
+// excess. Inside the band a weaker pull, lambda_hold * integral of
+// (z - z_ref)^2, brings it back to the reference altitude: the band alone
+// left the swarm free to fly tilted anywhere in it (in a 7-UAV paper run the
+// central spent 26 % of the route 0.5-1 m below its reference and missed a
+// POI's 1 m arrival sphere by 1.44 m, mostly in z).
 struct AltitudeParams {
   double weight = 50.0;          // lambda_alt [1/(m^2 s)]
   double max_deviation_m = 1.0;  // band half-width around the reference's z [m]
   double min_altitude_m = 1.0;   // floor of the band above the ground (z = 0) [m]
+  double hold_weight = 0.0;      // lambda_hold [1/(m^2 s)], pull to the reference's z (floored)
   void load(const ConfigNode& node);
 };
 
@@ -122,6 +127,14 @@ struct OptimizerParams {
   // the goal farther than this speed covers in a horizon, is compared with
   // the other guesses; the cheapest passing plan is used [m/s].
   double stall_speed_mps = 0.3;
+  // Rescue: when every guess fails and an A* guide exists, one more attempt
+  // flies this far along the guide and stops there, without the formation
+  // term [m] (0: off). A UAV behind trunks, its slot far ahead, otherwise
+  // asks every plan to reach a goal 6.7 m away in the slot's straight
+  // direction while the formation term drags it the same way: in a 7-UAV
+  // paper run every plan failed the obstacle check 1 s ahead and the UAV
+  // hovered from t = 49 s to the end of the route.
+  double rescue_hop_m = 2.0;
   void load(const ConfigNode& node);
 };
 

@@ -87,6 +87,8 @@ struct ProblemSetup {
   // plan should stay in (empty: no altitude term).
   std::vector<double> altitude_low;
   std::vector<double> altitude_high;
+  // Per sample time, the altitude the hold pulls to (empty: no hold).
+  std::vector<double> altitude_target;
   // Visibility: unit horizontal direction the camera looks along at t0
   // (zero: unknown, no visibility term).
   Eigen::Vector2d camera_heading = Eigen::Vector2d::Zero();
