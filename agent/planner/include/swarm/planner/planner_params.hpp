@@ -82,7 +82,9 @@ struct SmoothnessParams {
 // (z - z_ref)^2, brings it back to the reference altitude: the band alone
 // left the swarm free to fly tilted anywhere in it (in a 7-UAV paper run the
 // central spent 26 % of the route 0.5-1 m below its reference and missed a
-// POI's 1 m arrival sphere by 1.44 m, mostly in z).
+// POI's 1 m arrival sphere by 1.44 m, mostly in z). Off by default: on two
+// paper seeds, lambda_hold 2 and 8 helped one and hurt the other (formation
+// deviation and clearance), no better than the band alone.
 struct AltitudeParams {
   double weight = 50.0;          // lambda_alt [1/(m^2 s)]
   double max_deviation_m = 1.0;  // band half-width around the reference's z [m]
