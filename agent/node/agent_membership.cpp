@@ -69,10 +69,7 @@ void AgentNode::update_membership(const Tick& tick) {
     switch (c.kind) {
       case MembershipChange::Kind::kLost: {
         if (c.id == id_) {
-          spdlog::warn(
-              "agent {}: t={:.3f} s tick {}: simworld dropped this agent from the swarm; not "
-              "acting on stale state (FAILSAFE)",
-              id_, tick.sim_time, tick.tick);
+          on_self_dropped(tick);
           break;
         }
         // The body starts where its last announced plan puts it now.
@@ -107,11 +104,14 @@ void AgentNode::update_membership(const Tick& tick) {
         break;
       }
       case MembershipChange::Kind::kRejoined:
-        lost_bodies_.erase(c.id);
-        update_landing_obstacles();
-        spdlog::info("agent {}: t={:.3f} s tick {}: peer {} rejoined", id_, tick.sim_time,
-                     tick.tick, c.id);
+        if (c.id == id_) {
+          on_self_readmitted(tick);
+        } else {
+          on_peer_rejoined(tick, c.id);
+        }
         break;
+      case MembershipChange::Kind::kInFormation:
+        break;  // reported by update_catch_up
       case MembershipChange::Kind::kCentralChanged:
         spdlog::warn("agent {}: t={:.3f} s tick {}: central UAV is now {} (was {}){}", id_,
                      tick.sim_time, tick.tick, c.id, c.previous,
@@ -119,6 +119,7 @@ void AgentNode::update_membership(const Tick& tick) {
         break;
     }
   }
+  update_catch_up(tick);
   if (!changes.empty()) publish_heartbeat();
   for (const auto& [id, seq] : tick.live) last_announced_seq_[id] = seq;
 }

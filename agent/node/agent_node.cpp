@@ -180,6 +180,17 @@ void AgentNode::take_inputs() {
     own_.flags = s.flags;
     own_.depth_seq = s.depth_seq;
     own_.specific_force = from_msg(s.specific_force);
+    if (!have_state_ && s.tick > 0 && lockstep_) {
+      // The clock already runs (simworld starts it only after EXECUTE):
+      // this process joins late, e.g. restarted; it stays out until
+      // simworld readmits it (docs/resilience.md, "Rejoin").
+      late_joiner_ = true;
+      membership_.begin_as_late_joiner();
+      spdlog::warn(
+          "agent {}: the clock already runs (tick {}): joining late, out of the swarm "
+          "until simworld readmits this agent",
+          id_, s.tick);
+    }
     have_state_ = true;
     last_input_wall_ = wall_now();
   });
@@ -271,7 +282,9 @@ bool AgentNode::tick_ready(const Tick& tick) {
   // which message happened to arrive first.
   if (!have_state_ || own_.tick < tick.tick) return false;
   if (!tick.lockstep) return true;
-  if (newest_depth_seq_ < own_.depth_seq) return false;
+  // Out of the swarm simworld renders no frames for this UAV: only a
+  // listed agent waits for the frame its state announces.
+  if (!membership_.self_out() && newest_depth_seq_ < own_.depth_seq) return false;
   bool peers_ready = true;
   for (const auto& [peer, seq] : tick.live) {
     if (peer == id_ || seq == 0) continue;
@@ -309,7 +322,9 @@ std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick)
     --it;
     const bool is_live = membership_.has_mission() ? membership_.is_live(id)
                                                    : !tick.lockstep || live != announced.end();
-    out.push_back({id, it->second, is_live});
+    // A rejoined peer catching up is avoided, not in the formation term.
+    const bool in_formation = !membership_.has_mission() || membership_.in_formation(id);
+    out.push_back({id, it->second, is_live, in_formation});
   }
   // A lost peer's body as a peer that is not live and never ages, where it
   // is predicted to be now: the planner holds it there for this tick and
@@ -381,6 +396,7 @@ void AgentNode::publish_trajectory(const bspline::UniformBSpline& spline) {
   if (const dds_return_t rc = trajectory_writer_.write(t); rc < 0) {
     spdlog::error("agent {}: writing swarm/trajectory failed: {}", id_, dds::retcode_text(rc));
   }
+  own_plan_ = spline;
 }
 
 void AgentNode::handle_mission_preparation() {
@@ -417,8 +433,13 @@ void AgentNode::handle_mission_preparation() {
   preparing_id_ = id;
   spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id,
                offered_mission_->waypoints.size());
+  // A process that finds the clock already running (states of tick > 0:
+  // simworld starts the clock only after EXECUTE) is a late joiner, e.g. a
+  // restarted agent: it takes off late from where its body lies, so the
+  // normal take-off need not fit.
+  const bool late_joiner = late_joiner_;
   preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_,
-                          own_.position, params_.flight, params_.flight_manager);
+                          own_.position, params_.flight, params_.flight_manager, !late_joiner);
   offered_mission_.reset();
 }
 
@@ -453,11 +474,21 @@ ControllerState AgentNode::estimate(double dt) {
 }
 
 void AgentNode::apply_due_commands(double now) {
-  auto due = [&](const PendingCommand& c) { return c.effective_time <= now; };
+  // In lockstep an agent that simworld does not list (dropped, or restarted
+  // and not readmitted yet) keeps EXECUTE until it is listed again: it must
+  // not take off with a body simworld's failsafe owns.
+  const bool hold_execute = lockstep_ && membership_.self_out();
+  auto held = [&](const PendingCommand& c) {
+    return hold_execute && c.command == MissionCommand::kExecute;
+  };
+  auto due = [&](const PendingCommand& c) { return c.effective_time <= now && !held(c); };
   for (const PendingCommand& c : pending_commands_) {
     if (!due(c)) continue;
     if (fsm_.on_command(c.mission_id, c.command)) {
-      if (c.command == MissionCommand::kExecute) flight_.set_execute_time(c.effective_time);
+      if (c.command == MissionCommand::kExecute) {
+        flight_.set_execute_time(c.effective_time);
+        executed_ = c;
+      }
       transition_log(to_string(c.command));
     } else {
       spdlog::info("agent {}: {} for mission {} ignored in state {}", id_, to_string(c.command),
@@ -470,14 +501,17 @@ void AgentNode::apply_due_commands(double now) {
 
 void AgentNode::run_tick(const Tick& tick) {
   clock_.update(tick.sim_time);
-  apply_due_commands(tick.sim_time);
+  // The view first: a command waits while simworld does not list this agent.
   update_membership(tick);
+  apply_due_commands(tick.sim_time);
 
   FlightProgress progress;
   progress.have_state = have_state_;
   // Dropped by simworld (e.g. stopped for longer than its failure rule):
   // the simulator's failsafe owns the UAV now; do not fly on stale state.
-  progress.inputs_lost = membership_.self_dropped();
+  // (A dropped agent stands by in MISSION_RECEIVED, on_self_dropped; this
+  // only acts if it was still airborne.)
+  progress.inputs_lost = membership_.self_out();
   progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
   const ControllerState est = estimate(tick.dt);
   const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
@@ -494,6 +528,7 @@ void AgentNode::run_tick(const Tick& tick) {
   FlightWorld world;
   world.field = &esdf_field_;
   world.peers = peers;
+  world.own_in_formation = !membership_.has_mission() || membership_.in_formation(id_);
   const FlightOutput out =
       flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress, world);
   rotor_speeds_ = out.rotor_speeds;
@@ -544,7 +579,11 @@ void AgentNode::run_tick(const Tick& tick) {
   a.rotor_speeds._maximum = a.rotor_speeds._length;
   a.rotor_speeds._release = false;
   publish_odometry(est);
-  if (const dds_return_t rc = actuators_writer_.write(a); rc < 0) {
+  // Out of the swarm (dropped, or a late joiner not yet readmitted), the
+  // agent does not answer: simworld ignores a failed agent's answers, and
+  // a tick that still lists its id is its dead predecessor's.
+  const bool answer = !(tick.lockstep && membership_.self_out());
+  if (const dds_return_t rc = answer ? actuators_writer_.write(a) : DDS_RETCODE_OK; rc < 0) {
     spdlog::error("agent {}: writing sim/actuators failed: {}", id_, dds::retcode_text(rc));
   }
   answered_tick_ = tick.tick;

@@ -115,6 +115,14 @@ class AgentNode {
   void update_membership(const Tick& tick);
   void install_membership(const MissionPlan& plan);
   void update_landing_obstacles();
+  // Rejoin (docs/resilience.md): dropped by simworld, this agent stands by
+  // on the ground without its stale state; readmitted, it takes off late;
+  // rejoined members (itself included) catch up until back near their slots.
+  void on_self_dropped(const Tick& tick);
+  void on_self_readmitted(const Tick& tick);
+  void on_peer_rejoined(const Tick& tick, uint16_t id);
+  void update_catch_up(const Tick& tick);
+  void drop_stale_state();
   void publish_odometry(const ControllerState& estimate);
   void transition_log(const char* cause);
   double wall_now() const;
@@ -172,6 +180,7 @@ class AgentNode {
   uint64_t answered_tick_ = 0;
   OwnState own_;
   bool have_state_ = false;
+  bool late_joiner_ = false;  // first state showed the clock running (lockstep)
   uint32_t newest_depth_seq_ = 0;
   std::map<uint16_t, uint32_t> peer_trajectory_seq_;
   // The last few trajectories of every peer, by seq: in lockstep tick k uses
@@ -194,6 +203,21 @@ class AgentNode {
     double lost_at = 0.0;  // s, simulation time
   };
   std::map<uint16_t, LostBody> lost_bodies_;
+  // Rejoined peers whose body is still avoided: the trajectory seq the clock
+  // listed at the rejoin. The body gives way to the peer's own plans once
+  // the clock announces a newer one (the same tick on every agent).
+  std::map<uint16_t, uint32_t> rejoin_seq_;
+  // The newest plan this agent broadcast (what the next clock announces).
+  std::optional<bspline::UniformBSpline> own_plan_;
+  // The EXECUTE this agent flew: queued again when simworld drops it, so
+  // that it takes off again once readmitted.
+  struct PendingCommand {
+    uint32_t mission_id;
+    MissionCommand command;
+    double effective_time;
+    uint32_t seq;
+  };
+  std::optional<PendingCommand> executed_;
   std::vector<planner::PeerTrajectory> peers_for_tick(const Tick& tick) const;
   void publish_trajectory(const bspline::UniformBSpline& spline);
   uint32_t trajectory_seq_ = 0;
@@ -201,12 +225,6 @@ class AgentNode {
   double last_heartbeat_wall_ = -1e9;
   double last_input_wall_ = 0.0;
   double peer_wait_began_wall_ = -1.0;
-  struct PendingCommand {
-    uint32_t mission_id;
-    MissionCommand command;
-    double effective_time;
-    uint32_t seq;
-  };
   std::vector<PendingCommand> pending_commands_;
   uint32_t last_command_seq_ = 0;
   bool sim_ended_ = false;

@@ -153,6 +153,16 @@ void DispatchNode::take_inputs() {
     if (a.state != hb.state) {
       spdlog::info("groundstation: agent {} is {}", hb.uav_id, dds::agent_state_name(hb.state));
     }
+    // A failed agent that takes off again in this mission was readmitted
+    // by simworld (docs/resilience.md, "Rejoin"): it counts again, and the
+    // mission is done only once it has landed too. TAKEOFF is the first
+    // state a readmitted agent reports; a continued agent's stale heartbeat
+    // still says what it flew before it was dropped.
+    if (a.failed && hb.mission_id == mission_.mission_id && hb.state == swarm_msgs_AGENT_TAKEOFF) {
+      a.failed = false;
+      spdlog::warn("groundstation: t={:.2f} s agent {} rejoined the mission (readmitted)",
+                   sim_time_, hb.uav_id);
+    }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
     if (hb.is_central && !a.is_central && execute_sim_time_ >= 0) {

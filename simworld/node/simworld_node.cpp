@@ -252,31 +252,6 @@ void SimworldNode::publish_clock() {
   last_clock_wall_ = wall_now();
 }
 
-void SimworldNode::record_heartbeat_writer(const swarm_msgs_Heartbeat& hb,
-                                           const dds_sample_info_t& info) {
-  auto [it, inserted] = heartbeat_writer_uav_.emplace(info.publication_handle, hb.uav_id);
-  if (inserted || it->second != hb.uav_id) {
-    it->second = hb.uav_id;
-    // A new writer for this UAV (e.g. a restarted agent) is alive.
-    lockstep_.set_writer_alive(hb.uav_id, true);
-  }
-}
-
-void SimworldNode::apply_liveliness() {
-  std::vector<dds::LivelinessReport> liveliness;
-  std::vector<dds::DeadlineReport> deadlines;  // not used: a slow agent misses them too
-  heartbeat_status_.drain(liveliness, deadlines);
-  for (const dds::LivelinessReport& r : liveliness) {
-    auto it = heartbeat_writer_uav_.find(r.writer);
-    if (it == heartbeat_writer_uav_.end()) continue;  // no heartbeat seen yet
-    if (lockstep_.writer_alive(it->second) != r.alive) {
-      spdlog::info("simworld: agent {}'s heartbeat writer {} (DDS liveliness) at t={:.3f} s",
-                   it->second, r.alive ? "is alive again" : "lost its liveliness", sim_.time());
-    }
-    lockstep_.set_writer_alive(it->second, r.alive);
-  }
-}
-
 void SimworldNode::publish_states() {
   for (std::size_t i = 0; i < ids_.size(); ++i) {
     const uint16_t id = ids_[i];
@@ -396,6 +371,8 @@ SimworldRunSummary SimworldNode::run() {
   while (!shutdown_.requested() && sim_.time() < params_.max_duration_s - 1e-9) {
     ++tick_;
     if (params_.mode == ClockMode::kLockstep) {
+      // Between ticks: the clock of this tick lists anyone readmitted now.
+      readmit_rejoiners();
       publish_tick_outputs();
       collect_answers_lockstep();
     } else {

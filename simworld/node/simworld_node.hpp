@@ -87,6 +87,9 @@ class SimworldNode {
   // DDS liveliness of the agents' heartbeat writers -> lockstep bookkeeping.
   void record_heartbeat_writer(const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info);
   void apply_liveliness();
+  // At a tick boundary: failed agents that asked to rejoin and whose bodies
+  // are down become live again (docs/resilience.md, "Rejoin").
+  void readmit_rejoiners();
   void publish_clock();
   bool mission_over();
   void declare_failed(uint16_t id, const std::string& why);
@@ -131,8 +134,12 @@ class SimworldNode {
   std::vector<uint32_t> depth_seq_;        // per UAV index
   std::vector<double> last_command_wall_;  // per UAV index, real-time mode
   std::vector<double> rotor_buffer_;
-  // Writer (publication handle) of each agent's heartbeats.
+  // Writer (publication handle) of each agent's heartbeats, and whether DDS
+  // reports it alive. A restarted agent has a new writer while the old one's
+  // reports may still come in, so an agent's writer is alive when any of
+  // its writers is.
   std::map<dds_instance_handle_t, uint16_t> heartbeat_writer_uav_;
+  std::map<dds_instance_handle_t, bool> heartbeat_writer_alive_;
   // The current tick's sim/clock sample, republished unchanged while
   // simworld waits for answers (lockstep.keepalive_period_s).
   swarm_msgs_Clock clock_sample_{};

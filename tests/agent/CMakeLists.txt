@@ -18,3 +18,5 @@ swarm_add_test(NAME agent_flight_params_test SOURCES flight_params_test.cpp
 target_compile_definitions(agent_flight_params_test PRIVATE SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 swarm_add_test(NAME agent_yaw_steering_test SOURCES yaw_steering_test.cpp
   LIBS agent_flight LABELS unit)
+swarm_add_test(NAME agent_late_takeoff_test SOURCES late_takeoff_test.cpp
+  LIBS agent_flight LABELS unit)

@@ -12,7 +12,13 @@ Cases (--case):
                 the clock keep-alive keeps the survivors out of FAILSAFE
   freeze        SIGSTOP one random non-central agent for a few seconds, then
                 SIGCONT: it is lost, and once continued it must not fly on
-                stale state (it reports it was dropped and stays in FAILSAFE)
+                stale state: it reports it was dropped, stands by, is
+                readmitted by simworld once its body is down and rejoins
+                its slot (never FAILSAFE)
+  restart_agent SIGKILL one random non-central agent, start the same agent
+                command line again after a seeded delay: the new process
+                takes the mission as a late joiner, is readmitted and
+                rejoins its slot
   realtime_central  real-time clock (no lockstep view): SIGKILL the central
                 UAV; every survivor declares it lost from heartbeat age, DDS
                 liveliness or deadline within REALTIME_DETECT_MAX_S and elects
@@ -69,6 +75,13 @@ DETECT_SIM_MAX_S = 0.011
 REFORM_DEV_M = 0.3     # m, formation deviation of a re-formed swarm ...
 REFORM_HOLD_S = 2.0    # s simulated ... held this long
 REFORM_MAX_S = 8.0     # s simulated from the loss
+# Rejoin (freeze, restart_agent): the rejoiner's formation deviation against
+# the central (DESIGN.md) is under REJOIN_DEV_M for REFORM_HOLD_S within
+# REJOIN_MAX_S of its readmission: a climb of about 2-3 s, then the planner
+# closes on the moving slot at up to its 3 m/s limit against the slot's
+# 2 m/s (up to ~15 m behind: ~15 s), plus settling.
+REJOIN_DEV_M = 0.5
+REJOIN_MAX_S = 25.0
 # m: largest formation deviation of the survivors after a loss. A survivor
 # whose slot path crosses the failed UAV's body detours around it by up to
 # the planner's avoidance distance D_r (1.5 m, config/planner); the planner
@@ -90,7 +103,7 @@ def parse_args():
     ap.add_argument("--domain-id", type=int, required=True)
     ap.add_argument("--case", required=True,
                     choices=["kill_member", "kill_central", "kill_two", "kill_long_wait", "freeze",
-                             "gs_restart", "realtime_central"])
+                             "restart_agent", "gs_restart", "realtime_central"])
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--keep", action="store_true", help="keep the run directory")
     args = ap.parse_args()
@@ -177,7 +190,7 @@ def main():
         detect_max_s = LONG_WAIT_ANSWER_TIMEOUT_S + (DETECT_WALL_MAX_S - 1.0)
     rng = random.Random(args.seed)
     members = [i for i in range(1, AGENTS + 1) if i != CENTRAL]
-    if args.case in ("kill_member", "kill_long_wait", "freeze"):
+    if args.case in ("kill_member", "kill_long_wait", "freeze", "restart_agent"):
         victims = [rng.choice(members)]
     elif args.case in ("kill_central", "realtime_central"):
         victims = [CENTRAL]
@@ -188,9 +201,12 @@ def main():
     delay_s = rng.uniform(0.5, 5.0)      # s wall after EXECUTING begins
     freeze_s = rng.uniform(2.5, 4.0)     # s wall, freeze only
     gs_down_s = rng.uniform(0.5, 3.0)    # s wall without a ground station, gs_restart only
+    restart_s = rng.uniform(0.5, 3.0)    # s wall from the kill to the restart, restart_agent only
+    rejoins = args.case in ("freeze", "restart_agent")
     survivors = [i for i in range(1, AGENTS + 1) if i not in victims]
     print(f"case {args.case} seed {args.seed}: victims {victims}, fault {delay_s:.2f} s into the route"
-          + (f", frozen {freeze_s:.2f} s" if args.case == "freeze" else ""))
+          + (f", frozen {freeze_s:.2f} s" if args.case == "freeze" else "")
+          + (f", restarted after {restart_s:.2f} s" if args.case == "restart_agent" else ""))
 
     run_dir = tempfile.mkdtemp(prefix=f"swarm-fault-{args.case}-")
     started = time.monotonic()
@@ -200,6 +216,7 @@ def main():
     launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS)
     output = ""
     restarted_gs = None
+    restarted_agent = None
     try:
         wait_for(lambda: "-> EXECUTING" in read_file(os.path.join(run_dir, "agent-1.log")), 90,
                  what="EXECUTING")
@@ -221,6 +238,20 @@ def main():
         if args.case == "freeze":
             time.sleep(freeze_s)
             os.kill(pids[f"agent-{victims[0]}"], signal.SIGCONT)
+        if args.case == "restart_agent":
+            time.sleep(restart_s)
+            v = victims[0]
+            # The launcher's agent command line (deploy/launch_local.sh), with
+            # files of its own so that the first process's stay readable.
+            with open(os.path.join(run_dir, f"agent-{v}-restarted.log"), "w") as log:
+                restarted_agent = subprocess.Popen(
+                    [os.path.join(args.bin_dir, "agent"), "--id", str(v), "--mode", "lockstep",
+                     "--config", SCENARIO, "--agents", str(AGENTS), "--domain-id", str(args.domain_id),
+                     "--log-level", "info",
+                     "--reference-log", os.path.join(run_dir, f"reference-{v}-restarted.csv"),
+                     "--planner-log", os.path.join(run_dir, f"planner-{v}-restarted.csv"),
+                     "--explored-map", os.path.join(run_dir, f"explored-{v}-restarted.bt")],
+                    stdout=log, stderr=subprocess.STDOUT)
         if args.case == "kill_central":
             # swarm-monitor, a passive observer, sees the new central's role.
             successor = min(survivors)
@@ -231,12 +262,15 @@ def main():
         launcher.wait(timeout=max(10.0, RUN_TIMEOUT_S - (time.monotonic() - started)))
         if restarted_gs:
             restarted_gs.wait(timeout=30)
+        if restarted_agent:
+            restarted_agent.wait(timeout=30)
     finally:
         if launcher.poll() is None:
             stop_group(launcher, signal.SIGTERM, timeout_s=30)
-        if restarted_gs and restarted_gs.poll() is None:
-            restarted_gs.kill()
-            restarted_gs.wait()
+        for p in (restarted_gs, restarted_agent):
+            if p and p.poll() is None:
+                p.kill()
+                p.wait()
         output = launcher.stdout.read()
     wall_s = time.monotonic() - started
     print(output[-2500:])
@@ -295,11 +329,51 @@ def main():
         assert f"agent {central} reports the central role" in gs, "ground station did not see the new central"
         assert re.search(rf"\| {central} \| central \|", report), report
 
-    # 4. The frozen agent, once continued, knew it had been dropped.
-    if args.case == "freeze":
-        log = read_file(os.path.join(run_dir, f"agent-{victims[0]}.log"))
-        assert "dropped this agent from the swarm" in log, "continued agent acted on stale state"
-        assert "-> FAILSAFE" in log
+    # 4. Rejoin: the continued (freeze) or restarted agent is readmitted by
+    # simworld, every agent sees it at the same tick, it lands and exits 0.
+    rejoin = None
+    if rejoins:
+        v = victims[0]
+        rejoiner_log = f"agent-{v}-restarted" if args.case == "restart_agent" else f"agent-{v}"
+        log = read_file(os.path.join(run_dir, f"{rejoiner_log}.log"))
+        if args.case == "freeze":
+            assert "dropped this agent from the swarm" in log, "continued agent acted on stale state"
+            assert "standing by to rejoin" in log, "continued agent did not stand by"
+        else:
+            assert restarted_agent.returncode == 0, f"restarted agent exited {restarted_agent.returncode}"
+        assert "-> FAILSAFE" not in log, "the rejoiner went FAILSAFE"
+        assert "-> LANDED" in log, "the rejoiner did not land"
+        line = next((l for l in sim_lines if f"agent {v} readmitted" in l), None)
+        assert line, f"simworld never readmitted agent {v}"
+        m = re.search(r"readmitted at t=([0-9.]+) s tick (\d+)", line)
+        readmit_t, readmit_tick = float(m.group(1)), int(m.group(2))
+        assert readmit_t > declared[v][1], (readmit_t, declared[v])
+        seen = {}
+        for i in survivors:
+            l = next((x for x in log_lines(run_dir, f"agent-{i}") if f"peer {v} rejoined" in x), None)
+            assert l, f"agent {i} never saw {v} rejoin"
+            seen[i] = int(re.search(r"tick (\d+): peer", l).group(1))
+        l = next((x for x in log.splitlines() if "simworld readmitted this agent" in x), None)
+        assert l, "the rejoiner never saw its readmission"
+        seen[v] = int(re.search(r"tick (\d+): simworld", l).group(1))
+        assert set(seen.values()) == {readmit_tick}, f"rejoin seen at different ticks: {seen}"
+        assert re.search(r"-> TAKEOFF.*EXECUTE", log.split("simworld readmitted this agent")[1]), \
+            "the rejoiner did not take off after its readmission"
+        if args.case == "freeze":
+            assert re.search(rf"agent-{v} \(pid \d+\) exited with code 0", output), "the rejoiner did not exit 0"
+        # Back into the formation term at the same tick on every agent (the
+        # rule uses per-tick data only).
+        back = {}
+        for i in survivors:
+            l = next((x for x in log_lines(run_dir, f"agent-{i}") if f"peer {v} is back in formation" in x), None)
+            assert l, f"agent {i} never took {v} back into the formation"
+            back[i] = int(re.search(r"tick (\d+): peer", l).group(1))
+        l = next((x for x in log.splitlines() if "this UAV is back in formation" in x), None)
+        assert l, "the rejoiner never found itself back in formation"
+        back[v] = int(re.search(r"tick (\d+): this", l).group(1))
+        assert len(set(back.values())) == 1, f"back in formation at different ticks: {back}"
+        rejoin = {"victim": v, "log": rejoiner_log, "t": readmit_t, "tick": readmit_tick,
+                  "formation_tick": back[v]}
 
     # 5. Safety from ground truth: no collision events; survivors never came
     # within two radii of each other or of a failed UAV's body.
@@ -368,6 +442,32 @@ def main():
     max_dev = max(w for _, w in dev)
     assert max_dev <= MAX_DEV_AFTER_M, f"formation deviation reached {max_dev:.2f} m after the loss"
 
+    # 7. The rejoiner back in its slot: its formation deviation against the
+    # central under REJOIN_DEV_M for REFORM_HOLD_S within REJOIN_MAX_S.
+    back_in_slot_s = None
+    if rejoin:
+        ref_file = ("reference-{}-restarted.csv" if args.case == "restart_agent" else "reference-{}.csv")
+        rows_v = {r["time"]: r for r in read_rows(os.path.join(run_dir, ref_file.format(rejoin["victim"])))
+                  if r["global_valid"] == "1"}
+        times_v = sorted((t for t in rows_v if t in rows_at[central] and float(t) >= rejoin["t"]), key=float)
+        assert times_v, "no route left after the readmission"
+        dev_v = []
+        for t in times_v:
+            c, r = rows_at[central][t], rows_v[t]
+            pc = (float(c["est_x"]), float(c["est_y"]), float(c["est_z"]))
+            gc = (float(c["global_x"]), float(c["global_y"]), float(c["global_z"]))
+            p = (float(r["est_x"]), float(r["est_y"]), float(r["est_z"]))
+            g = (float(r["global_x"]), float(r["global_y"]), float(r["global_z"]))
+            dev_v.append((float(t), abs(math.dist(p, pc) - math.dist(g, gc))))
+        for k in range(len(dev_v)):
+            hold = [w for t, w in dev_v[k:] if t <= dev_v[k][0] + REFORM_HOLD_S]
+            if dev_v[-1][0] - dev_v[k][0] >= REFORM_HOLD_S and all(w <= REJOIN_DEV_M for w in hold):
+                back_in_slot_s = dev_v[k][0] - rejoin["t"]
+                break
+        assert back_in_slot_s is not None, \
+            f"the rejoiner never got back in its slot (last deviation {dev_v[-1][1]:.2f} m)"
+        assert back_in_slot_s <= REJOIN_MAX_S, f"the rejoiner took {back_in_slot_s:.2f} s to its slot"
+
     result = {
         "case": args.case, "seed": args.seed, "victims": victims, "completed": True,
         "collisions": metrics["collisions"], "wall_s": round(wall_s, 1),
@@ -378,6 +478,10 @@ def main():
         "min_dist_to_failed_m": round(min_to_victim, 2),
         "max_reference_step_m": round(max_step, 4), "central_after": central,
     }
+    if rejoin:
+        result.update({"readmit_tick": rejoin["tick"], "readmit_t_s": rejoin["t"],
+                       "readmit_after_fault_sim_s": round(rejoin["t"] - declared[rejoin["victim"]][1], 2),
+                       "back_in_slot_s": round(back_in_slot_s, 2)})
     print("FAULT_RESULT " + json.dumps(result))
     if not args.keep:
         subprocess.run(["rm", "-rf", run_dir], check=False)

@@ -269,6 +269,32 @@ TEST_F(PlannerTest, InvalidInputsAreReportedNotThrown) {
   EXPECT_TRUE(planner.replan(in).trajectory.empty());
 }
 
+TEST_F(PlannerTest, CatchingUpPeerIsAvoidedButNotInTheFormationNorIsACatchingUpSelf) {
+  Eigen::Matrix3Xd offsets(3, 3);
+  offsets << 0, -2, -2, 0, 2, -2, 0, 0, 0;
+  const std::vector<std::uint16_t> ids{1, 2, 3};
+  LocalPlanner planner(params_, FormationSpec{1, ids, offsets});
+  std::vector<PeerTrajectory> peers{
+      {2, straight_spline(Eigen::Vector3d(-2, 2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
+      {3, straight_spline(Eigen::Vector3d(-2, -2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true}};
+  PlannerInputs in;
+  in.now_s = 1.0;
+  in.state.position = reference_.sample(1.0).position;
+  in.reference = &reference_;
+  in.peers = peers;
+  EXPECT_EQ(planner.replan(in).formation_members, 3);
+  peers[1].in_formation = false;  // 3 rejoined and catches up
+  PlanResult r = planner.replan(in);
+  EXPECT_EQ(r.formation_members, 2);
+  EXPECT_EQ(r.avoided_peers, 2);
+  peers[1].in_formation = true;
+  in.own_in_formation = false;  // this UAV catches up: no formation term
+  r = planner.replan(in);
+  EXPECT_EQ(r.formation_members, 0);
+  EXPECT_EQ(r.avoided_peers, 2);
+  EXPECT_EQ(r.status, PlanStatus::kOptimized);
+}
+
 TEST_F(PlannerTest, FormationCountsOnlyFreshLivePeers) {
   Eigen::Matrix3Xd offsets(3, 3);
   offsets << 0, -2, -2, 0, 2, -2, 0, 0, 0;

@@ -151,5 +151,82 @@ TEST(LockstepParams, LoadsAndRejectsBadValues) {
   EXPECT_THROW(p.load(ConfigNode::from_string("keepalive_period_s: 0.5\n", "l.yaml")), ConfigError);
 }
 
+TEST(Lockstep, FailedAgentIsReadmittedOnlyWhenItAsksAfterTheFailureAndRuns) {
+  LockstepCoordinator c({1, 2, 3}, params());
+  for (uint16_t id : {1, 2, 3}) c.mark_joined(id);
+  c.finish_startup();
+  c.begin_tick(1, 0.0);
+  c.request_rejoin(2, 1);  // live: not a request to rejoin
+  c.set_writer_alive(2, false);
+  c.record_answer(1, 1, 5);
+  c.record_answer(3, 1, 5);
+  c.record_answer(2, 1, 7);
+  c.begin_tick(2, 0.1);
+  c.record_answer(1, 2, 5);
+  c.record_answer(3, 2, 5);
+  ASSERT_EQ(c.expire(1.2), std::vector<uint16_t>{2});
+  EXPECT_TRUE(c.rejoin_candidates().empty());  // no request after the failure
+  EXPECT_FALSE(c.readmit(2));
+  c.request_rejoin(2, 2);  // its last tick is the one it failed in
+  EXPECT_TRUE(c.rejoin_candidates().empty());
+  c.request_rejoin(2, 3);                      // it has run a tick that does not list it
+  EXPECT_TRUE(c.rejoin_candidates().empty());  // writer still not alive
+  c.set_writer_alive(2, true);
+  EXPECT_EQ(c.rejoin_candidates(), std::vector<uint16_t>{2});
+  EXPECT_FALSE(c.readmit(1));  // live, not a candidate
+  ASSERT_TRUE(c.readmit(2));
+  EXPECT_TRUE(c.rejoin_candidates().empty());
+  EXPECT_EQ(c.live(), (std::set<uint16_t>{1, 2, 3}));
+  EXPECT_TRUE(c.failed().empty());
+  // The trajectory seq is kept: the rejoiner continues above it.
+  EXPECT_EQ(c.trajectory_seq(2), 7u);
+  // It must answer from the next tick on, and its silence counts from the
+  // tick's opening, not from its last answer before the failure.
+  c.begin_tick(3, 10.0);
+  c.record_answer(1, 3, 5);
+  c.record_answer(3, 3, 5);
+  EXPECT_FALSE(c.all_answered());
+  c.set_writer_alive(2, false);
+  EXPECT_TRUE(c.expire(10.4).empty());
+  EXPECT_EQ(c.expire(10.5 + params().answer_timeout_s), std::vector<uint16_t>{2});
+  EXPECT_EQ(c.record_answer(2, 3, 8), AnswerStatus::kFailedAgent);
+}
+
+TEST(Lockstep, ANewProcessReplacingALiveAgentFailsTheOldOneAtOnce) {
+  LockstepCoordinator c({1, 2}, params());
+  c.mark_joined(1);
+  c.mark_joined(2);
+  c.finish_startup();
+  c.begin_tick(1, 0.0);
+  c.record_answer(1, 1, 3);
+  EXPECT_TRUE(c.writer_replaced(2));
+  EXPECT_EQ(c.failed(), (std::set<uint16_t>{2}));
+  EXPECT_TRUE(c.all_answered()) << "the dead process is not waited for";
+  EXPECT_FALSE(c.writer_replaced(2)) << "already failed";
+  // The new process asks to rejoin and is readmitted like any other.
+  c.request_rejoin(2, 2);
+  EXPECT_TRUE(c.readmit(2));
+}
+
+TEST(Lockstep, ARequestBeforeAFailureDoesNotCountAndReadmissionCanBeOff) {
+  LockstepParams p = params();
+  LockstepCoordinator c({1, 2}, p);
+  c.mark_joined(1);
+  c.mark_joined(2);
+  c.finish_startup();
+  c.declare_failed(2);
+  c.request_rejoin(2, 1);
+  c.declare_failed(2);  // failed again (e.g. crashed): the request is void
+  EXPECT_TRUE(c.rejoin_candidates().empty());
+  p.readmit_failed = false;
+  LockstepCoordinator off({1, 2}, p);
+  off.mark_joined(1);
+  off.finish_startup();
+  off.request_rejoin(2, 1);
+  EXPECT_TRUE(off.rejoin_candidates().empty());
+  EXPECT_FALSE(off.readmit(2));
+  EXPECT_EQ(off.failed(), (std::set<uint16_t>{2}));
+}
+
 }  // namespace
 }  // namespace swarm::simworld

@@ -79,11 +79,101 @@ TEST(SwarmMembership, LockstepViewDropsTheMissingPeerOnceOnEveryAgent) {
     EXPECT_EQ(a.live_members(), without3);
     EXPECT_EQ(a.lost_members(), std::vector<uint16_t>{3});
     EXPECT_EQ(a.central(), 1) << "a corner loss keeps the central";
-    // Reported once, and the simulator never lists it again.
+    // Reported once.
     EXPECT_TRUE(a.on_lockstep_view(without3).empty());
-    EXPECT_TRUE(a.on_lockstep_view(all).empty() || id == 3);
     EXPECT_FALSE(a.is_live(3));
   }
+}
+
+TEST(SwarmMembership, ReadmittedMemberRejoinsOnEveryAgentAtTheSameViewAndCatchesUp) {
+  std::vector<SwarmMembership> agents;
+  for (uint16_t id = 1; id <= 5; ++id) agents.push_back(make(id));
+  const std::vector<uint16_t> all{1, 2, 3, 4, 5};
+  const std::vector<uint16_t> without3{1, 2, 4, 5};
+  for (auto& a : agents) {
+    a.on_lockstep_view(all);
+    a.on_lockstep_view(without3);
+    a.on_lockstep_view(without3);
+  }
+  for (uint16_t id = 1; id <= 5; ++id) {
+    SwarmMembership& a = agents[id - 1];
+    EXPECT_EQ(a.self_out(), id == 3);
+    const auto changes = a.on_lockstep_view(all);
+    ASSERT_EQ(changes.size(), 1u) << "agent " << id;
+    EXPECT_TRUE(has(changes, Kind::kRejoined, 3)) << "agent " << id;
+    EXPECT_TRUE(a.is_live(3));
+    EXPECT_FALSE(a.self_dropped());
+    EXPECT_FALSE(a.self_out());
+    // Avoided (live) but not in the formation term while it catches up.
+    EXPECT_TRUE(a.catching_up(3));
+    EXPECT_FALSE(a.in_formation(3));
+    EXPECT_TRUE(a.in_formation(id == 1 ? 2 : 1));
+    EXPECT_EQ(a.catching_up_members(), std::vector<uint16_t>{3});
+    EXPECT_EQ(a.live_members(), all);
+    EXPECT_EQ(a.central(), 1) << "the rejoin changes no role";
+    EXPECT_FALSE(a.on_slot_distance(3, 0.51));
+    EXPECT_FALSE(a.on_slot_distance(3, std::nan("")));
+    EXPECT_FALSE(a.on_slot_distance(2, 0.1)) << "not catching up";
+    const auto back = a.on_slot_distance(3, 0.5);
+    ASSERT_TRUE(back);
+    EXPECT_EQ(back->kind, Kind::kInFormation);
+    EXPECT_EQ(back->id, 3);
+    EXPECT_TRUE(a.in_formation(3));
+    EXPECT_FALSE(a.on_slot_distance(3, 0.1)) << "reported once";
+    EXPECT_TRUE(a.on_lockstep_view(all).empty());
+  }
+}
+
+TEST(SwarmMembership, RestartedAgentIsOutUntilListedThenRejoinsItself) {
+  // A new process for UAV 3: its first views do not list it (simworld has
+  // not readmitted it); it takes the mission meanwhile.
+  SwarmMembership a(3, MembershipParams{});
+  EXPECT_TRUE(a.on_lockstep_view(std::vector<uint16_t>{1, 2, 4, 5}).empty());
+  EXPECT_TRUE(a.self_out());
+  EXPECT_FALSE(a.self_dropped()) << "never listed, so never dropped";
+  a.set_mission(square(), 1);
+  EXPECT_FALSE(a.is_live(3));
+  EXPECT_FALSE(a.is_central());
+  const auto lost = a.on_lockstep_view(std::vector<uint16_t>{2, 4, 5});
+  EXPECT_TRUE(has(lost, Kind::kLost, 1));
+  EXPECT_TRUE(has(lost, Kind::kCentralChanged, 2));
+  const auto in = a.on_lockstep_view(std::vector<uint16_t>{2, 3, 4, 5});
+  ASSERT_EQ(in.size(), 1u);
+  EXPECT_TRUE(has(in, Kind::kRejoined, 3));
+  EXPECT_FALSE(a.self_out());
+  EXPECT_TRUE(a.is_live(3));
+  EXPECT_TRUE(a.catching_up(3));
+  EXPECT_FALSE(a.is_live(1));
+  EXPECT_EQ(a.central(), 2);
+  ASSERT_TRUE(a.on_slot_distance(3, 0.2));
+  EXPECT_TRUE(a.in_formation(3));
+}
+
+TEST(SwarmMembership, LateJoinerIgnoresItsPredecessorsListing) {
+  // Restarted before simworld noticed: the first views still list UAV 3
+  // (the dead process); only a listing after a view without it is the
+  // readmission of this process.
+  SwarmMembership a(3, MembershipParams{});
+  a.set_mission(square(), 1);
+  a.begin_as_late_joiner();
+  const std::vector<uint16_t> all{1, 2, 3, 4, 5};
+  EXPECT_TRUE(a.on_lockstep_view(all).empty());
+  EXPECT_TRUE(a.self_out());
+  EXPECT_FALSE(a.is_live(3));
+  EXPECT_TRUE(a.on_lockstep_view(std::vector<uint16_t>{1, 2, 4, 5}).empty())
+      << "never listed as this process, so not dropped";
+  EXPECT_FALSE(a.self_dropped());
+  const auto in = a.on_lockstep_view(all);
+  ASSERT_EQ(in.size(), 1u);
+  EXPECT_TRUE(has(in, Kind::kRejoined, 3));
+  EXPECT_FALSE(a.self_out());
+}
+
+TEST(SwarmMembership, NormalStartIsNeverARejoin) {
+  SwarmMembership a = make(4);
+  EXPECT_TRUE(a.on_lockstep_view(std::vector<uint16_t>{1, 2, 3, 4, 5}).empty());
+  EXPECT_FALSE(a.self_out());
+  EXPECT_TRUE(a.catching_up_members().empty());
 }
 
 TEST(SwarmMembership, LosingTheCentralElectsTheSameSuccessorEverywhere) {

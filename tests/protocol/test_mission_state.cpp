@@ -107,6 +107,33 @@ TEST(MissionState, LostInputsEnterFailsafeThenLand) {
   EXPECT_FALSE(ground.on_tick(p));
 }
 
+TEST(MissionState, DroppedAgentStandsByAndTakesOffAgainOnExecute) {
+  for (MissionState st : {MissionState::kTakeoff, MissionState::kExecuting,
+                          MissionState::kReturnHome, MissionState::kLanding}) {
+    MissionStateMachine m = in_state(st);
+    ASSERT_EQ(m.state(), st);
+    ASSERT_TRUE(m.on_dropped()) << to_string(st);
+    EXPECT_EQ(m.state(), MissionState::kMissionReceived);
+    EXPECT_FALSE(m.airborne_state());
+    EXPECT_EQ(m.mission_id(), 7u);
+    EXPECT_FALSE(m.on_dropped());  // once
+    // Lost inputs do not matter on the ground; EXECUTE flies it again.
+    FlightProgress lost = with_state();
+    lost.inputs_lost = true;
+    EXPECT_FALSE(m.on_tick(lost));
+    ASSERT_TRUE(m.on_command(7, MissionCommand::kExecute));
+    EXPECT_EQ(m.state(), MissionState::kTakeoff);
+  }
+  for (MissionState st :
+       {MissionState::kReady, MissionState::kMissionReceived, MissionState::kLanded}) {
+    MissionStateMachine m = in_state(st);
+    EXPECT_FALSE(m.on_dropped()) << to_string(st);
+    EXPECT_EQ(m.state(), st);
+  }
+  MissionStateMachine boot;
+  EXPECT_FALSE(boot.on_dropped());
+}
+
 TEST(MissionState, NewerMissionReplacesOneNotYetStarted) {
   auto m = in_state(MissionState::kMissionReceived);
   EXPECT_TRUE(m.on_mission(8));

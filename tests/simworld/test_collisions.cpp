@@ -184,6 +184,36 @@ TEST(Collisions, DeclaredFailedUavDescendsAndLandsGently) {
   EXPECT_LT(t.position.head<2>().norm(), 2.0);
 }
 
+TEST(Collisions, FailedUavIsHandedBackOnlyOnceLandedAndAsItLies) {
+  Simulation sim({}, test::empty_world(), {}, {{9, {0, 0, 3}, 0.0}});
+  UavState start = hovering_at(sim.vehicle(), {0.0, 0.0, 3.0});
+  start.velocity = {1.0, 0.0, 0.0};
+  ASSERT_TRUE(sim.set_state(9, start));
+  EXPECT_FALSE(sim.readmit(9));  // not failed
+  sim.declare_failed(9);
+  sim.step();
+  EXPECT_FALSE(sim.readmit(9));  // failed but still in the air
+  EXPECT_TRUE(sim.truth(9).failsafe);
+  for (int k = 0; k < 1500 && !sim.truth(9).landed; ++k) sim.step();
+  ASSERT_TRUE(sim.truth(9).landed);
+  const Eigen::Vector3d lies = sim.truth(9).position;
+  EXPECT_FALSE(sim.readmit(7));  // unknown id
+  ASSERT_TRUE(sim.readmit(9));
+  EXPECT_FALSE(sim.truth(9).failsafe);
+  EXPECT_FALSE(sim.readmit(9));  // already handed back
+  // No command yet: it stays where the failsafe put it.
+  for (int k = 0; k < 50; ++k) sim.step();
+  EXPECT_TRUE(sim.truth(9).landed);
+  EXPECT_LT((sim.truth(9).position - lies).norm(), 1e-9);
+  // The agent's commands count again: full thrust lifts it.
+  for (int k = 0; k < 100; ++k) {
+    sim.set_rotor_speed_command(9, std::vector<double>(4, sim.vehicle().max_rotor_speed_rad_s));
+    sim.step();
+  }
+  EXPECT_FALSE(sim.truth(9).landed);
+  EXPECT_GT(sim.truth(9).position.z(), lies.z() + 0.1);
+}
+
 TEST(Collisions, SpawnEventsComeWithTheFirstStep) {
   Simulation sim({}, test::empty_world(), {}, {{2, {0, 0, 0}, 0.0}, {1, {3, 0, 0}, 0.0}});
   const auto first = sim.step();

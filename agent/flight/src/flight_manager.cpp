@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "swarm/agent/late_takeoff.hpp"
 #include "swarm/agent/swarm_membership.hpp"
 #include "swarm/planner/executed_reference.hpp"
 
@@ -38,7 +39,8 @@ void FlightManagerParams::load(const ConfigNode& node) {
 std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& plan, uint16_t uav_id,
                                                            const Eigen::Vector3d& start_position,
                                                            const AgentFlightParams& flight,
-                                                           const FlightManagerParams& params) {
+                                                           const FlightManagerParams& params,
+                                                           bool check_takeoff_fit) {
   const auto slot = plan.slot_of(uav_id);
   if (!slot) return "mission " + std::to_string(plan.mission_id) + " has no slot for this UAV";
   if (plan.waypoints.size() < 2) return "mission has fewer than two waypoints";
@@ -80,7 +82,7 @@ std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& pl
   const double a = params.transfer_limit_fraction * timing.max_acceleration_mps2;
   const double needed =
       std::max(kQuinticPeakSpeed * d / v, std::sqrt(kQuinticPeakAcceleration * d / a));
-  if (needed > plan.takeoff_duration) {
+  if (check_takeoff_fit && needed > plan.takeoff_duration) {
     return "take-off to the slot needs " + std::to_string(needed) + " s but the mission allows " +
            std::to_string(plan.takeoff_duration) + " s";
   }
@@ -178,7 +180,8 @@ double FlightManager::transfer_time(double distance) const {
                    std::sqrt(kQuinticPeakAcceleration * distance / a)});
 }
 
-void FlightManager::enter(MissionState state, double t, const ControllerState& estimate) {
+void FlightManager::enter(MissionState state, double t, double dt,
+                          const ControllerState& estimate) {
   current_ = state;
   entered_at_ = t;
   entry_position_ = estimate.position;
@@ -187,9 +190,17 @@ void FlightManager::enter(MissionState state, double t, const ControllerState& e
   if (!mission_) return;
   const PreparedMission& m = *mission_;
   if (state == MissionState::kTakeoff) {
-    const double start = m.plan.takeoff_duration;
-    transfer_ = {estimate.position, m.frame->slot_reference(start, m.slot_offset).position,
-                 execute_time_, start};
+    late_takeoff_ = takeoff_is_late(mission_time(t), dt);
+    if (late_takeoff_) {
+      const Eigen::Vector3d top =
+          late_takeoff_climb_target(estimate.position, m.home.z(), m.plan.cruise_altitude);
+      transfer_ = {estimate.position, top, t, transfer_time((top - estimate.position).norm())};
+      next_climb_announce_ = t;
+    } else {
+      const double start = m.plan.takeoff_duration;
+      transfer_ = {estimate.position, m.frame->slot_reference(start, m.slot_offset).position,
+                   execute_time_, start};
+    }
   } else if (state == MissionState::kExecuting) {
     slot_source_ = std::make_unique<SimTimeSlotReference>(m.frame, m.slot_offset, execute_time_);
     executing_ = bspline::UniformBSpline();
@@ -268,6 +279,7 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
     in.reference = slot_source_.get();
     in.field = world.field;
     in.peers = world.peers;
+    in.own_in_formation = world.own_in_formation;
     // The camera turns with the yaw command (yaw_steering.hpp). Without
     // steering the yaw never turns toward the flight direction, so the
     // visibility cone does not model it and the term stays off.
@@ -314,7 +326,7 @@ FlightOutput FlightManager::step(MissionState state, double t, double dt, const 
   // Without a prepared mission a route state can only hold position (the
   // state machine does not allow it; this keeps the UAV safe regardless).
   if (needs_route && !mission_) state = MissionState::kAborted;
-  if (state != current_) enter(state, t, s);
+  if (state != current_) enter(state, t, dt, s);
   FlightOutput out;
   out.rotor_speeds.assign(static_cast<std::size_t>(vehicle_.rotor_count()), 0.0);
   const double tau = mission_time(t);
@@ -322,6 +334,21 @@ FlightOutput FlightManager::step(MissionState state, double t, double dt, const 
   bool fly = true;
   switch (state) {
     case MissionState::kTakeoff:
+      if (late_takeoff_) {
+        ref = transfer_.at(t, entry_yaw_);
+        progress.takeoff_done = t >= transfer_.t0 + transfer_.duration;
+        // Announced like a plan, at the replan rate, so that the peers'
+        // stale-peer rule keeps it fresh.
+        if (t >= next_climb_announce_ - 1e-9) {
+          const double end = std::max(transfer_.t0 + transfer_.duration,
+                                      t + planner_params_.spline.knot_interval_s);
+          out.new_plan = sampled_cubic_bspline(
+              [this](double when) { return transfer_.at(when, 0.0).position; }, t, end,
+              planner_params_.spline.knot_interval_s);
+          next_climb_announce_ = t + params_.replan_period_s;
+        }
+        break;
+      }
       ref = transfer_.at(t, mission_->frame->heading(mission_->plan.takeoff_duration));
       progress.takeoff_done = tau >= mission_->plan.takeoff_duration;
       break;

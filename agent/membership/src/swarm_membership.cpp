@@ -13,6 +13,7 @@ void MembershipParams::load(const ConfigNode& node) {
   node.read("body_brake_time_s", body_brake_time_s, Bounds<double>{0.01, 60.0});
   node.read("body_descent_speed_mps", body_descent_speed_mps, Bounds<double>{0.01, 20.0});
   node.read("body_landing_clearance_m", body_landing_clearance_m, Bounds<double>{0.0, 50.0});
+  node.read("rejoin_slot_radius_m", rejoin_slot_radius_m, Bounds<double>{0.01, 50.0});
   node.reject_unknown_keys();
 }
 
@@ -84,11 +85,13 @@ void SwarmMembership::set_mission(std::vector<Member> members, uint16_t central_
   members_.clear();
   for (const Member& m : members) members_[m.id].capability = m.capability;
   central_ = central_id;
-  self_dropped_ = false;
+  // A restarted agent takes the mission before simworld readmits it: what
+  // the views said about itself so far still holds.
+  if (members_.count(own_id_)) members_.at(own_id_).live = !self_out_;
 }
 
 bool SwarmMembership::is_live(uint16_t id) const {
-  if (id == own_id_) return !self_dropped_;
+  if (id == own_id_) return !self_out_;
   auto it = members_.find(id);
   return it != members_.end() && it->second.live;
 }
@@ -131,22 +134,75 @@ std::vector<MembershipChange> SwarmMembership::on_lockstep_view(
     std::span<const uint16_t> live_ids) {
   std::vector<MembershipChange> out;
   const std::set<uint16_t> live(live_ids.begin(), live_ids.end());
-  const bool self_listed = live.count(own_id_) != 0;
-  // The simulator never lists an agent again once it has declared it
-  // failed; an agent that was listed and no longer is has been dropped.
-  if (self_listed) seen_self_in_view_ = true;
-  if (!self_listed && seen_self_in_view_ && !self_dropped_) {
-    self_dropped_ = true;
-    if (members_.count(own_id_)) {
-      members_.at(own_id_).live = false;
-      out.push_back({MembershipChange::Kind::kLost, own_id_, 0, LossReason::kLockstepView});
+  // A late joiner does not take its id's listing for its own until a view
+  // has left it out (begin_as_late_joiner).
+  if (awaiting_unlisted_ && !live.count(own_id_)) awaiting_unlisted_ = false;
+  const bool self_listed = live.count(own_id_) != 0 && !awaiting_unlisted_;
+  const auto own = members_.find(own_id_);
+  if (!self_listed) {
+    // Listed before and not now: simworld dropped this agent. A restarted
+    // agent not readmitted yet is out too, but was never dropped here.
+    if (seen_self_in_view_ && !self_out_) {
+      self_dropped_ = true;
+      if (own != members_.end()) {
+        own->second.live = false;
+        out.push_back({MembershipChange::Kind::kLost, own_id_, 0, LossReason::kLockstepView});
+      }
     }
+    self_out_ = true;
+  } else {
+    if (self_out_) {
+      // Readmitted by simworld: in the swarm again, catching up.
+      self_out_ = false;
+      self_dropped_ = false;
+      if (own != members_.end()) {
+        own->second.live = true;
+        own->second.catching_up = true;
+      }
+      out.push_back({MembershipChange::Kind::kRejoined, own_id_, 0, {}});
+    }
+    seen_self_in_view_ = true;
   }
   for (auto& [id, r] : members_) {
     if (id == own_id_) continue;
-    if (!live.count(id)) lose(id, LossReason::kLockstepView, out);
+    if (!live.count(id)) {
+      lose(id, LossReason::kLockstepView, out);
+    } else if (!r.live) {
+      // simworld lists a failed member only after readmitting it.
+      r.live = true;
+      r.catching_up = true;
+      out.push_back({MembershipChange::Kind::kRejoined, id, 0, {}});
+    }
   }
   if (!members_.empty()) reelect(out);
+  return out;
+}
+
+void SwarmMembership::begin_as_late_joiner() {
+  self_out_ = true;
+  awaiting_unlisted_ = true;
+  seen_self_in_view_ = false;
+  if (members_.count(own_id_)) members_.at(own_id_).live = false;
+}
+
+std::optional<MembershipChange> SwarmMembership::on_slot_distance(uint16_t id, double distance_m) {
+  auto it = members_.find(id);
+  if (it == members_.end() || !is_live(id) || !it->second.catching_up) return std::nullopt;
+  if (!(distance_m <= params_.rejoin_slot_radius_m)) return std::nullopt;  // NaN stays out
+  it->second.catching_up = false;
+  return MembershipChange{MembershipChange::Kind::kInFormation, id, 0, {}};
+}
+
+bool SwarmMembership::catching_up(uint16_t id) const {
+  auto it = members_.find(id);
+  return it != members_.end() && it->second.catching_up;
+}
+
+std::vector<uint16_t> SwarmMembership::catching_up_members() const {
+  std::vector<uint16_t> out;
+  for (const auto& [id, r] : members_) {
+    if (r.catching_up && is_live(id)) out.push_back(id);
+  }
   return out;
 }
 
@@ -187,6 +243,7 @@ std::vector<MembershipChange> SwarmMembership::update_real_time(double wall_now)
                wall_now - r.last_heartbeat_wall <= params_.lost_after_s) {
       r.live = true;
       r.heard_since_loss = false;
+      r.catching_up = true;
       out.push_back({MembershipChange::Kind::kRejoined, id, 0, {}});
     }
   }

@@ -82,6 +82,11 @@ bool MissionStateMachine::on_command(uint32_t mission_id, MissionCommand command
   return false;
 }
 
+bool MissionStateMachine::on_dropped() {
+  if (mission_id_ == 0 || !airborne_state()) return false;
+  return go(MissionState::kMissionReceived, "dropped by simworld; standing by to rejoin");
+}
+
 bool MissionStateMachine::on_tick(const FlightProgress& p) {
   if (state_ == MissionState::kBoot) {
     return p.have_state ? go(MissionState::kReady, "own state received") : false;

@@ -118,7 +118,7 @@ int LocalPlanner::prepare_formation(std::span<const PeerPrediction> peers, doubl
   std::vector<int> members{own_member_index_};
   std::vector<const PeerPrediction*> member_peers{nullptr};
   for (const auto& peer : peers) {
-    if (peer.use != PeerUse::kFresh) continue;
+    if (peer.use != PeerUse::kFresh || !peer.in_formation) continue;
     const auto it =
         std::find(formation_.member_ids.begin(), formation_.member_ids.end(), peer.uav_id);
     if (it == formation_.member_ids.end()) continue;
@@ -203,7 +203,7 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   setup.field = inputs.field;
   const std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
   result.avoided_peers = static_cast<int>(peers.size());
-  result.formation_members = prepare_formation(peers, t0, setup);
+  result.formation_members = inputs.own_in_formation ? prepare_formation(peers, t0, setup) : 0;
   cost_.set_problem(std::move(setup));
   {
     ProblemSetup& problem = cost_.mutable_problem();

@@ -22,6 +22,7 @@ std::vector<PeerPrediction> predict_peers(std::span<const PeerTrajectory> peers,
     p.use = use;
     p.spline = &peer.spline;
     p.held_position = peer.spline.evaluate(now_s);
+    p.in_formation = peer.in_formation;
     out.push_back(p);
   }
   return out;

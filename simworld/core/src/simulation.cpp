@@ -152,6 +152,17 @@ void Simulation::declare_failed(uint16_t uav_id) {
   pending_events_.push_back(make_event(SimEvent::Kind::kFailed, u));
 }
 
+bool Simulation::readmit(uint16_t uav_id) {
+  auto it = index_.find(uav_id);
+  if (it == index_.end()) return false;
+  Uav& u = uavs_[it->second];
+  if (!u.failsafe || !u.landed || u.crashed) return false;
+  u.failsafe = false;
+  u.truth.failsafe = false;
+  u.command.setZero();
+  return true;
+}
+
 SimEvent Simulation::make_event(SimEvent::Kind kind, const Uav& u) const {
   SimEvent e;
   e.kind = kind;

@@ -1,5 +1,7 @@
 #include "swarm/simworld/lockstep.hpp"
 
+#include <algorithm>
+
 namespace swarm::simworld {
 
 void LockstepParams::load(const ConfigNode& node) {
@@ -7,6 +9,7 @@ void LockstepParams::load(const ConfigNode& node) {
   node.read("stall_timeout_s", stall_timeout_s, Bounds<double>{0.01, 3600.0});
   node.read("keepalive_period_s", keepalive_period_s, Bounds<double>{0.01, 0.25});
   node.read("startup_timeout_s", startup_timeout_s, Bounds<double>{0.1, 3600.0});
+  node.read("readmit_failed", readmit_failed);
   node.reject_unknown_keys();
   validate();
 }
@@ -123,6 +126,44 @@ void LockstepCoordinator::declare_failed(uint16_t id) {
   if (!expected_.count(id)) return;
   live_.erase(id);
   failed_.insert(id);
+  failed_at_tick_[id] = tick_;
+  // A request made before this failure does not count.
+  rejoin_requested_.erase(id);
+}
+
+bool LockstepCoordinator::writer_replaced(uint16_t id) {
+  if (!live_.count(id)) return false;
+  declare_failed(id);
+  return true;
+}
+
+void LockstepCoordinator::request_rejoin(uint16_t id, uint64_t last_tick) {
+  if (!failed_.count(id)) return;
+  auto at = failed_at_tick_.find(id);
+  const uint64_t failed_tick = at == failed_at_tick_.end() ? 0 : at->second;
+  if (last_tick > failed_tick) rejoin_requested_.insert(id);
+}
+
+std::vector<uint16_t> LockstepCoordinator::rejoin_candidates() const {
+  std::vector<uint16_t> out;
+  if (!params_.readmit_failed) return out;
+  for (uint16_t id : rejoin_requested_) {
+    if (failed_.count(id) && writer_alive(id)) out.push_back(id);
+  }
+  return out;
+}
+
+bool LockstepCoordinator::readmit(uint16_t id) {
+  const std::vector<uint16_t> candidates = rejoin_candidates();
+  if (std::find(candidates.begin(), candidates.end(), id) == candidates.end()) return false;
+  failed_.erase(id);
+  rejoin_requested_.erase(id);
+  live_.insert(id);
+  joined_.insert(id);
+  // Its silence is measured from the first tick it is asked to answer.
+  last_answer_wall_.erase(id);
+  answered_.erase(id);
+  return true;
 }
 
 uint32_t LockstepCoordinator::trajectory_seq(uint16_t id) const {

@@ -6,7 +6,9 @@
 // frame. FlightManager then gives, every tick, the control reference of the
 // current state and the controller's rotor speeds:
 //
-//   TAKEOFF      rest-to-rest quintic from the spawn to the slot's start
+//   TAKEOFF      rest-to-rest quintic from the spawn to the slot's start;
+//                entered late (a rejoin, late_takeoff.hpp): a climb
+//                straight up to the cruise altitude, announced as a plan
 //   EXECUTING    the local planner's B-spline (paper Sec. III-C), replanned
 //                at a fixed rate and on triggers, around the slot reference:
 //                central reference + rotated slot offset (or the slot
@@ -79,10 +81,13 @@ struct PreparedMission {
 // Plans the central reference and the formation frame for UAV `uav_id`.
 // Returns the plan or a message saying why the mission cannot be flown
 // (infeasible windows, not part of the formation, take-off too short).
+// check_takeoff_fit: whether the take-off from start_position must fit in
+// takeoff_duration (off for a late joiner, which takes off late anyway).
 std::variant<PreparedMission, std::string> prepare_mission(const MissionPlan& plan, uint16_t uav_id,
                                                            const Eigen::Vector3d& start_position,
                                                            const AgentFlightParams& flight,
-                                                           const FlightManagerParams& params);
+                                                           const FlightManagerParams& params,
+                                                           bool check_takeoff_fit = true);
 
 // One replan, as the planner log records it. solve_ms is wall-clock time:
 // it is measured around the call and never feeds back into the plan.
@@ -111,6 +116,9 @@ struct FlightOutput {
 struct FlightWorld {
   const planner::DistanceField* field = nullptr;   // the ESDF (null: none)
   std::span<const planner::PeerTrajectory> peers;  // other UAVs' latest plans
+  // False while this UAV catches up with its slot after a rejoin: no
+  // formation term in its own plans (SwarmMembership::in_formation).
+  bool own_in_formation = true;
 };
 
 class FlightManager {
@@ -137,6 +145,9 @@ class FlightManager {
   // once when already returning with the local planner.
   void set_landing_obstacles(std::vector<Eigen::Vector3d> spots, double clearance_m);
 
+  // Whether the current (or last) take-off is a late one (a rejoin).
+  bool late_takeoff() const { return late_takeoff_; }
+
   // This UAV's initial (pre-replanning) global reference at simulation time
   // t: the slot reference while the route runs, nullopt outside it. The
   // trajectory-deviation metric (DESIGN.md) is measured against it.
@@ -148,7 +159,7 @@ class FlightManager {
     double t0 = 0.0, duration = 1.0;
     ControlReference at(double t, double yaw) const;
   };
-  void enter(MissionState state, double t, const ControllerState& estimate);
+  void enter(MissionState state, double t, double dt, const ControllerState& estimate);
   ControlReference plan_and_follow(double t, const ControllerState& s, const FlightWorld& world,
                                    FlightOutput& out);
   // Turns the yaw toward the executed plan's direction (yaw_steering.hpp).
@@ -168,6 +179,8 @@ class FlightManager {
   double entry_yaw_ = 0.0;
   double yaw_command_ = 0.0;  // EXECUTING with the planner: steered yaw (yaw_steering.hpp)
   Transfer transfer_;
+  bool late_takeoff_ = false;         // this TAKEOFF is a rejoin's climb
+  double next_climb_announce_ = 0.0;  // s (sim): the climb is re-announced at the replan rate
   Eigen::Vector3d home_slot_ = Eigen::Vector3d::Zero();
   std::vector<Eigen::Vector3d> landing_obstacles_;  // set_landing_obstacles
   double landing_clearance_m_ = 0.0;

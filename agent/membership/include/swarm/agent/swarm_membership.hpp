@@ -14,6 +14,16 @@
 //              it rejoins when a heartbeat arrives after the loss while
 //              its writer is alive (a restarted or continued agent).
 //
+// Rejoin (lockstep): simworld lists a failed agent again once it has
+// readmitted it (a restarted or continued process, its body down). A member
+// listed again after its loss rejoins at that tick; the agent itself
+// rejoins when it is listed after a view that did not list it (it was
+// dropped, or it is a restarted late joiner). A rejoined member is live (it
+// is avoided) but catching up: it stays out of the formation term until
+// the node reports its announced plan within rejoin_slot_radius_m of its
+// slot reference (on_slot_distance), the same inputs on every agent at the
+// same tick, so all of them take it back into the formation together.
+//
 // Central election: the mission names the first central. When the current
 // central is lost, the live member with the highest capability becomes
 // central; ties go to the lowest id (elect_central). The central does not
@@ -53,6 +63,10 @@ struct MembershipParams {
   // from where a lost body comes to rest: two radii (0.6 m) plus margin for
   // the error of the predicted resting spot (0.2 m seen in the fault suite).
   double body_landing_clearance_m = 1.2;
+  // m: a rejoined member counts in the formation term again from the first
+  // tick at which its announced plan is this close to its slot reference
+  // (the fault suite's "back in the slot" bound).
+  double rejoin_slot_radius_m = 0.5;
 
   void load(const ConfigNode& node);
 };
@@ -97,9 +111,11 @@ const char* to_string(LossReason r);
 
 // One change of the view, in the order it happened.
 struct MembershipChange {
-  enum class Kind { kLost, kRejoined, kCentralChanged } kind = Kind::kLost;
-  uint16_t id = 0;                                // the member lost / rejoined, or the new central
-  uint16_t previous = 0;                          // kCentralChanged: the former central
+  // kRejoined: live again, catching up; kInFormation: back near its slot,
+  // in the formation term again.
+  enum class Kind { kLost, kRejoined, kInFormation, kCentralChanged } kind = Kind::kLost;
+  uint16_t id = 0;        // the member lost / rejoined / back in formation, or the new central
+  uint16_t previous = 0;  // kCentralChanged: the former central
   LossReason reason = LossReason::kLockstepView;  // kLost
 };
 
@@ -115,6 +131,12 @@ class SwarmMembership {
   // --- lockstep: the simulator's live list of tick k ---------------------
   std::vector<MembershipChange> on_lockstep_view(std::span<const uint16_t> live_ids);
 
+  // A process that found the clock already running (a restarted agent):
+  // out of the swarm until simworld readmits it. Views that still list its
+  // id before one that does not are the previous process's, not a
+  // readmission (simworld fails that one when it hears the new process).
+  void begin_as_late_joiner();
+
   // --- real time (wall seconds) ------------------------------------------
   void on_heartbeat(uint16_t id, double wall_now);
   void on_liveliness(uint16_t id, bool alive, double wall_now);
@@ -122,13 +144,27 @@ class SwarmMembership {
   // Applies heartbeat ages and the DDS reports received since the last call.
   std::vector<MembershipChange> update_real_time(double wall_now);
 
+  // --- catching up after a rejoin ----------------------------------------
+  // Distance from a catching-up member's announced plan to its slot
+  // reference at this tick (the agent itself included). Returns kInFormation
+  // the first time it is within rejoin_slot_radius_m; nullopt otherwise.
+  std::optional<MembershipChange> on_slot_distance(uint16_t id, double distance_m);
+  bool catching_up(uint16_t id) const;
+  // Live and not catching up: counts in the formation term.
+  bool in_formation(uint16_t id) const { return is_live(id) && !catching_up(id); }
+  // Members that are live and catching up, ascending.
+  std::vector<uint16_t> catching_up_members() const;
+
   bool is_member(uint16_t id) const { return members_.count(id) != 0; }
   bool is_live(uint16_t id) const;
   // The agent itself was dropped by the authoritative view (lockstep: not
   // in the live list): it must not act on its stale state.
   bool self_dropped() const { return self_dropped_; }
+  // Lockstep: the newest view does not list the agent itself (dropped, or
+  // a restarted agent simworld has not readmitted yet). It must not fly.
+  bool self_out() const { return self_out_; }
   uint16_t central() const { return central_; }
-  bool is_central() const { return central_ == own_id_ && !self_dropped_; }
+  bool is_central() const { return central_ == own_id_ && !self_out_; }
   std::vector<uint16_t> live_members() const;
   std::vector<uint16_t> lost_members() const;
 
@@ -140,6 +176,7 @@ class SwarmMembership {
     bool heard_since_loss = false;
     bool liveliness_lost = false;
     bool deadline_missed = false;
+    bool catching_up = false;  // rejoined, not yet back near its slot
   };
   void lose(uint16_t id, LossReason reason, std::vector<MembershipChange>& out);
   void reelect(std::vector<MembershipChange>& out);
@@ -149,6 +186,8 @@ class SwarmMembership {
   std::map<uint16_t, PeerRecord> members_;  // includes the agent itself
   uint16_t central_ = 0;
   bool self_dropped_ = false;
+  bool self_out_ = false;
+  bool awaiting_unlisted_ = false;  // begin_as_late_joiner
   bool seen_self_in_view_ = false;
 };
 

@@ -4,7 +4,8 @@
 //        -> LANDING -> LANDED
 //
 // ABORT (hover, then land), RETURN_HOME and LAND commands are honoured in any
-// airborne state; FAILSAFE (clock or state lost) hovers, then lands. The
+// airborne state; FAILSAFE (clock or state lost) hovers, then lands. An agent
+// that simworld dropped goes back to MISSION_RECEIVED to rejoin (on_dropped). The
 // machine only decides states; the node and the flight code act on them.
 #pragma once
 
@@ -58,6 +59,12 @@ class MissionStateMachine {
   // A command for the current mission took effect. Returns whether the
   // state changed.
   bool on_command(uint32_t mission_id, MissionCommand command);
+  // simworld dropped this agent (lockstep, docs/resilience.md "Rejoin"):
+  // from a flying state it goes back to MISSION_RECEIVED, where it stands by
+  // (motors off, simworld's failsafe owns the body) until it is readmitted
+  // and EXECUTE takes effect again. Returns whether the state changed; not
+  // from BOOT, READY, LANDED (nothing to rejoin).
+  bool on_dropped();
   // Called every tick with the flight code's report. Returns whether the
   // state changed.
   bool on_tick(const FlightProgress& progress);

@@ -63,6 +63,10 @@ struct PlannerInputs {
   std::span<const PeerTrajectory> peers;       // latest broadcast of every other UAV
   // Yaw the depth camera looks along now [rad] (NaN: unknown, no visibility term).
   double camera_yaw_rad = std::numeric_limits<double>::quiet_NaN();
+  // False while this UAV catches up with its slot after a rejoin: its
+  // formation term is off (it flies to its slot reference), since the
+  // others' positions would pull it across the formation.
+  bool own_in_formation = true;
   // Checked between optimizer iterations (the caller's wall-clock deadline);
   // returning true ends the optimization with the best point so far.
   std::function<bool()> stop_requested;

@@ -32,6 +32,9 @@ struct PeerTrajectory {
   std::uint16_t uav_id = 0;
   bspline::UniformBSpline spline;  // latest received (bspline::from_message)
   bool live = true;                // heartbeat alive
+  // A live peer catching up after a rejoin (docs/resilience.md): followed
+  // and avoided like any fresh peer, but not in the formation term.
+  bool in_formation = true;
 };
 
 enum class PeerUse { kFresh, kHeld, kDropped };
@@ -41,6 +44,7 @@ struct PeerPrediction {
   PeerUse use = PeerUse::kDropped;
   const bspline::UniformBSpline* spline = nullptr;          // kFresh: points into the input
   Eigen::Vector3d held_position = Eigen::Vector3d::Zero();  // kHeld
+  bool in_formation = true;                                 // PeerTrajectory::in_formation
 
   Eigen::Vector3d position(double t) const {
     return use == PeerUse::kFresh ? spline->evaluate(t) : held_position;

@@ -54,6 +54,12 @@ class Simulation {
   // Hands the UAV to the built-in failsafe (descend, land, motors off). The
   // kFailed event comes with the next step(). Unknown ids are ignored.
   void declare_failed(uint16_t uav_id);
+  // Hands a failed UAV back to its agent (a rejoin, docs/resilience.md) as
+  // it lies: only once the failsafe has landed it and it has not crashed, so
+  // the agent takes over a body at rest on the ground. The rotor command
+  // is cleared (motors stay off until the agent's first command). False,
+  // and nothing changes, otherwise or for an unknown id.
+  bool readmit(uint16_t uav_id);
 
   // Advances one control tick (physics substeps inside) and returns the
   // events of the tick, in order.

@@ -12,6 +12,14 @@
 // failed after stall_timeout_s: load does not fail healthy agents. The
 // coordinator only keeps the books; the node feeds it answers, liveliness and
 // wall time.
+//
+// Readmission (docs/resilience.md, "Rejoin"): a failed agent that is running
+// again (its heartbeat writer alive, a heartbeat after the failure that asks
+// to rejoin: it holds the mission and stands by on the ground) becomes live
+// again at a tick boundary, once the node reports its body safely down
+// (landed under the simulator's failsafe). readmit() is called before tick k
+// is published, so sim/clock(k).live lists it and every agent sees the
+// rejoin at the same tick k.
 #pragma once
 
 #include <cstdint>
@@ -42,6 +50,9 @@ struct LockstepParams {
   // s (wall): how long simworld waits at start-up for every expected agent
   // to announce itself (heartbeat) before it starts without the missing ones.
   double startup_timeout_s = 60.0;
+  // Readmit a failed agent that asks to rejoin (a restarted or continued
+  // process) once its body is down; false: a failed agent stays out.
+  bool readmit_failed = true;
 
   void load(const ConfigNode& node);
   // Cross-field checks; throws ConfigError naming the keys.
@@ -90,6 +101,28 @@ class LockstepCoordinator {
   // Declares an agent failed for another reason (e.g. its UAV crashed).
   void declare_failed(uint16_t id);
 
+  // A new heartbeat writer appeared for an agent that already had one: a
+  // new process with its id (a restart) replaced the one simworld waits
+  // for, which cannot answer any more. A live agent is declared failed at
+  // once (true); the new process rejoins by the readmission rule. (Without
+  // this, the new writer's liveliness would keep the dead process from the
+  // liveliness rule and only the stall timeout would fail it.)
+  bool writer_replaced(uint16_t id);
+  // A heartbeat of a failed agent asking to rejoin, with the last tick the
+  // agent ran (heartbeat.last_tick). It counts only if that tick came after
+  // the failure: the agent has then seen a clock that does not list it, so
+  // the next listing is its readmission, not a tick of its predecessor's.
+  // Ignored for live agents.
+  void request_rejoin(uint16_t id, uint64_t last_tick);
+  // Failed agents whose request stands and whose writer is alive, ascending;
+  // empty when readmit_failed is off.
+  std::vector<uint16_t> rejoin_candidates() const;
+  // Makes a candidate live again from the next tick opened (call between
+  // ticks, before publishing the clock). Its books start afresh except the
+  // trajectory seq, which the agent continues above. False for an agent that
+  // is not a candidate.
+  bool readmit(uint16_t id);
+
   uint64_t tick() const { return tick_; }
   const std::set<uint16_t>& live() const { return live_; }
   const std::set<uint16_t>& failed() const { return failed_; }
@@ -107,6 +140,8 @@ class LockstepCoordinator {
   std::map<uint16_t, double> last_answer_wall_;
   std::optional<double> startup_began_;
   std::set<uint16_t> writer_dead_;
+  std::set<uint16_t> rejoin_requested_;
+  std::map<uint16_t, uint64_t> failed_at_tick_;  // the tick open when it failed
   uint64_t tick_ = 0;
   double tick_opened_ = 0.0;
 };
