@@ -180,17 +180,7 @@ void AgentNode::take_inputs() {
     own_.flags = s.flags;
     own_.depth_seq = s.depth_seq;
     own_.specific_force = from_msg(s.specific_force);
-    if (!have_state_ && s.tick > 0 && lockstep_) {
-      // The clock already runs (simworld starts it only after EXECUTE):
-      // this process joins late, e.g. restarted; it stays out until
-      // simworld readmits it (docs/resilience.md, "Rejoin").
-      late_joiner_ = true;
-      membership_.begin_as_late_joiner();
-      spdlog::warn(
-          "agent {}: the clock already runs (tick {}): joining late, out of the swarm "
-          "until simworld readmits this agent",
-          id_, s.tick);
-    }
+    if (!have_state_) note_first_state(s.tick);
     have_state_ = true;
     last_input_wall_ = wall_now();
   });
@@ -433,13 +423,10 @@ void AgentNode::handle_mission_preparation() {
   preparing_id_ = id;
   spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id,
                offered_mission_->waypoints.size());
-  // A process that finds the clock already running (states of tick > 0:
-  // simworld starts the clock only after EXECUTE) is a late joiner, e.g. a
-  // restarted agent: it takes off late from where its body lies, so the
-  // normal take-off need not fit.
-  const bool late_joiner = late_joiner_;
+  // A late joiner (note_first_state) takes off late from where its body
+  // lies, so the normal take-off need not fit.
   preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_,
-                          own_.position, params_.flight, params_.flight_manager, !late_joiner);
+                          own_.position, params_.flight, params_.flight_manager, !late_joiner_);
   offered_mission_.reset();
 }
 
@@ -636,6 +623,7 @@ int AgentNode::run() {
       pending_tick_.reset();
     }
     const double wall = wall_now();
+    excuse_own_stop(wall);
     if (wall - last_heartbeat_wall_ >= params_.heartbeat_period_s) publish_heartbeat();
     if (fsm_.airborne_state() && wall - last_input_wall_ > params_.input_timeout_s) {
       FlightProgress lost;

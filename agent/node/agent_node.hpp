@@ -123,6 +123,12 @@ class AgentNode {
   void on_peer_rejoined(const Tick& tick, uint16_t id);
   void update_catch_up(const Tick& tick);
   void drop_stale_state();
+  // The first own state: one of tick > 0 means the clock already runs,
+  // so this process joins late (restarted) and stays out until readmitted.
+  void note_first_state(uint64_t tick);
+  // Before the input-timeout check: a gap since the previous check longer
+  // than the timeout means this process itself did not run (SIGSTOP).
+  void excuse_own_stop(double wall);
   void publish_odometry(const ControllerState& estimate);
   void transition_log(const char* cause);
   double wall_now() const;
@@ -224,6 +230,7 @@ class AgentNode {
   uint32_t heartbeat_seq_ = 0;
   double last_heartbeat_wall_ = -1e9;
   double last_input_wall_ = 0.0;
+  double last_timeout_check_wall_ = 0.0;  // run(): the previous input-timeout check
   double peer_wait_began_wall_ = -1.0;
   std::vector<PendingCommand> pending_commands_;
   uint32_t last_command_seq_ = 0;

@@ -25,6 +25,32 @@ void AgentNode::drop_stale_state() {
   own_plan_.reset();
 }
 
+void AgentNode::note_first_state(uint64_t tick) {
+  // simworld starts the clock only after EXECUTE, so a first state of a
+  // later tick comes to a process that was not there at the start.
+  if (!lockstep_ || tick == 0) return;
+  late_joiner_ = true;
+  membership_.begin_as_late_joiner();
+  spdlog::warn(
+      "agent {}: the clock already runs (tick {}): joining late, out of the swarm until simworld "
+      "readmits this agent",
+      id_, tick);
+}
+
+void AgentNode::excuse_own_stop(double wall) {
+  // The input timeout measures simworld's silence while this process runs.
+  // Two checks further apart than the timeout mean the process itself did
+  // not run (stopped, e.g. SIGSTOP, or stalled in one tick): it judges its
+  // inputs afresh on what arrives next, not on the gap, and the
+  // membership view then tells it whether it was dropped.
+  if (wall - last_timeout_check_wall_ > params_.input_timeout_s) {
+    spdlog::warn("agent {}: this process did not run for {:.2f} s; inputs judged afresh", id_,
+                 wall - last_timeout_check_wall_);
+    last_input_wall_ = std::max(last_input_wall_, wall);
+  }
+  last_timeout_check_wall_ = wall;
+}
+
 void AgentNode::on_self_dropped(const Tick& tick) {
   // simworld's failsafe owns the body now (it lands it); the agent stands
   // by on the ground state with its mission and asks to rejoin through its

@@ -20,11 +20,14 @@ simworld:
     stall_timeout_s: 20.0    # s wall silent, though alive for DDS (hung) -> failed
     keepalive_period_s: 0.1  # s wall: the waiting tick is republished this often
     startup_timeout_s: 60.0  # s wall to wait for every agent at start-up
+    readmit_failed: true     # a failed agent running again rejoins once its body is down
 
 agent:
   heartbeat_period_s: 0.2  # s wall, inside the 1 s liveliness lease
   input_timeout_s: 2.0     # s wall without clock/state before FAILSAFE (>= 0.5)
-  membership: {lost_after_s: 1.0}  # s wall, real time: heartbeat age -> peer lost
+  membership:
+    lost_after_s: 1.0          # s wall, real time: heartbeat age -> peer lost
+    rejoin_slot_radius_m: 0.5  # m: a rejoined UAV this close to its slot is in formation again
 
 groundstation:
   ready_timeout_s: 60.0    # s wall to wait for every agent to hold the mission
