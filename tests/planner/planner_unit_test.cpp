@@ -492,6 +492,40 @@ TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {
   }
 }
 
+TEST(GuidePath, AStartInsideTheClearanceDoesNotOpenANarrowGapAhead) {
+  // As in a 7-UAV paper run: the UAV stopped 0.455 m from trunk A, which
+  // blocks the straight way; beside A, 0.91 m of air separate it from trunk
+  // B (0.455 m to each surface in the middle). The optimizer cannot pass
+  // that gap at the check's 0.4 m margin, so the guide must go round.
+  const AnalyticDistanceField field(
+      {{Eigen::Vector2d(0.9, -0.55), 0.6, 0.0, 8.0}, {Eigen::Vector2d(0.9, 1.56), 0.6, 0.0, 8.0}},
+      {});
+  const GuideParams params;
+  const Eigen::Vector3d start(0, 0, 2), goal(6, 0, 2);
+  const double start_distance = field.query(start).distance;
+  ASSERT_NEAR(start_distance, std::hypot(0.9, 0.55) - 0.6, 1e-9);
+  ASSERT_LT(start_distance, params.clearance_m);
+  const auto path = find_guide_path(field, start, goal, params);
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->back(), goal);
+  // Re-sampled every 1 cm: near the start the path may be as close as the
+  // start (less 2 cm); from 1 m on it keeps the full clearance (less 1 cm:
+  // the guide checks its lines at half-cell steps), so it does not pass
+  // through the gap.
+  double far_min = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 1; i < path->size(); ++i) {
+    const Eigen::Vector3d a = (*path)[i - 1], b = (*path)[i];
+    const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.01)));
+    for (int k = 0; k <= steps; ++k) {
+      const Eigen::Vector3d p = a + (b - a) * (static_cast<double>(k) / steps);
+      const double d = field.query(p).distance;
+      EXPECT_GE(d, start_distance - 0.02 - 1e-9);
+      if ((p - start).head<2>().norm() >= 1.0) far_min = std::min(far_min, d);
+    }
+  }
+  EXPECT_GE(far_min, params.clearance_m - 0.01);
+}
+
 TEST_F(PlannerTest, FliesACollisionFreePlanOverTheLimitsWhenBrakingWouldCollide) {
   // At 3 m/s toward a trunk (radius 0.3 m, 0.3 m off the line) whose surface
   // is 1.9 m ahead: braking at 2.5 m/s^2 needs 1.8 m and ends inside the
@@ -537,6 +571,51 @@ TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
   EXPECT_TRUE(r.guided);
   ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
   EXPECT_GE(r.check.min_obstacle_distance_m, params_.check.min_obstacle_distance_m);
+}
+
+TEST_F(PlannerTest, RescueHopLeavesAPocketOfTrunksWhenTheSlotIsFarAhead) {
+  // A 7-UAV paper run (seed 20250101, UAV 5, t = 49 s): at rest among three
+  // trunks (0.61, 1.14 and 1.61 m to their surfaces), its slot and the
+  // formation 20 m ahead past trunk B. The plans to the goal 6.7 m ahead
+  // all failed the obstacle check about 1 s out, and the UAV hovered there.
+  // The rescue hop flies 2 m along the guide and stops.
+  const Eigen::Vector3d start(19.18, 5.43, 2.74);
+  const AnalyticDistanceField field({{Eigen::Vector2d(21.1375, 4.2867), 0.6602, 0.0, 8.0},
+                                     {Eigen::Vector2d(20.7007, 6.5641), 0.7472, 0.0, 8.0},
+                                     {Eigen::Vector2d(18.5459, 4.3714), 0.6242, 0.0, 8.0},
+                                     {Eigen::Vector2d(22.3, 7.6), 0.6, 0.0, 8.0},
+                                     {Eigen::Vector2d(22.6, 5.5), 0.6, 0.0, 8.0}},
+                                    {});
+  const testing::LineReference slot(Eigen::Vector3d(39.0, 9.5, 2.5), Eigen::Vector3d(60, 9.5, 2.5),
+                                    2.0, 0.01, 49.0);
+  Eigen::Matrix3Xd offsets(3, 2);
+  offsets << 0, -3, 0, 0, 0, 0;
+  const std::vector<std::uint16_t> ids{1, 5};
+  const std::vector<PeerTrajectory> peers{
+      {1, straight_spline(Eigen::Vector3d(42.0, 9.5, 2.5), Eigen::Vector3d(2, 0, 0), 49.0), true}};
+  PlannerInputs in;
+  in.now_s = 49.0;
+  in.state.position = start;
+  in.reference = &slot;
+  in.field = &field;
+  in.peers = peers;
+  PlannerParams no_rescue = params_;
+  no_rescue.optimizer.rescue_hop_m = 0.0;
+  LocalPlanner plain(no_rescue, FormationSpec{5, ids, offsets});
+  const PlanResult stuck = plain.replan(in);
+  LocalPlanner planner(params_, FormationSpec{5, ids, offsets});
+  const PlanResult r = planner.replan(in);
+  // Without the hop the regular guesses fail here as in the run.
+  EXPECT_NE(stuck.status, PlanStatus::kOptimized);
+  ASSERT_EQ(r.status, PlanStatus::kOptimized) << to_string(r.check.failure);
+  EXPECT_TRUE(r.rescued);
+  EXPECT_TRUE(check_trajectory(r.trajectory, 49.0, &field, {}, params_).ok());
+  // It ends near the hop's end, slowed down (the endpoint asks for rest,
+  // softly), having moved.
+  const double end = r.trajectory.end_time();
+  EXPECT_LT(r.trajectory.evaluate(end, 1).norm(), 0.5);
+  EXPECT_LT((r.trajectory.evaluate(end) - start).norm(), params_.optimizer.rescue_hop_m + 0.5);
+  EXPECT_GT((r.trajectory.evaluate(end) - start).norm(), 0.5);
 }
 
 TEST_F(PlannerTest, PlanFromAWaitThenGoTrajectoryMakesHeadway) {
