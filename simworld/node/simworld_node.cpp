@@ -47,13 +47,21 @@ bool is_collision(SimEvent::Kind k) {
 }
 
 // Every UAV's formation slot by the mission's slot rule, for the spawn ring
-// to follow (ring_spawn_layout). Throws ConfigError on a bad formation.
+// to follow (ring_spawn_layout). The formation is the ground station's to
+// enforce: one that does not fit this swarm (e.g. `--agents 2` on a
+// 5-UAV scenario, a run with no mission) leaves the ring in id order, with
+// a warning, rather than stopping the simulator.
 std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
-  agent::FormationSpec formation;
-  formation.uav_count = scenario.swarm().count;
-  if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
-  return agent::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
-                                       agent::formation_offsets(formation));
+  try {
+    agent::FormationSpec formation;
+    formation.uav_count = scenario.swarm().count;
+    if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
+    return agent::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
+                                         agent::formation_offsets(formation));
+  } catch (const ConfigError& e) {
+    spdlog::warn("simworld: spawn ring in id order, not by formation slot: {}", e.what());
+    return {};
+  }
 }
 
 Simulation make_simulation(const Scenario& scenario, const SimulationParams& params) {
