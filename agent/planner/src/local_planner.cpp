@@ -333,22 +333,7 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       }
       if (inputs.stop_requested && inputs.stop_requested()) break;
       // Raise the weight of the violated term and continue from x.
-      PlanningCost::PenaltyScale scale = cost_.penalty_scale();
-      switch (result.check.failure) {
-        case CheckFailure::kObstacle:
-          scale.collision *= opt.penalty_growth;
-          break;
-        case CheckFailure::kLimits:
-          scale.limits *= opt.penalty_growth;
-          break;
-        case CheckFailure::kPeer:
-          scale.avoidance *= opt.penalty_growth;
-          break;
-        default:
-          round = opt.penalty_rounds;  // nothing to raise: next guess
-          break;
-      }
-      cost_.set_penalty_scale(scale);
+      if (!raise_penalty(result.check.failure)) round = opt.penalty_rounds;  // next guess
     }
     if (inputs.stop_requested && inputs.stop_requested()) break;
   }
@@ -384,6 +369,26 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     }
   }
   return result;
+}
+
+bool LocalPlanner::raise_penalty(CheckFailure failure) {
+  PlanningCost::PenaltyScale scale = cost_.penalty_scale();
+  const double growth = params_.optimizer.penalty_growth;
+  switch (failure) {
+    case CheckFailure::kObstacle:
+      scale.collision *= growth;
+      break;
+    case CheckFailure::kLimits:
+      scale.limits *= growth;
+      break;
+    case CheckFailure::kPeer:
+      scale.avoidance *= growth;
+      break;
+    default:
+      return false;
+  }
+  cost_.set_penalty_scale(scale);
+  return true;
 }
 
 std::optional<bspline::UniformBSpline> LocalPlanner::rescue_along_guide(
@@ -424,17 +429,7 @@ std::optional<bspline::UniformBSpline> LocalPlanner::rescue_along_guide(
       accepted = std::move(candidate);
       break;
     }
-    PlanningCost::PenaltyScale scale = cost_.penalty_scale();
-    if (result.check.failure == CheckFailure::kObstacle) {
-      scale.collision *= opt.penalty_growth;
-    } else if (result.check.failure == CheckFailure::kLimits) {
-      scale.limits *= opt.penalty_growth;
-    } else if (result.check.failure == CheckFailure::kPeer) {
-      scale.avoidance *= opt.penalty_growth;
-    } else {
-      break;
-    }
-    cost_.set_penalty_scale(scale);
+    if (!raise_penalty(result.check.failure)) break;
   }
   cost_.set_terms(terms);
   cost_.mutable_problem().goal = goal;

@@ -138,6 +138,9 @@ class LocalPlanner {
   int prepare_formation(std::span<const PeerPrediction> peers, double t0, ProblemSetup& setup);
   Eigen::VectorXd initial_guess(const std::function<Eigen::Vector3d(double)>& path,
                                 double t0) const;
+  // Penalty round: multiplies the weight of the term whose check failed by
+  // penalty_growth; false when the failure has no such term.
+  bool raise_penalty(CheckFailure failure);
   // The rescue attempt (OptimizerParams::rescue_hop_m) on the prepared
   // problem; restores its goal and terms. Counts attempts in `result`.
   std::optional<bspline::UniformBSpline> rescue_along_guide(
