@@ -180,6 +180,12 @@ def realtime_central(args, run_dir, survivors, delay_s):
     print("PASS")
 
 
+def first_tick(lines, text, word):
+    """The tick of the first log line containing `text`, from its "tick N: <word>"; None if absent."""
+    line = next((x for x in lines if text in x), None)
+    return int(re.search(rf"tick (\d+): {word}", line).group(1)) if line else None
+
+
 def main():
     global SCENARIO
     args = parse_args()
@@ -350,12 +356,10 @@ def main():
         assert readmit_t > declared[v][1], (readmit_t, declared[v])
         seen = {}
         for i in survivors:
-            l = next((x for x in log_lines(run_dir, f"agent-{i}") if f"peer {v} rejoined" in x), None)
-            assert l, f"agent {i} never saw {v} rejoin"
-            seen[i] = int(re.search(r"tick (\d+): peer", l).group(1))
-        l = next((x for x in log.splitlines() if "simworld readmitted this agent" in x), None)
-        assert l, "the rejoiner never saw its readmission"
-        seen[v] = int(re.search(r"tick (\d+): simworld", l).group(1))
+            seen[i] = first_tick(log_lines(run_dir, f"agent-{i}"), f"peer {v} rejoined", "peer")
+            assert seen[i] is not None, f"agent {i} never saw {v} rejoin"
+        seen[v] = first_tick(log.splitlines(), "simworld readmitted this agent", "simworld")
+        assert seen[v] is not None, "the rejoiner never saw its readmission"
         assert set(seen.values()) == {readmit_tick}, f"rejoin seen at different ticks: {seen}"
         assert re.search(r"-> TAKEOFF.*EXECUTE", log.split("simworld readmitted this agent")[1]), \
             "the rejoiner did not take off after its readmission"
@@ -365,12 +369,11 @@ def main():
         # rule uses per-tick data only).
         back = {}
         for i in survivors:
-            l = next((x for x in log_lines(run_dir, f"agent-{i}") if f"peer {v} is back in formation" in x), None)
-            assert l, f"agent {i} never took {v} back into the formation"
-            back[i] = int(re.search(r"tick (\d+): peer", l).group(1))
-        l = next((x for x in log.splitlines() if "this UAV is back in formation" in x), None)
-        assert l, "the rejoiner never found itself back in formation"
-        back[v] = int(re.search(r"tick (\d+): this", l).group(1))
+            back[i] = first_tick(log_lines(run_dir, f"agent-{i}"), f"peer {v} is back in formation",
+                                 "peer")
+            assert back[i] is not None, f"agent {i} never took {v} back into the formation"
+        back[v] = first_tick(log.splitlines(), "this UAV is back in formation", "this")
+        assert back[v] is not None, "the rejoiner never found itself back in formation"
         assert len(set(back.values())) == 1, f"back in formation at different ticks: {back}"
         rejoin = {"victim": v, "log": rejoiner_log, "t": readmit_t, "tick": readmit_tick,
                   "formation_tick": back[v]}

@@ -269,11 +269,15 @@ TEST_F(PlannerTest, InvalidInputsAreReportedNotThrown) {
   EXPECT_TRUE(planner.replan(in).trajectory.empty());
 }
 
-TEST_F(PlannerTest, CatchingUpPeerIsAvoidedButNotInTheFormationNorIsACatchingUpSelf) {
+// UAV 1 ahead of members 2 and 3, 2 m behind it on either side.
+FormationSpec three_member_formation() {
   Eigen::Matrix3Xd offsets(3, 3);
   offsets << 0, -2, -2, 0, 2, -2, 0, 0, 0;
-  const std::vector<std::uint16_t> ids{1, 2, 3};
-  LocalPlanner planner(params_, FormationSpec{1, ids, offsets});
+  return FormationSpec{1, {1, 2, 3}, offsets};
+}
+
+TEST_F(PlannerTest, CatchingUpPeerIsAvoidedButNotInTheFormationNorIsACatchingUpSelf) {
+  LocalPlanner planner(params_, three_member_formation());
   std::vector<PeerTrajectory> peers{
       {2, straight_spline(Eigen::Vector3d(-2, 2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
       {3, straight_spline(Eigen::Vector3d(-2, -2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true}};
@@ -296,10 +300,7 @@ TEST_F(PlannerTest, CatchingUpPeerIsAvoidedButNotInTheFormationNorIsACatchingUpS
 }
 
 TEST_F(PlannerTest, FormationCountsOnlyFreshLivePeers) {
-  Eigen::Matrix3Xd offsets(3, 3);
-  offsets << 0, -2, -2, 0, 2, -2, 0, 0, 0;
-  const std::vector<std::uint16_t> ids{1, 2, 3};
-  LocalPlanner planner(params_, FormationSpec{1, ids, offsets});
+  LocalPlanner planner(params_, three_member_formation());
   std::vector<PeerTrajectory> peers{
       {2, straight_spline(Eigen::Vector3d(-2, 2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
       {3, straight_spline(Eigen::Vector3d(-2, -2, 1.5), Eigen::Vector3d(2, 0, 0), 1.0), true},
