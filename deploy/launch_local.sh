@@ -15,6 +15,8 @@ Usage: deploy/launch_local.sh --agents N [options]
   --run-dir DIR      where logs, truth log and report go (default: runs/<timestamp>)
   --mode MODE        lockstep or realtime                          (default: lockstep)
   --duration S       cap on simulated seconds (overrides simworld.max_duration_s)
+  --max-rtf F        lockstep: at most F simulated s per wall s, 0 = no limit (overrides
+                     simworld.lockstep.max_real_time_factor; same result, paced)
   --domain-id D      DDS domain id                                        (default: 0)
   --build-dir DIR    where the executables are                  (default: build/bin)
   --log-level LEVEL  trace, debug, info, warn, error                    (default: info)
@@ -38,6 +40,7 @@ config="$repo/config/scenarios/default.yaml"
 run_dir=""
 mode="lockstep"
 duration=""
+max_rtf=""
 domain_id=0
 bin_dir="$repo/build/bin"
 log_level="info"
@@ -50,6 +53,7 @@ while [ $# -gt 0 ]; do
     --run-dir) run_dir="${2:-}"; shift 2 ;;
     --mode) mode="${2:-}"; shift 2 ;;
     --duration) duration="${2:-}"; shift 2 ;;
+    --max-rtf) max_rtf="${2:-}"; shift 2 ;;
     --domain-id) domain_id="${2:-}"; shift 2 ;;
     --build-dir) bin_dir="${2:-}"; shift 2 ;;
     --log-level) log_level="${2:-}"; shift 2 ;;
@@ -64,6 +68,9 @@ if ! [[ "$agents" =~ ^[0-9]+$ ]] || [ "$agents" -lt 1 ] || [ "$agents" -gt 64 ];
 fi
 if [ "$mode" != lockstep ] && [ "$mode" != realtime ]; then
   echo "launch_local.sh: --mode must be lockstep or realtime (got '$mode')" >&2; exit 2
+fi
+if [ -n "$max_rtf" ] && ! [[ "$max_rtf" =~ ^[0-9]+([.][0-9]+)?$ ]]; then
+  echo "launch_local.sh: --max-rtf must be a number >= 0 (got '$max_rtf')" >&2; exit 2
 fi
 [ -f "$config" ] || { echo "launch_local.sh: scenario file '$config' not found" >&2; exit 2; }
 for exe in simworld agent groundstation; do
@@ -106,6 +113,7 @@ start() {  # start NAME LOGFILE CMD...
 
 sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
 [ -n "$duration" ] && sim_args+=(--duration "$duration")
+[ -n "$max_rtf" ] && sim_args+=(--max-rtf "$max_rtf")
 start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
   start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \

@@ -23,8 +23,12 @@ void AgentNode::take_heartbeats() {
   std::vector<dds::DeadlineReport> deadlines;
   heartbeat_status_.drain(liveliness, deadlines);
   for (const dds::LivelinessReport& r : liveliness) {
+    // A merged report (several writers) names only one: its direction is
+    // unknown, and the heartbeat age rule finds the losses it hides.
+    const std::optional<bool> alive = r.alive();
     auto it = heartbeat_writer_uav_.find(r.writer);
-    if (it != heartbeat_writer_uav_.end()) membership_.on_liveliness(it->second, r.alive, wall);
+    if (alive && it != heartbeat_writer_uav_.end())
+      membership_.on_liveliness(it->second, *alive, wall);
   }
   for (const dds::DeadlineReport& d : deadlines) {
     auto it = heartbeat_instance_uav_.find(d.instance);

@@ -21,6 +21,7 @@ simworld:
     keepalive_period_s: 0.1  # s wall: the waiting tick is republished this often
     startup_timeout_s: 60.0  # s wall to wait for every agent at start-up
     readmit_failed: true     # a failed agent running again rejoins once its body is down
+    max_real_time_factor: 0  # simulated s per wall s at most; 0: as fast as the agents answer
 
 agent:
   heartbeat_period_s: 0.2  # s wall, inside the 1 s liveliness lease

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   std::string mode;
   std::optional<double> rate;
   std::optional<double> duration;
+  std::optional<double> max_rtf;
   std::string start_on;
   unsigned domain_id = 0;
   std::string truth_log;
@@ -39,6 +40,10 @@ int main(int argc, char** argv) {
   app.add_option("--rate", rate,
                  "Real-time factor, simulated s per wall s; implies --mode realtime")
       ->check(CLI::Range(0.01, 100.0));
+  app.add_option("--max-rtf", max_rtf,
+                 "Lockstep: at most this many simulated s per wall s, 0 = no limit (overrides "
+                 "simworld.lockstep.max_real_time_factor; the result is the same, only slower)")
+      ->check(CLI::Range(0.0, 1000.0));
   app.add_option("--duration", duration,
                  "Stop after this many simulated seconds (overrides simworld.max_duration_s)")
       ->check(CLI::Range(0.01, 1.0e6));
@@ -70,6 +75,7 @@ int main(int argc, char** argv) {
       params.real_time_factor = *rate;
     }
     if (duration) params.max_duration_s = *duration;
+    if (max_rtf) params.lockstep.max_real_time_factor = *max_rtf;
     if (!start_on.empty()) {
       params.start_on = start_on == "agents" ? swarm::simworld::StartOn::kAgents
                                              : swarm::simworld::StartOn::kExecute;

@@ -11,26 +11,20 @@ namespace swarm::simworld {
 
 void SimworldNode::record_heartbeat_writer(const swarm_msgs_Heartbeat& hb,
                                            const dds_sample_info_t& info) {
-  auto [it, inserted] = heartbeat_writer_uav_.emplace(info.publication_handle, hb.uav_id);
-  if (inserted || it->second != hb.uav_id) {
-    it->second = hb.uav_id;
-    bool had_writer = false;
-    for (const auto& [writer, uav] : heartbeat_writer_uav_) {
-      if (uav == hb.uav_id && writer != info.publication_handle) had_writer = true;
-    }
-    // A second writer for this UAV is a new process with its id: the one
-    // simworld waits for is gone.
-    if (had_writer && lockstep_.writer_replaced(hb.uav_id)) {
-      sim_.declare_failed(hb.uav_id);
-      spdlog::warn(
-          "simworld: agent {} declared failed at t={:.3f} s: replaced by a new process (a new "
-          "heartbeat writer)",
-          hb.uav_id, sim_.time());
-    }
-    // A new writer for this UAV (e.g. a restarted agent) is alive.
-    heartbeat_writer_alive_[info.publication_handle] = true;
-    lockstep_.set_writer_alive(hb.uav_id, true);
+  const double wall = wall_now();
+  const WriterLiveliness::Seen seen =
+      heartbeat_writers_.on_heartbeat(info.publication_handle, hb.uav_id, wall);
+  // A second writer for this UAV is a new process with its id: the one
+  // simworld waits for is gone.
+  if (seen == WriterLiveliness::Seen::kNewWriter && lockstep_.writer_replaced(hb.uav_id)) {
+    sim_.declare_failed(hb.uav_id);
+    spdlog::warn(
+        "simworld: agent {} declared failed at t={:.3f} s: replaced by a new process (a new "
+        "heartbeat writer)",
+        hb.uav_id, sim_.time());
   }
+  // A new writer for this UAV (e.g. a restarted agent) is alive.
+  if (seen != WriterLiveliness::Seen::kKnown) lockstep_.set_writer_alive(hb.uav_id, true);
   // An agent that stands by on the ground with the mission (a restarted
   // process that took the mission as a late joiner, or a continued one that
   // found itself dropped) asks to rejoin; the coordinator counts it only
@@ -45,19 +39,26 @@ void SimworldNode::apply_liveliness() {
   std::vector<dds::DeadlineReport> deadlines;  // not used: a slow agent misses them too
   heartbeat_status_.drain(liveliness, deadlines);
   for (const dds::LivelinessReport& r : liveliness) {
-    auto it = heartbeat_writer_uav_.find(r.writer);
-    if (it == heartbeat_writer_uav_.end()) continue;  // no heartbeat seen yet
-    const uint16_t id = it->second;
-    heartbeat_writer_alive_[r.writer] = r.alive;
-    bool any_alive = false;
-    for (const auto& [writer, uav] : heartbeat_writer_uav_) {
-      if (uav == id && heartbeat_writer_alive_[writer]) any_alive = true;
+    heartbeat_writers_.on_report(r.writer, r.alive(), r.alive_total);
+  }
+  const uint32_t unnamed = heartbeat_writers_.unnamed_losses();
+  if (unnamed != logged_unnamed_losses_) {
+    logged_unnamed_losses_ = unnamed;
+    if (unnamed > 0) {
+      spdlog::info(
+          "simworld: DDS counts {} more heartbeat writer(s) not alive than it named (merged "
+          "liveliness reports) at t={:.3f} s: silent agents count as not alive",
+          unnamed, sim_.time());
     }
-    if (lockstep_.writer_alive(id) != any_alive) {
+  }
+  const double wall = wall_now();
+  for (uint16_t id : heartbeat_writers_.uavs()) {
+    const bool alive = heartbeat_writers_.alive(id, wall);
+    if (lockstep_.writer_alive(id) != alive) {
       spdlog::info("simworld: agent {}'s heartbeat writer {} (DDS liveliness) at t={:.3f} s", id,
-                   any_alive ? "is alive again" : "lost its liveliness", sim_.time());
+                   alive ? "is alive again" : "lost its liveliness", sim_.time());
     }
-    lockstep_.set_writer_alive(id, any_alive);
+    lockstep_.set_writer_alive(id, alive);
   }
 }
 

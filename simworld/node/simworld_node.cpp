@@ -124,7 +124,8 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()),
       depth_seq_(ids_.size(), 0),
-      last_command_wall_(ids_.size(), 0.0) {
+      last_command_wall_(ids_.size(), 0.0),
+      heartbeat_writers_(dds::HeartbeatTiming{}.liveliness_lease_s) {
   if (!truth_log_path.empty())
     truth_log_ = std::make_unique<truthlog::TruthLogWriter>(truth_log_path);
   heartbeat_status_.attach(heartbeat_reader_.handle());
@@ -338,6 +339,20 @@ void SimworldNode::collect_answers_lockstep() {
   }
 }
 
+void SimworldNode::pace_lockstep() {
+  const double limit = params_.lockstep.max_real_time_factor;
+  if (limit > 0.0) {
+    const double due = last_tick_wall_ + sim_.control_dt() / limit;
+    while (!shutdown_.requested() && wall_now() < due) {
+      drain_heartbeats();  // liveliness and rejoin requests go on meanwhile
+      waitset_.wait(std::min<std::chrono::nanoseconds>(
+          kMaxWaitSlice,
+          std::chrono::nanoseconds(static_cast<int64_t>(std::max(due - wall_now(), 0.0) * 1e9))));
+    }
+  }
+  last_tick_wall_ = wall_now();
+}
+
 void SimworldNode::drain_heartbeats() {
   // Heartbeats name each agent's writer, whose DDS liveliness is part of
   // the failure rule (lockstep.hpp); taking them also keeps the waitset's
@@ -393,6 +408,7 @@ SimworldRunSummary SimworldNode::run() {
     if (params_.mode == ClockMode::kLockstep) {
       // Between ticks: the clock of this tick lists anyone readmitted now.
       readmit_rejoiners();
+      pace_lockstep();
       publish_tick_outputs();
       collect_answers_lockstep();
     } else {

@@ -18,6 +18,7 @@
 #include "swarm/dds/status_listener.hpp"
 #include "swarm/simworld/lockstep.hpp"
 #include "swarm/simworld/simulation.hpp"
+#include "swarm/simworld/writer_liveliness.hpp"
 
 namespace swarm::truthlog {
 class TruthLogWriter;
@@ -81,6 +82,9 @@ class SimworldNode {
   void wait_for_agents();
   void publish_tick_outputs();
   void publish_states();
+  // Lockstep with lockstep.max_real_time_factor: waits until the next tick
+  // is due (heartbeats are drained meanwhile).
+  void pace_lockstep();
   void collect_answers_lockstep();
   void collect_commands_realtime(double wall_now);
   void drain_heartbeats();
@@ -134,17 +138,19 @@ class SimworldNode {
   std::vector<uint32_t> depth_seq_;        // per UAV index
   std::vector<double> last_command_wall_;  // per UAV index, real-time mode
   std::vector<double> rotor_buffer_;
-  // Writer (publication handle) of each agent's heartbeats, and whether DDS
-  // reports it alive. A restarted agent has a new writer while the old one's
-  // reports may still come in, so an agent's writer is alive when any of
-  // its writers is.
-  std::map<dds_instance_handle_t, uint16_t> heartbeat_writer_uav_;
-  std::map<dds_instance_handle_t, bool> heartbeat_writer_alive_;
+  // The agents' heartbeat writers (publication handles) and whether they
+  // count as alive. A restarted agent has a new writer while the old one's
+  // reports may still come in, so an agent is alive when any of its writers
+  // is.
+  WriterLiveliness heartbeat_writers_;
+  // Losses DDS counted but did not name, as last logged.
+  uint32_t logged_unnamed_losses_ = 0;
   // The current tick's sim/clock sample, republished unchanged while
   // simworld waits for answers (lockstep.keepalive_period_s).
   swarm_msgs_Clock clock_sample_{};
   swarm_msgs_TrajectoryMark clock_marks_[swarm_msgs_MAX_UAVS] = {};
   double last_clock_wall_ = 0.0;
+  double last_tick_wall_ = 0.0;  // when the previous tick was published (lockstep pacing)
 };
 
 }  // namespace swarm::simworld

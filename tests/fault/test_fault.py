@@ -82,6 +82,13 @@ REFORM_MAX_S = 8.0     # s simulated from the loss
 # 2 m/s (up to ~15 m behind: ~15 s), plus settling.
 REJOIN_DEV_M = 0.5
 REJOIN_MAX_S = 25.0
+# restart_agent paces lockstep at real time (simworld --max-rtf): a restart
+# is a wall-time event (the new process starts and plans the mission: ~0.7 s
+# CPU, several s wall on a loaded 2-core machine), and unpaced lockstep
+# running at ~4x real time would let the swarm fly 30 s or more of its
+# 60 s route meanwhile, as a real swarm does not. Pacing changes when ticks
+# are published, not what is simulated.
+RESTART_MAX_RTF = 1.0
 # m: largest formation deviation of the survivors after a loss. A survivor
 # whose slot path crosses the failed UAV's body detours around it by up to
 # the planner's avoidance distance D_r (1.5 m, config/planner); the planner
@@ -219,7 +226,8 @@ def main():
     if args.case == "realtime_central":
         realtime_central(args, run_dir, survivors, delay_s)
         return
-    launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS)
+    extra = ("--max-rtf", str(RESTART_MAX_RTF)) if args.case == "restart_agent" else ()
+    launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS, extra)
     output = ""
     restarted_gs = None
     restarted_agent = None
@@ -298,6 +306,11 @@ def main():
 
     # 2. Detection: simworld's declaration (wall) and every survivor's view (sim tick).
     sim_lines = log_lines(run_dir, "simworld")
+    if args.case == "restart_agent":
+        m = re.search(r"([0-9.]+) s simulated in ([0-9.]+) s wall", "\n".join(sim_lines))
+        assert m, "simworld printed no run summary"
+        assert float(m.group(1)) <= RESTART_MAX_RTF * float(m.group(2)) * 1.01, \
+            f"lockstep ran faster than --max-rtf {RESTART_MAX_RTF}: {m.group(0)}"
     declared = {}
     for v in victims:
         line = next((l for l in sim_lines if f"agent {v} declared failed" in l), None)

@@ -5,6 +5,9 @@
 #include <cstdlib>
 #include <limits>
 #include <memory>
+#include <optional>
+
+#include "swarm/dds/status_listener.hpp"
 
 namespace swarm::monitor {
 namespace {
@@ -196,12 +199,15 @@ void ReaderStatusListener::on_liveliness_changed(dds_entity_t reader,
                                                  void* self) {
   auto* me = static_cast<ReaderStatusListener*>(self);
   // A writer that regained liveliness raises alive_count; one that lost it
-  // (lease expired) or went away lowers it.
-  const bool alive = status.alive_count_change > 0;
-  const bool changed = status.alive_count_change != 0 || status.not_alive_count_change != 0;
-  if (!changed) return;
+  // (lease expired) or went away lowers it. A merged report (several
+  // writers, dds/status_listener.hpp) names only one writer and says
+  // nothing sure about it: skipped, the heartbeat age rule still applies.
+  const dds::LivelinessReport report{status.last_publication_handle, status.alive_count_change,
+                                     status.not_alive_count_change, status.alive_count};
+  const std::optional<bool> alive = report.alive();
+  if (!alive) return;
   std::lock_guard<std::mutex> lock(me->mutex_);
-  me->liveliness_.push_back({reader, {status.last_publication_handle, alive}});
+  me->liveliness_.push_back({reader, {status.last_publication_handle, *alive}});
 }
 
 void ReaderStatusListener::on_deadline_missed(dds_entity_t reader,

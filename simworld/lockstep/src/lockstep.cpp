@@ -10,6 +10,7 @@ void LockstepParams::load(const ConfigNode& node) {
   node.read("keepalive_period_s", keepalive_period_s, Bounds<double>{0.01, 0.25});
   node.read("startup_timeout_s", startup_timeout_s, Bounds<double>{0.1, 3600.0});
   node.read("readmit_failed", readmit_failed);
+  node.read("max_real_time_factor", max_real_time_factor, Bounds<double>{0.0, 1000.0});
   node.reject_unknown_keys();
   validate();
 }

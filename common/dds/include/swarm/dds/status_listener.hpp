@@ -5,12 +5,21 @@
 // A liveliness change names the writer (publication handle): map it to a UAV
 // through the publication_handle of that writer's samples. A missed deadline
 // names the instance: map it through the samples' instance_handle.
+//
+// Cyclone merges status changes raised while the previous ones wait to be
+// reported: one call can then carry the changes of several writers (two
+// agents killed together lose their leases in the same instant) but names
+// only the last of them. A report therefore keeps the counts: alive() says
+// which way the named writer went only when the counts describe one writer,
+// and alive_total lets the reader find the losses that were not named.
 #pragma once
 
 #include <dds/dds.h>
 
+#include <cstdint>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <vector>
 
 #include "swarm/dds/error.hpp"
@@ -18,8 +27,21 @@
 namespace swarm::dds {
 
 struct LivelinessReport {
-  dds_instance_handle_t writer = 0;  // publication handle
-  bool alive = false;                // regained (true) or lost (false)
+  dds_instance_handle_t writer = 0;  // publication handle of the last writer that changed
+  int32_t alive_change = 0;          // change of the reader's alive writer count
+  int32_t not_alive_change = 0;      // change of its not-alive writer count
+  uint32_t alive_total = 0;          // alive writers after the change
+
+  // true: the named writer regained (or first asserted) liveliness; false:
+  // it lost it, or went away alive. nullopt: the counts do not describe a
+  // single writer's change (merged reports), so the direction of the named
+  // one is unknown.
+  std::optional<bool> alive() const {
+    if (alive_change == 1 && (not_alive_change == 0 || not_alive_change == -1)) return true;
+    if (alive_change == -1 && (not_alive_change == 0 || not_alive_change == 1)) return false;
+    if (alive_change == 0 && not_alive_change == -1) return false;  // a lost writer went away
+    return std::nullopt;
+  }
 };
 
 struct DeadlineReport {
@@ -63,7 +85,8 @@ class StatusListener {
     if (status.alive_count_change == 0 && status.not_alive_count_change == 0) return;
     auto* me = static_cast<StatusListener*>(self);
     std::lock_guard<std::mutex> lock(me->mutex_);
-    me->liveliness_.push_back({status.last_publication_handle, status.alive_count_change > 0});
+    me->liveliness_.push_back({status.last_publication_handle, status.alive_count_change,
+                               status.not_alive_count_change, status.alive_count});
   }
   static void on_deadline(dds_entity_t, const dds_requested_deadline_missed_status_t status,
                           void* self) {

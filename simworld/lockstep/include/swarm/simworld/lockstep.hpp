@@ -53,6 +53,12 @@ struct LockstepParams {
   // Readmit a failed agent that asks to rejoin (a restarted or continued
   // process) once its body is down; false: a failed agent stays out.
   bool readmit_failed = true;
+  // Simulated seconds per wall second at most (0: no limit, as fast as the
+  // agents answer). A limit does not change what is simulated, only how
+  // fast: each tick is published no sooner than one tick period / limit
+  // after the previous one. It keeps wall-time events (a process restart,
+  // an operator watching) at their real length in simulated time.
+  double max_real_time_factor = 0.0;
 
   void load(const ConfigNode& node);
   // Cross-field checks; throws ConfigError naming the keys.
