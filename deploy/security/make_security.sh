@@ -13,19 +13,21 @@
 #                       it to CYCLONEDDS_URI after the network configuration:
 #                       CYCLONEDDS_URI=file://net.xml,file://OUT/config/agent3.xml
 #
-# Grants (topic names as in DESIGN.md):
+# Grants (topic names as in DESIGN.md). The per-UAV topics swarm/* and
+# sim/actuators live in one partition per UAV ("uav3", common/dds topics.hpp);
+# their readers subscribe to "uav*"; everything else is in the default
+# partition:
 #   groundstation  publish gs/mission gs/command; subscribe everything
-#   agentN         publish swarm/* sim/actuators; subscribe swarm/* sim/* gs/*
+#   agentN         publish swarm/* sim/actuators in partition uavN only;
+#                  subscribe swarm/* (uav*), sim/* gs/*
 #   simworld       publish sim/clock sim/state sim/depth sim/events;
-#                  subscribe sim/actuators swarm/heartbeat gs/command
+#                  subscribe sim/actuators swarm/heartbeat (uav*), gs/command
 #   monitor        subscribe everything, publish nothing (swarm-monitor)
 #   perf           everything, any partition, but only on the ddsperf
 #                  domain (229)
-# What is not enforced: an agent's grant cannot be bound to its own UAV id.
-# Permissions restrict topics and partitions, not key values, and the nodes
-# write every UAV in the default partition; binding would need each agent to
-# publish in a partition named after its id (e.g. "uav3") and the grant to
-# name that partition.
+# This binds an agent's identity to its UAV id: agent 3's credentials can
+# create writers of swarm/* only in partition uav3, and every reader drops a
+# sample whose uav_id is not its writer's partition's UAV.
 #
 # Usage: deploy/security/make_security.sh [--agents N] [--out DIR] [--days D]
 set -euo pipefail
@@ -124,15 +126,21 @@ topics_xml() {  # topics_xml TOPIC... -> <topics> element
   for t in "$@"; do s+="<topic>$t</topic>"; done
   echo "$s</topics>"
 }
-# grant NAME "PUBLISH TOPICS" "SUBSCRIBE TOPICS" [DOMAIN [PARTITION]]: without
-# a partition, only the default partition (the one the nodes use) is allowed.
-grant() {
+# rule publish|subscribe "TOPICS" [PARTITION]: one publish or subscribe rule;
+# without a partition it allows only the default partition.
+rule() {
   local -  # the topic lists hold '*' patterns: no pathname expansion here
   set -f
-  local name="$1" pub="$2" sub="$3" domains="<id_range><min>0</min><max>$max_domain_id</max></id_range>"
-  [ -n "${4:-}" ] && domains="<id>$4</id>"
   local partitions=""
-  [ -n "${5:-}" ] && partitions="<partitions><partition>$5</partition></partitions>"
+  [ -n "${3:-}" ] && partitions="<partitions><partition>$3</partition></partitions>"
+  # shellcheck disable=SC2086  # topic lists are word lists on purpose
+  echo "        <$1>$(topics_xml $2)$partitions</$1>"
+}
+# grant NAME [DOMAIN] < RULES: one grant, default DENY, with the rules read
+# from standard input (lines from rule()).
+grant() {
+  local name="$1" domains="<id_range><min>0</min><max>$max_domain_id</max></id_range>"
+  [ -n "${2:-}" ] && domains="<id>$2</id>"
   local subject
   subject="$(openssl x509 -noout -subject -nameopt RFC2253 -in "$out/identities/${name}_cert.pem" | sed 's/^subject=//')"
   echo "    <grant name=\"${name}_grant\">"
@@ -140,25 +148,29 @@ grant() {
   echo "      <validity><not_before>$not_before</not_before><not_after>$not_after</not_after></validity>"
   echo "      <allow_rule>"
   echo "        <domains>$domains</domains>"
-  # shellcheck disable=SC2086  # topic lists are word lists on purpose
-  [ -n "$pub" ] && echo "        <publish>$(topics_xml $pub)$partitions</publish>"
-  # shellcheck disable=SC2086
-  [ -n "$sub" ] && echo "        <subscribe>$(topics_xml $sub)$partitions</subscribe>"
+  cat
   echo "      </allow_rule>"
   echo "      <default>DENY</default>"
   echo "    </grant>"
 }
+all_uavs="uav*"  # the readers' partition of the per-UAV topics
 {
   echo '<?xml version="1.0" encoding="UTF-8"?>'
   echo '<dds xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"'
   echo '     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170801/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
-  grant groundstation "gs/mission gs/command" "*"
-  grant simworld "sim/clock sim/state sim/depth sim/events" "sim/actuators swarm/heartbeat gs/command"
-  grant monitor "" "*"
-  grant perf "*" "*" "$perf_domain_id" "*"  # ddsperf uses a partition of its own
+  grant groundstation < <(rule publish "gs/mission gs/command"; rule subscribe "*"
+                          rule subscribe "swarm/* sim/actuators" "$all_uavs")
+  grant simworld < <(rule publish "sim/clock sim/state sim/depth sim/events"
+                     rule subscribe "gs/command"
+                     rule subscribe "sim/actuators swarm/heartbeat" "$all_uavs")
+  grant monitor < <(rule subscribe "*"; rule subscribe "swarm/* sim/actuators" "$all_uavs")
+  # ddsperf uses a partition of its own.
+  grant perf "$perf_domain_id" < <(rule publish "*" "*"; rule subscribe "*" "*")
   for id in $(seq 1 "$agents"); do
-    grant "agent$id" "swarm/* sim/actuators" "swarm/* sim/* gs/*"
+    grant "agent$id" < <(rule publish "swarm/* sim/actuators" "uav$id"
+                         rule subscribe "sim/* gs/*"
+                         rule subscribe "swarm/*" "$all_uavs")
   done
   echo '  </permissions>'
   echo '</dds>'

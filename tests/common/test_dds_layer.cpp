@@ -19,8 +19,20 @@ constexpr uint32_t kDomainRoundTrip = 111;
 constexpr uint32_t kDomainKeyed = 112;
 constexpr uint32_t kDomainLateJoiner = 113;
 constexpr uint32_t kDomainReject = 114;
+constexpr uint32_t kDomainUavBinding = 115;
 
 swarm_msgs_Quat unit_quat() { return {0.5, 0.5, 0.5, 0.5}; }
+
+// The writer a node would use for `sample`: per-UAV topics in its UAV's
+// partition.
+template <class T>
+Writer<T> writer_for(const Participant& p, const Topic<T>& topic, const T& sample) {
+  if constexpr (TopicTraits<T>::kPerUav) {
+    return Writer<T>(p, topic, ForUav{sample.uav_id});
+  } else {
+    return Writer<T>(p, topic);
+  }
+}
 
 // Writes `sample` and returns what a reader of the same topic received.
 template <class T, class Check>
@@ -28,15 +40,16 @@ void round_trip(const T& sample, Check&& check) {
   Participant p(kDomainRoundTrip);
   Topic<T> topic(p);
   Reader<T> reader(p, topic, SampleLimits{});
-  Writer<T> writer(p, topic);
+  Writer<T> writer = writer_for(p, topic, sample);
   ASSERT_TRUE(wait_matched(writer)) << TopicTraits<T>::kName;
   // Best-effort topics may drop the very first sample during matching on a
   // busy machine: write until one arrives (bounded by the timeout).
   int got = 0;
   for (int attempt = 0; attempt < 50 && got == 0; ++attempt) {
     ASSERT_EQ(writer.write(sample), DDS_RETCODE_OK);
-    got = take_until(p, reader, 1, [&](const T& s, const dds_sample_info_t&) { check(s); },
-                     std::chrono::milliseconds(200));
+    got = take_until(
+        p, reader, 1, [&](const T& s, const dds_sample_info_t&) { check(s); },
+        std::chrono::milliseconds(200));
   }
   EXPECT_GE(got, 1) << TopicTraits<T>::kName;
   EXPECT_EQ(reader.rejects().total(), 0u);
@@ -62,7 +75,8 @@ TEST(DdsRoundTrip, TrajectoryWithBoundedSequence) {
   t.start_time = 3.0;
   t.knot_interval = 0.25;
   t.degree = 3;
-  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()), cps.data(), false};
+  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()),
+                      cps.data(), false};
   round_trip(t, [&](const swarm_msgs_Trajectory& r) {
     EXPECT_EQ(r.seq, 7u);
     ASSERT_EQ(r.control_points._length, cps.size());
@@ -82,7 +96,8 @@ TEST(DdsRoundTrip, Heartbeat) {
 }
 
 TEST(DdsRoundTrip, MissionAndCommand) {
-  std::vector<swarm_msgs_Waypoint> wps = {{0, {0, 0, 0}, 0, 0, 100, 0}, {5, {10, 0, 2}, 6, 5, 20, 3}};
+  std::vector<swarm_msgs_Waypoint> wps = {{0, {0, 0, 0}, 0, 0, 100, 0},
+                                          {5, {10, 0, 2}, 6, 5, 20, 3}};
   std::vector<swarm_msgs_FormationSlot> slots = {{1, {0, 0, 0}}, {2, {2, 2, 0}}};
   swarm_msgs_Mission m{};
   m.mission_id = 9;
@@ -142,7 +157,8 @@ TEST(DdsRoundTrip, SimTopics) {
   d.cx = 80;
   d.cy = 60;
   d.camera_orientation = unit_quat();
-  d.depth_mm = {static_cast<uint32_t>(depth.size()), static_cast<uint32_t>(depth.size()), depth.data(), false};
+  d.depth_mm = {static_cast<uint32_t>(depth.size()), static_cast<uint32_t>(depth.size()),
+                depth.data(), false};
   round_trip(d, [&](const swarm_msgs_DepthImage& r) {
     ASSERT_EQ(r.depth_mm._length, depth.size());
     EXPECT_EQ(r.depth_mm._buffer[12345], depth[12345]);
@@ -174,12 +190,14 @@ TEST(DdsKeyed, KeepLastOnePerUavInstance) {
   Participant p(kDomainKeyed);
   Topic<swarm_msgs_Heartbeat> topic(p);
   Reader<swarm_msgs_Heartbeat> reader(p, topic, SampleLimits{});
-  Writer<swarm_msgs_Heartbeat> writer(p, topic);
-  ASSERT_TRUE(wait_matched(writer));
+  std::vector<Writer<swarm_msgs_Heartbeat>> writers;  // one per UAV, as the agents
+  for (uint16_t id = 1; id <= 3; ++id) writers.emplace_back(p, topic, ForUav{id});
+  for (const auto& w : writers) ASSERT_TRUE(wait_matched(w));
+  const Writer<swarm_msgs_Heartbeat>& writer = writers[0];
   for (uint16_t id = 1; id <= 3; ++id) {
     for (uint32_t seq = 1; seq <= 5; ++seq) {
       swarm_msgs_Heartbeat h{id, seq, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
-      ASSERT_EQ(writer.write(h), DDS_RETCODE_OK);
+      ASSERT_EQ(writers[id - 1].write(h), DDS_RETCODE_OK);
     }
   }
   // Reliable delivery of 15 samples, of which the reader keeps the newest
@@ -243,7 +261,7 @@ TEST(DdsValidation, ReaderDropsAndCountsInvalidSamples) {
   SampleLimits limits;
   limits.max_uav_id = 5;
   Reader<swarm_msgs_Odometry> reader(p, topic, QosProfile::kTrajectory /* reliable */, limits);
-  Writer<swarm_msgs_Odometry> writer(p, topic, QosProfile::kTrajectory);
+  Writer<swarm_msgs_Odometry> writer(p, topic, ForUav{1}, QosProfile::kTrajectory);
   ASSERT_TRUE(wait_matched(writer));
   swarm_msgs_Odometry good{1, 1.0, {1, 2, 3}, {0, 0, 0}, unit_quat(), {0, 0, 0}};
   swarm_msgs_Odometry nan_pos = good;
@@ -263,6 +281,59 @@ TEST(DdsValidation, ReaderDropsAndCountsInvalidSamples) {
   EXPECT_EQ(delivered, std::vector<uint16_t>{1});
   EXPECT_EQ(reader.rejects().total(), 2u);
   EXPECT_EQ(reader.rejects().count("swarm/odometry"), 2u);
+}
+
+TEST(DdsUavBinding, PartitionNames) {
+  EXPECT_EQ(uav_partition(3), "uav3");
+  EXPECT_EQ(parse_uav_partition("uav3"), 3);
+  EXPECT_EQ(parse_uav_partition("uav65535"), 65535);
+  for (const char* bad : {"uav", "uav0", "uav03", "uav65536", "uav3x", "uav*", "UAV3", "", "x3"}) {
+    EXPECT_EQ(parse_uav_partition(bad), std::nullopt) << bad;
+  }
+}
+
+TEST(DdsUavBinding, ReaderDropsASampleForAnotherUavThanItsWriters) {
+  // The agent of UAV 3 in one participant, a reader in another (as two
+  // processes): its own samples pass, one claiming UAV 4 is dropped.
+  Participant agent(kDomainUavBinding);
+  Topic<swarm_msgs_Heartbeat> agent_topic(agent);
+  Writer<swarm_msgs_Heartbeat> writer(agent, agent_topic, ForUav{3});
+  Participant peer(kDomainUavBinding);
+  Topic<swarm_msgs_Heartbeat> topic(peer);
+  Reader<swarm_msgs_Heartbeat> reader(peer, topic, SampleLimits{});
+  ASSERT_TRUE(wait_matched(writer));
+  const swarm_msgs_Heartbeat own{3, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  const swarm_msgs_Heartbeat other{4, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  ASSERT_EQ(writer.write(other), DDS_RETCODE_OK);  // another instance: both kept
+  ASSERT_EQ(writer.write(own), DDS_RETCODE_OK);
+  std::vector<uint16_t> delivered;
+  take_until(peer, reader, 1, [&](const swarm_msgs_Heartbeat& h, const dds_sample_info_t&) {
+    delivered.push_back(h.uav_id);
+  });
+  EXPECT_EQ(delivered, std::vector<uint16_t>{3});
+  EXPECT_EQ(reader.rejects().count("swarm/heartbeat"), 1u);
+  EXPECT_NE(reader.rejects().last_reason().find("uav_id 4 from the writer of UAV 3"),
+            std::string::npos)
+      << reader.rejects().last_reason();
+}
+
+TEST(DdsUavBinding, WritersOutsideTheUavPartitionsAreNotMatched) {
+  Participant p(kDomainUavBinding);
+  Topic<swarm_msgs_Odometry> topic(p);
+  Reader<swarm_msgs_Odometry> reader(p, topic, SampleLimits{});
+  // A writer in the default partition, as a participant that does not use
+  // this DDS layer would create.
+  QosPtr qos = make_qos(QosProfile::kOdometry);
+  const dds_entity_t raw = dds_create_writer(p.handle(), topic.handle(), qos.get(), nullptr);
+  ASSERT_GT(raw, 0);
+  Writer<swarm_msgs_Odometry> bound(p, topic, ForUav{2});
+  ASSERT_TRUE(wait_matched(bound));
+  dds_publication_matched_status_t st{};
+  ASSERT_EQ(dds_get_publication_matched_status(raw, &st), DDS_RETCODE_OK);
+  EXPECT_EQ(st.current_count, 0u);
+  dds_subscription_matched_status_t rs{};
+  ASSERT_EQ(dds_get_subscription_matched_status(reader.handle(), &rs), DDS_RETCODE_OK);
+  EXPECT_EQ(rs.current_count, 1u);  // the bound writer only
 }
 
 // QoS profiles: what DESIGN.md's table says, read back from the QoS objects.
@@ -305,19 +376,31 @@ TEST_P(QosProfiles, MatchDesign) {
 
 INSTANTIATE_TEST_SUITE_P(
     Design, QosProfiles,
-    ::testing::Values(
-        QosExpectation{QosProfile::kOdometry, DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kTrajectory, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, kTrajectoryDepth},
-        QosExpectation{QosProfile::kHeartbeat, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kMission, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kCommand, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_TRANSIENT_LOCAL, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kClock, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kSimStateLockstep, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kSimStateRealtime, DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kDepth, DDS_RELIABILITY_BEST_EFFORT, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kDepthLockstep, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kActuators, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
-        QosExpectation{QosProfile::kEvents, DDS_RELIABILITY_RELIABLE, DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_ALL, 0}),
+    ::testing::Values(QosExpectation{QosProfile::kOdometry, DDS_RELIABILITY_BEST_EFFORT,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kTrajectory, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST,
+                                     kTrajectoryDepth},
+                      QosExpectation{QosProfile::kHeartbeat, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kMission, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_TRANSIENT_LOCAL, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kCommand, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_TRANSIENT_LOCAL, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kClock, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kSimStateLockstep, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kSimStateRealtime, DDS_RELIABILITY_BEST_EFFORT,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kDepth, DDS_RELIABILITY_BEST_EFFORT,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kDepthLockstep, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kActuators, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
+                      QosExpectation{QosProfile::kEvents, DDS_RELIABILITY_RELIABLE,
+                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_ALL, 0}),
     [](const ::testing::TestParamInfo<QosExpectation>& info) {
       std::string n = to_string(info.param.profile);
       for (char& ch : n) ch = ch == '-' ? '_' : ch;

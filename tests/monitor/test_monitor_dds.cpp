@@ -63,14 +63,15 @@ class MonitorDds : public ::testing::Test {
         heartbeat_topic_(swarm_),
         odometry_topic_(swarm_),
         mission_topic_(swarm_),
-        heartbeat_writer_(swarm_, heartbeat_topic_),
-        odometry_writer_(swarm_, odometry_topic_),
-        weak_heartbeat_writer_(swarm_, heartbeat_topic_, dds::QosProfile::kHeartbeat,
-                               dds::HeartbeatTiming{5.0, 5.0}),
+        heartbeat_writer_(swarm_, heartbeat_topic_, dds::ForUav{1}),
+        odometry_writer_(swarm_, odometry_topic_, dds::ForUav{1}),
+        odometry2_writer_(swarm_, odometry_topic_, dds::ForUav{2}),
+        weak_heartbeat_writer_(swarm_, heartbeat_topic_, dds::ForUav{3},
+                               dds::QosProfile::kHeartbeat, dds::HeartbeatTiming{5.0, 5.0}),
         mission_writer_(swarm_, mission_topic_) {
     second_.emplace(kDomain);
     second_topic_.emplace(*second_);
-    second_writer_.emplace(*second_, *second_topic_);
+    second_writer_.emplace(*second_, *second_topic_, dds::ForUav{2});
   }
 
   static MonitorParams params() {
@@ -105,7 +106,7 @@ class MonitorDds : public ::testing::Test {
     while (node_.now_s() < end) {
       const double stamp = 0.02 * k;
       odometry_writer_.write(odometry(1, stamp, 1.0));
-      odometry_writer_.write(odometry(2, stamp, 3.0));
+      odometry2_writer_.write(odometry(2, stamp, 3.0));
       if (k % 10 == 0) {
         const uint32_t seq = static_cast<uint32_t>(++heartbeats_);
         heartbeat_writer_.write(heartbeat(1, seq));
@@ -124,7 +125,8 @@ class MonitorDds : public ::testing::Test {
   dds::Topic<swarm_msgs_Odometry> odometry_topic_;
   dds::Topic<swarm_msgs_Mission> mission_topic_;
   dds::Writer<swarm_msgs_Heartbeat> heartbeat_writer_;
-  dds::Writer<swarm_msgs_Odometry> odometry_writer_;
+  dds::Writer<swarm_msgs_Odometry> odometry_writer_;   // UAV 1's; also sends the invalid samples
+  dds::Writer<swarm_msgs_Odometry> odometry2_writer_;  // UAV 2's
   dds::Writer<swarm_msgs_Heartbeat> weak_heartbeat_writer_;
   dds::Writer<swarm_msgs_Mission> mission_writer_;
   std::optional<dds::Participant> second_;

@@ -1,5 +1,5 @@
 // swarm-security-probe: a stand-in for a rogue or a legitimate participant in
-// the DDS Security tests (tests/net/test_security.py). Its DDS configuration
+// the DDS Security tests (tests/net/test_secure_access.py). Its DDS configuration
 // (with or without a <Security> section, and whose identity) comes from
 // CYCLONEDDS_URI like every node's.
 //
@@ -7,8 +7,13 @@
 //            well-formed samples (the nodes' validation would drop malformed
 //            ones, which would prove nothing about security) tagged with
 //            --mission-id, every --period-s for --duration-s.
-//   listen:  reads gs/mission and gs/command for --duration-s and counts the
-//            valid samples per mission id.
+//   heartbeat: writes swarm/heartbeat samples with uav_id --uav-id from a
+//            writer in the partition of UAV --partition-uav (DESIGN: an agent
+//            writes only its own UAV's, in its own partition).
+//   listen:  reads gs/mission, gs/command and swarm/heartbeat for
+//            --duration-s and counts the samples that pass the nodes'
+//            checks per mission id and per UAV id, and the heartbeats the
+//            reader dropped.
 //
 // Both print one line "probe <mode> key=value ..." that the test parses.
 #include <dds/dds.h>
@@ -50,11 +55,12 @@ struct PublishResult {
   int max_matched_readers = 0;
 };
 
-template <class T>
+template <class T, class... Uav>
 std::optional<dds::Writer<T>> try_writer(const dds::Participant& participant,
-                                         const dds::Topic<T>& topic, std::string& status) {
+                                         const dds::Topic<T>& topic, std::string& status,
+                                         Uav... uav) {
   try {
-    dds::Writer<T> writer(participant, topic);
+    dds::Writer<T> writer(participant, topic, uav...);
     status = "created";
     return writer;
   } catch (const dds::DdsError& e) {
@@ -115,9 +121,39 @@ PublishResult publish(uint32_t domain_id, uint32_t mission_id, double duration_s
   return result;
 }
 
+struct HeartbeatResult {
+  std::string writer = "not tried";
+  int written = 0;
+  int max_matched_readers = 0;
+};
+
+HeartbeatResult publish_heartbeats(uint32_t domain_id, uint16_t uav_id, uint16_t partition_uav,
+                                   double duration_s, double period_s) {
+  HeartbeatResult result;
+  dds::Participant participant(domain_id);
+  dds::Topic<swarm_msgs_Heartbeat> topic(participant);
+  auto writer = try_writer(participant, topic, result.writer, dds::ForUav{partition_uav});
+  swarm_msgs_Heartbeat hb{};
+  hb.uav_id = uav_id;
+  hb.state = swarm_msgs_AGENT_READY;
+  const auto end = Clock::now() + std::chrono::duration<double>(duration_s);
+  const auto period = std::chrono::duration<double>(period_s);
+  while (Clock::now() < end) {
+    ++hb.seq;
+    hb.stamp = hb.seq * period_s;
+    if (writer && writer->write(hb) == DDS_RETCODE_OK) ++result.written;
+    if (writer)
+      result.max_matched_readers = std::max(result.max_matched_readers, writer->matched_readers());
+    std::this_thread::sleep_for(period);
+  }
+  return result;
+}
+
 struct ListenResult {
   std::map<uint32_t, int> missions;  // mission id -> samples
   std::map<uint32_t, int> commands;
+  std::map<uint32_t, int> heartbeats;  // UAV id -> samples
+  uint64_t heartbeat_rejects = 0;
 };
 
 ListenResult listen(uint32_t domain_id, double duration_s) {
@@ -127,9 +163,12 @@ ListenResult listen(uint32_t domain_id, double duration_s) {
   dds::Topic<swarm_msgs_Command> command_topic(participant);
   dds::Reader<swarm_msgs_Mission> missions(participant, mission_topic, dds::SampleLimits{});
   dds::Reader<swarm_msgs_Command> commands(participant, command_topic, dds::SampleLimits{});
+  dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic(participant);
+  dds::Reader<swarm_msgs_Heartbeat> heartbeats(participant, heartbeat_topic, dds::SampleLimits{});
   dds::WaitSet waitset(participant);
   waitset.attach(missions);
   waitset.attach(commands);
+  waitset.attach(heartbeats);
   const auto end = Clock::now() + std::chrono::duration<double>(duration_s);
   constexpr auto kWaitSlice = std::chrono::milliseconds(100);
   while (Clock::now() < end) {
@@ -140,7 +179,11 @@ ListenResult listen(uint32_t domain_id, double duration_s) {
     commands.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
       ++result.commands[c.mission_id];
     });
+    heartbeats.take([&](const swarm_msgs_Heartbeat& h, const dds_sample_info_t&) {
+      ++result.heartbeats[h.uav_id];
+    });
   }
+  result.heartbeat_rejects = heartbeats.rejects().total();
   return result;
 }
 
@@ -156,7 +199,8 @@ std::string counts(const std::map<uint32_t, int>& by_id) {
 
 int main(int argc, char** argv) {
   using namespace swarm::net_probe;
-  CLI::App app{"DDS Security probe: publishes or listens on gs/mission and gs/command."};
+  CLI::App app{
+      "DDS Security probe: publishes or listens on gs/mission, gs/command, swarm/heartbeat."};
   app.require_subcommand(1);
   uint32_t domain_id = 0;
   double duration_s = 5.0;
@@ -170,7 +214,17 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::Range(1, 1000000));
   pub->add_option("--period-s", period_s, "Time between writes (s)")->check(CLI::Range(0.01, 10.0));
-  app.add_subcommand("listen", "Count received missions and commands per mission id");
+  auto* hb = app.add_subcommand("heartbeat", "Write swarm/heartbeat samples");
+  uint16_t uav_id = 1;
+  uint16_t partition_uav = 1;
+  hb->add_option("--uav-id", uav_id, "UAV id the samples carry")
+      ->required()
+      ->check(CLI::Range(1, 64));
+  hb->add_option("--partition-uav", partition_uav, "UAV whose partition the writer publishes in")
+      ->required()
+      ->check(CLI::Range(1, 64));
+  hb->add_option("--period-s", period_s, "Time between writes (s)")->check(CLI::Range(0.01, 10.0));
+  app.add_subcommand("listen", "Count received missions, commands and heartbeats");
   CLI11_PARSE(app, argc, argv);
 
   try {
@@ -181,10 +235,19 @@ int main(int argc, char** argv) {
           "matched_readers_max=%d\n",
           mission_id, r.mission_writer.c_str(), r.command_writer.c_str(), r.written,
           r.max_matched_readers);
+    } else if (hb->parsed()) {
+      const HeartbeatResult r =
+          publish_heartbeats(domain_id, uav_id, partition_uav, duration_s, period_s);
+      std::printf(
+          "probe heartbeat uav_id=%u partition=%s writer=%s written=%d matched_readers_max=%d\n",
+          uav_id, swarm::dds::uav_partition(partition_uav).c_str(), r.writer.c_str(), r.written,
+          r.max_matched_readers);
     } else {
       const ListenResult r = listen(domain_id, duration_s);
-      std::printf("probe listen missions=%s commands=%s\n", counts(r.missions).c_str(),
-                  counts(r.commands).c_str());
+      std::printf("probe listen missions=%s commands=%s heartbeats=%s heartbeat_rejects=%llu\n",
+                  counts(r.missions).c_str(), counts(r.commands).c_str(),
+                  counts(r.heartbeats).c_str(),
+                  static_cast<unsigned long long>(r.heartbeat_rejects));
     }
   } catch (const swarm::dds::DdsError& e) {
     // Start-up failure (e.g. the participant is refused by authentication).

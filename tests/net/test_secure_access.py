@@ -15,6 +15,11 @@ the same time on one domain:
     (against the real permissions CA) can keep it out,
   - and a listener without security, which must not see the ground station's
     samples either.
+Three more publishers with agent1's identity write swarm/heartbeat: as UAV 1
+in its own partition uav1 (the positive control), as UAV 2 from partition
+uav1 (access control lets the writer in; every reader drops the samples:
+their uav_id is not the writer's partition's UAV), and as UAV 2 in partition
+uav2 (access control refuses the writer: agent1 is granted uav1 only).
 Every publisher sends well-formed missions and ABORT commands, so the only
 thing that can keep them from the listener is DDS Security."""
 import argparse
@@ -132,12 +137,21 @@ def main():
     plain = start(args.probe, publish(PLAIN_ID), sec, None, args.domain_id, log("publisher-plain"))
     agent = start(args.probe, publish(AGENT_ID), sec, "agent1", args.domain_id, log("publisher-agent1"))
     forged = start(args.probe, publish(FORGED_ID), sec, forged_config, args.domain_id, log("publisher-forged"))
+    heartbeat = lambda uav, partition: ["--duration-s", str(PUBLISH_S), "heartbeat", "--uav-id", str(uav),
+                                        "--partition-uav", str(partition)]
+    hb_own = start(args.probe, heartbeat(1, 1), sec, "agent1", args.domain_id, log("heartbeat-agent1-as-1"))
+    hb_claim = start(args.probe, heartbeat(2, 1), sec, "agent1", args.domain_id, log("heartbeat-agent1-as-2"))
+    hb_other = start(args.probe, heartbeat(2, 2), sec, "agent1", args.domain_id,
+                     log("heartbeat-agent1-in-uav2"))
 
     timeout_s = LISTEN_S + 30
     r_gs = result(gs, "publisher groundstation", timeout_s)
     r_plain = result(plain, "publisher without credentials", timeout_s)
     r_agent = result(agent, "publisher with agent1's credentials", timeout_s)
     r_forged = result(forged, "publisher with agent1's identity and forged permissions", timeout_s)
+    r_hb_own = result(hb_own, "agent1's heartbeats as UAV 1 (partition uav1)", timeout_s)
+    r_hb_claim = result(hb_claim, "agent1's heartbeats as UAV 2 (partition uav1)", timeout_s)
+    r_hb_other = result(hb_other, "agent1's heartbeats as UAV 2 (partition uav2)", timeout_s)
     r_listen = result(secure_listener, "listener agent2", timeout_s)
     r_open = result(plain_listener, "listener without credentials", timeout_s)
 
@@ -158,6 +172,15 @@ def main():
     # (so the check above is the remote side's), yet matches no reader.
     assert r_forged["mission_writer"] == "created" and r_forged["command_writer"] == "created", r_forged
     assert int(r_forged["matched_readers_max"]) == 0, r_forged
+    # Identity bound to the UAV id: agent1's own heartbeats arrive; as UAV 2
+    # they are dropped by the reader (partition uav1) or refused by access
+    # control (partition uav2).
+    heartbeats = ids(r_listen["heartbeats"])
+    assert r_hb_own["writer"] == "created" and heartbeats.get(1, 0) > 0, (r_hb_own, r_listen)
+    assert r_hb_claim["writer"] == "created" and int(r_hb_claim["matched_readers_max"]) >= 1, r_hb_claim
+    assert 2 not in heartbeats, f"a heartbeat as UAV 2 from agent1's credentials was accepted: {r_listen}"
+    assert int(r_listen["heartbeat_rejects"]) > 0, f"the listener dropped none of the claims: {r_listen}"
+    assert r_hb_other["writer"].startswith("refused"), r_hb_other
     # The unauthenticated listener sees the unauthenticated publisher (the
     # probe works without security) but nothing from the secure one.
     open_missions = ids(r_open["missions"])

@@ -1,9 +1,38 @@
 #include "swarm/dds/entities.hpp"
 
+#include <charconv>
 #include <cstdlib>
 #include <utility>
 
 namespace swarm::dds {
+
+std::string uav_partition(uint16_t uav_id) { return kUavPartitionPrefix + std::to_string(uav_id); }
+
+std::optional<uint16_t> parse_uav_partition(std::string_view name) {
+  const std::string_view prefix(kUavPartitionPrefix);
+  if (name.substr(0, prefix.size()) != prefix) return std::nullopt;
+  const std::string_view digits = name.substr(prefix.size());
+  if (digits.empty() || digits.front() == '0') return std::nullopt;
+  uint16_t id = 0;
+  const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), id);
+  if (ec != std::errc() || end != digits.data() + digits.size()) return std::nullopt;
+  return id;
+}
+
+std::optional<uint16_t> writer_uav(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* ep = dds_get_matched_publication_data(reader, publication);
+  if (ep == nullptr) return std::nullopt;
+  std::optional<uint16_t> uav;
+  uint32_t n = 0;
+  char** names = nullptr;
+  if (ep->qos != nullptr && dds_qget_partition(ep->qos, &n, &names)) {
+    if (n == 1) uav = parse_uav_partition(names[0]);
+    for (uint32_t i = 0; i < n; ++i) dds_free(names[i]);
+    dds_free(names);
+  }
+  dds_builtintopic_free_endpoint(ep);
+  return uav;
+}
 
 Participant::Participant(uint32_t domain_id, bool allow_default_config) : domain_id_(domain_id) {
   const char* uri = std::getenv("CYCLONEDDS_URI");
@@ -49,7 +78,8 @@ WaitSet::WaitSet(const Participant& participant)
     : handle_(check(dds_create_waitset(participant.handle()), "create waitset")) {}
 
 void WaitSet::attach_entity(dds_entity_t entity) {
-  check(dds_waitset_attach(handle_, entity, static_cast<dds_attach_t>(entity)), "attach to waitset");
+  check(dds_waitset_attach(handle_, entity, static_cast<dds_attach_t>(entity)),
+        "attach to waitset");
 }
 
 int WaitSet::wait(std::chrono::nanoseconds timeout) const {

@@ -10,7 +10,10 @@
 
 #include <chrono>
 #include <cstdint>
+#include <map>
+#include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "swarm/dds/error.hpp"
@@ -41,6 +44,19 @@ class Participant {
   uint32_t domain_id_ = 0;
 };
 
+// The partitions of the per-UAV topics (topics.hpp, kPerUav).
+inline constexpr const char* kUavPartitionPrefix = "uav";
+inline constexpr const char* kAllUavsPartition = "uav*";
+std::string uav_partition(uint16_t uav_id);  // "uav3"
+// The UAV id of a partition name "uavN" (N in 1..65535, no leading zero);
+// nullopt for any other name.
+std::optional<uint16_t> parse_uav_partition(std::string_view name);
+
+// The UAV a writer of a per-UAV topic publishes for.
+struct ForUav {
+  uint16_t id = 0;
+};
+
 // A topic of message type T (see topics.hpp for the names and types).
 template <class T>
 class Topic {
@@ -55,17 +71,26 @@ class Topic {
   dds_entity_t handle_;
 };
 
+// A writer of a topic for the whole swarm (gs/*, sim/* but sim/actuators),
+// or of a per-UAV topic for one UAV (ForUav): in that UAV's partition.
 template <class T>
 class Writer {
  public:
   Writer(const Participant& participant, const Topic<T>& topic, QosProfile profile,
-         const HeartbeatTiming& timing = {}) {
-    QosPtr qos = make_qos(profile, timing);
-    handle_ = check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
-                    std::string("create writer on ") + TopicTraits<T>::kName);
+         const HeartbeatTiming& timing = {}) requires(!TopicTraits<T>::kPerUav) {
+    create(participant, topic, make_qos(profile, timing));
   }
-  Writer(const Participant& participant, const Topic<T>& topic)
+  Writer(const Participant& participant, const Topic<T>& topic) requires(!TopicTraits<T>::kPerUav)
       : Writer(participant, topic, TopicTraits<T>::kDefaultQos) {}
+  Writer(const Participant& participant, const Topic<T>& topic, ForUav uav, QosProfile profile,
+         const HeartbeatTiming& timing = {}) requires(TopicTraits<T>::kPerUav) {
+    QosPtr qos = make_qos(profile, timing);
+    dds_qset_partition1(qos.get(), uav_partition(uav.id).c_str());
+    create(participant, topic, std::move(qos));
+  }
+  Writer(const Participant& participant, const Topic<T>& topic,
+         ForUav uav) requires(TopicTraits<T>::kPerUav)
+      : Writer(participant, topic, uav, TopicTraits<T>::kDefaultQos) {}
 
   // Loop-time call: returns DDS_RETCODE_OK or the failure code, never throws.
   dds_return_t write(const T& sample) const { return dds_write(handle_, &sample); }
@@ -81,12 +106,23 @@ class Writer {
   dds_entity_t handle() const { return handle_; }
 
  private:
+  void create(const Participant& participant, const Topic<T>& topic, QosPtr qos) {
+    handle_ = check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
+                    std::string("create writer on ") + TopicTraits<T>::kName);
+  }
   dds_entity_t handle_ = 0;
 };
 
+// The UAV id a matched writer publishes for: the UAV of its only partition
+// ("uav3" -> 3); nullopt if the reader does not know the writer or it
+// publishes in any other partition set.
+std::optional<uint16_t> writer_uav(dds_entity_t reader, dds_instance_handle_t publication);
+
 // A reader that validates every sample it hands out: samples failing
 // `validate_sample` (topics.hpp, validate.hpp) are counted and dropped, never
-// passed to the application.
+// passed to the application. A reader of a per-UAV topic subscribes to every
+// UAV's partition and also drops a sample whose uav_id is not the UAV its
+// writer publishes for (a participant writing as another UAV).
 template <class T>
 class Reader {
  public:
@@ -97,6 +133,7 @@ class Reader {
          SampleLimits limits, const HeartbeatTiming& timing = {})
       : limits_(std::move(limits)) {
     QosPtr qos = make_qos(profile, timing);
+    if constexpr (TopicTraits<T>::kPerUav) dds_qset_partition1(qos.get(), kAllUavsPartition);
     handle_ = check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr),
                     std::string("create reader on ") + TopicTraits<T>::kName);
   }
@@ -138,6 +175,12 @@ class Reader {
         rejects_.record(TopicTraits<T>::kName, *reason);
         continue;
       }
+      if constexpr (TopicTraits<T>::kPerUav) {
+        if (auto reason = check_writer_uav(sample.uav_id, infos[i].publication_handle)) {
+          rejects_.record(TopicTraits<T>::kName, *reason);
+          continue;
+        }
+      }
       on_sample(sample, infos[i]);
       ++delivered;
     }
@@ -145,9 +188,24 @@ class Reader {
     return rc < 0 ? rc : delivered;
   }
 
+  // nullopt when the sample's uav_id is its writer's UAV, else the reason.
+  std::optional<std::string> check_writer_uav(uint16_t uav_id, dds_instance_handle_t writer) {
+    auto it = writer_uav_.find(writer);
+    if (it == writer_uav_.end()) {
+      const std::optional<uint16_t> uav = writer_uav(handle_, writer);
+      if (!uav)
+        return "uav_id " + std::to_string(uav_id) + " from a writer outside the uavN partitions";
+      it = writer_uav_.emplace(writer, *uav).first;  // a writer's partition never changes here
+    }
+    if (it->second == uav_id) return std::nullopt;
+    return "uav_id " + std::to_string(uav_id) + " from the writer of UAV " +
+           std::to_string(it->second) + " (partition " + uav_partition(it->second) + ")";
+  }
+
   dds_entity_t handle_ = 0;
   SampleLimits limits_;
   RejectCounter rejects_;
+  std::map<dds_instance_handle_t, uint16_t> writer_uav_;  // per-UAV topics
 };
 
 // Wakes a WaitSet from another thread (e.g. the signal handler thread).
