@@ -6,8 +6,9 @@
 #   identities/NAME_{cert,key}.pem   one identity per process: simworld,
 #                       groundstation, monitor, agent1..agentN, perf (ddsperf)
 #   governance.xml/.p7s authentication required, join access control, and
-#                       encryption of discovery, liveliness, RTPS messages and
-#                       data on every topic
+#                       encryption of discovery, liveliness, and the
+#                       submessages and data of every topic (whole RTPS
+#                       messages: --rtps-protection, below)
 #   permissions.xml/.p7s one grant per identity (topics below), default DENY
 #   config/NAME.xml     the Cyclone <Security> section for that identity; add
 #                       it to CYCLONEDDS_URI after the network configuration:
@@ -29,19 +30,30 @@
 # create writers of swarm/* only in partition uav3, and every reader drops a
 # sample whose uav_id is not its writer's partition's UAV.
 #
+# RTPS message protection (--rtps-protection, default NONE): discovery,
+# liveliness and every topic's submessages (metadata: DATA, HEARTBEAT,
+# ACKNACK, GAP) and payloads are encrypted whatever this says; SIGN or
+# ENCRYPT also wrap each whole RTPS message. With either of them the
+# lockstep swarm stalled at 10 % packet loss (peers' trajectories never
+# repaired, 0.16x real time against 0.8x; docs/deployment.md), so the
+# default leaves the message wrapper off.
+#
 # Usage: deploy/security/make_security.sh [--agents N] [--out DIR] [--days D]
+#                                         [--rtps-protection NONE|SIGN|ENCRYPT]
 set -euo pipefail
 
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 agents=5
 out="$here/generated"
 days=365
+rtps_protection=NONE
 while [ $# -gt 0 ]; do
   case "$1" in
     --agents) agents="${2:-}"; shift 2 ;;
     --out) out="${2:-}"; shift 2 ;;
     --days) days="${2:-}"; shift 2 ;;
-    -h|--help) sed -n '2,30p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    --rtps-protection) rtps_protection="${2:-}"; shift 2 ;;
+    -h|--help) sed -n '2,42p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "make_security: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -51,6 +63,10 @@ fi
 if ! [[ "$days" =~ ^[0-9]+$ ]] || [ "$days" -lt 1 ]; then
   echo "make_security: --days must be a positive number" >&2; exit 2
 fi
+case "$rtps_protection" in
+  NONE|SIGN|ENCRYPT) ;;
+  *) echo "make_security: --rtps-protection must be NONE, SIGN or ENCRYPT (got '$rtps_protection')" >&2; exit 2 ;;
+esac
 command -v openssl > /dev/null || { echo "make_security: needs openssl" >&2; exit 2; }
 
 # Where Debian puts the plugins (NOTES.md): not on the default library path.
@@ -101,7 +117,7 @@ cat > "$out/governance.xml" << EOF
       <enable_join_access_control>true</enable_join_access_control>
       <discovery_protection_kind>ENCRYPT</discovery_protection_kind>
       <liveliness_protection_kind>ENCRYPT</liveliness_protection_kind>
-      <rtps_protection_kind>ENCRYPT</rtps_protection_kind>
+      <rtps_protection_kind>$rtps_protection</rtps_protection_kind>
       <topic_access_rules>
         <topic_rule>
           <topic_expression>*</topic_expression>

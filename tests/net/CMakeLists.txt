@@ -34,9 +34,9 @@ swarm_add_net_test(net.multihost 660
   ${netns_swarm} --case plain --run-dir ${SWARM_NET_RUNS}/plain --domain-id 180 --timeout 600)
 # The same with 10 % and 20 % packet loss on every link.
 swarm_add_net_test(net.loss10 960
-  ${netns_swarm} --case loss10 --loss-pct 10 --run-dir ${SWARM_NET_RUNS}/loss10 --domain-id 181 --timeout 900)
+  ${netns_swarm} --case loss10 --loss-pct 10 --max-peer-waits 10 --run-dir ${SWARM_NET_RUNS}/loss10 --domain-id 181 --timeout 900)
 swarm_add_net_test(net.loss20 1260
-  ${netns_swarm} --case loss20 --loss-pct 20 --run-dir ${SWARM_NET_RUNS}/loss20 --domain-id 182 --timeout 1200)
+  ${netns_swarm} --case loss20 --loss-pct 20 --max-peer-waits 10 --run-dir ${SWARM_NET_RUNS}/loss20 --domain-id 182 --timeout 1200)
 # 50 ms +- 10 ms on every link: a lockstep tick costs a round trip, so this
 # flies the short out-and-back mission (3300 ticks) instead of the default.
 swarm_add_net_test(net.delay50 1260
@@ -47,6 +47,15 @@ swarm_add_net_test(net.delay50 1260
 swarm_add_net_test(net.secure_multihost 660
   ${netns_swarm} --case secure --secure ${SWARM_NET_RUNS}/secure_multihost/security
   --run-dir ${SWARM_NET_RUNS}/secure_multihost --domain-id 186 --timeout 600)
+# DDS Security and 10 % loss on every link together (the short mission):
+# while the governance wrapped every RTPS message (make_security.sh
+# --rtps-protection SIGN or ENCRYPT) lost trajectories were not repaired and
+# agents planned 170 ticks each without their peers'; none do now.
+swarm_add_net_test(net.secure_loss10 660
+  ${netns_swarm} --case secloss10 --loss-pct 10 --max-peer-waits 10
+  --secure ${SWARM_NET_RUNS}/secure_loss10/security
+  --config ${CMAKE_CURRENT_LIST_DIR}/data/net_short.yaml
+  --run-dir ${SWARM_NET_RUNS}/secure_loss10 --domain-id 187 --timeout 600)
 swarm_add_net_test(net.secure_mission 700
   ${Python3_EXECUTABLE} ${CMAKE_CURRENT_LIST_DIR}/test_secure_mission.py --bin-dir ${CMAKE_BINARY_DIR}/bin
   --probe $<TARGET_FILE:swarm-security-probe>

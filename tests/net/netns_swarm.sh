@@ -45,6 +45,9 @@ Usage: tests/net/netns_swarm.sh --bin-dir DIR --run-dir DIR [options]
   --timeout S        wall-clock cap on the whole mission in seconds        (default: 900)
   --secure DIR       run with DDS Security, credentials in DIR (made there with
                      deploy/security/make_security.sh if DIR has none)
+  --max-peer-waits N fail if any agent planned more than N ticks without its peers'
+                     trajectories (they were not repaired within
+                     agent.peer_sync_timeout_s); default: no check
   --measure-links N  instead of the swarm: N UDP echoes from the sim namespace to the
                      ground station's, checked against --loss-pct/--delay-ms/--jitter-ms
                      (tests/net/udp_echo.py)
@@ -67,6 +70,7 @@ domain_id=0
 timeout_s=900
 secure_dir=""
 measure_links=0
+max_peer_waits=""
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -84,6 +88,7 @@ while [ $# -gt 0 ]; do
     --timeout) timeout_s="${2:-}"; shift 2 ;;
     --secure) secure_dir="${2:-}"; shift 2 ;;
     --measure-links) measure_links="${2:-}"; shift 2 ;;
+    --max-peer-waits) max_peer_waits="${2:-}"; shift 2 ;;
     -h|--help) usage; exit 0 ;;
     *) echo "netns_swarm: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -98,6 +103,8 @@ for v in loss_pct delay_ms jitter_ms seed measure_links; do
   [[ "${!v}" =~ ^[0-9]+$ ]] || fail "--${v//_/-} must be a whole number (got '${!v}')"
 done
 [ "$loss_pct" -le 50 ] || fail "--loss-pct must be 0..50"
+[ -z "$max_peer_waits" ] || [[ "$max_peer_waits" =~ ^[0-9]+$ ]] ||
+  fail "--max-peer-waits must be a whole number (got '$max_peer_waits')"
 [ "$jitter_ms" -le "$delay_ms" ] || fail "--jitter-ms must not exceed --delay-ms"
 impairment="loss ${loss_pct}% delay ${delay_ms}ms +-${jitter_ms}ms"
 for exe in simworld agent groundstation swarm-report; do
@@ -327,6 +334,13 @@ grep -q "outcome: completed" "$run_dir/report.md" 2> /dev/null || fail "report.m
 for id in $(seq 1 "$agents"); do
   grep -q -- "-> LANDED" "$run_dir/agent-$id.log" || fail "agent $id never reached LANDED"
 done
+if [ -n "$max_peer_waits" ]; then
+  for id in $(seq 1 "$agents"); do
+    waits="$(grep -c "peers' trajectories missing" "$run_dir/agent-$id.log")"
+    [ "$waits" -le "$max_peer_waits" ] ||
+      fail "agent $id planned $waits ticks without its peers' trajectories (at most $max_peer_waits allowed)"
+  done
+fi
 "$bin_dir/swarm-report" "$run_dir" --config "$config" --json > "$run_dir/metrics.json" ||
   fail "swarm-report failed on $run_dir"
 python3 "$here/summarize_metrics.py" "$run_dir/metrics.json" --case "$case_name" --links "$impairment" \
