@@ -292,6 +292,12 @@ TEST(DdsUavBinding, PartitionNames) {
   }
 }
 
+TEST(DdsUavBinding, WriterForUavZeroIsRefused) {
+  Participant p(kDomainUavBinding);
+  Topic<swarm_msgs_Heartbeat> topic(p);
+  EXPECT_THROW(Writer<swarm_msgs_Heartbeat>(p, topic, ForUav{0}), DdsError);
+}
+
 TEST(DdsUavBinding, ReaderDropsASampleForAnotherUavThanItsWriters) {
   // The agent of UAV 3 in one participant, a reader in another (as two
   // processes): its own samples pass, one claiming UAV 4 is dropped.

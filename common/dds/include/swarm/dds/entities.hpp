@@ -84,6 +84,10 @@ class Writer {
       : Writer(participant, topic, TopicTraits<T>::kDefaultQos) {}
   Writer(const Participant& participant, const Topic<T>& topic, ForUav uav, QosProfile profile,
          const HeartbeatTiming& timing = {}) requires(TopicTraits<T>::kPerUav) {
+    if (uav.id == 0) {  // 0 means "no UAV" on the wire; no reader accepts partition uav0
+      throw DdsError(std::string("writer on ") + TopicTraits<T>::kName + " for UAV id 0",
+                     DDS_RETCODE_BAD_PARAMETER);
+    }
     QosPtr qos = make_qos(profile, timing);
     dds_qset_partition1(qos.get(), uav_partition(uav.id).c_str());
     create(participant, topic, std::move(qos));
