@@ -23,8 +23,6 @@ void SimworldNode::record_heartbeat_writer(const swarm_msgs_Heartbeat& hb,
         "heartbeat writer)",
         hb.uav_id, sim_.time());
   }
-  // A new writer for this UAV (e.g. a restarted agent) is alive.
-  if (seen != WriterLiveliness::Seen::kKnown) lockstep_.set_writer_alive(hb.uav_id, true);
   // An agent that stands by on the ground with the mission (a restarted
   // process that took the mission as a late joiner, or a continued one that
   // found itself dropped) asks to rejoin; the coordinator counts it only

@@ -89,6 +89,8 @@ class SimworldNode {
   void collect_commands_realtime(double wall_now);
   void drain_heartbeats();
   // DDS liveliness of the agents' heartbeat writers -> lockstep bookkeeping.
+  // Callers follow record_heartbeat_writer with apply_liveliness, which
+  // hands every agent's liveliness (a new writer's too) to the coordinator.
   void record_heartbeat_writer(const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info);
   void apply_liveliness();
   // At a tick boundary: failed agents that asked to rejoin and whose bodies
