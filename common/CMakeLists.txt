@@ -4,6 +4,7 @@ add_library(swarm_common STATIC
   src/logging.cpp
   src/shutdown.cpp
   src/scenario.cpp
+  src/process_usage.cpp
 )
 target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
@@ -16,7 +17,8 @@ add_subdirectory(truthlog)
 
 # swarm_dds: RAII types over the Cyclone C API, QoS profiles, sample
 # validation. Links the generated message types.
-add_library(swarm_dds STATIC dds/src/entities.cpp dds/src/qos.cpp dds/src/validate.cpp)
+add_library(swarm_dds STATIC dds/src/entities.cpp dds/src/qos.cpp dds/src/traffic.cpp
+                             dds/src/validate.cpp)
 target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
 target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common CycloneDDS::ddsc)
 swarm_target_settings(swarm_dds)

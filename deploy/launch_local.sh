@@ -30,7 +30,8 @@ Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
 pids (name pid per line), truth/ (ground-truth log), reference-<id>.csv
 (each agent's references, docs/logs.md), planner-<id>.csv (one row per
 local replan), explored-<id>.bt (each agent's
-explored-area map, OctoMap), report.md.
+explored-area map, OctoMap), report.md, usage-<name>.yaml (each process's CPU
+time and DDS samples per topic, written when it ends).
 USAGE
 }
 
@@ -111,16 +112,17 @@ start() {  # start NAME LOGFILE CMD...
   echo "$name $pid" >> "$run_dir/pids"
 }
 
-sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth")
+sim_args=("${common[@]}" --mode "$mode" --truth-log "$run_dir/truth" --usage-file "$run_dir/usage-simworld.yaml")
 [ -n "$duration" ] && sim_args+=(--duration "$duration")
 [ -n "$max_rtf" ] && sim_args+=(--max-rtf "$max_rtf")
 start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
   start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
     --reference-log "$run_dir/reference-$id.csv" --planner-log "$run_dir/planner-$id.csv" \
-    --explored-map "$run_dir/explored-$id.bt"
+    --explored-map "$run_dir/explored-$id.bt" --usage-file "$run_dir/usage-agent-$id.yaml"
 done
-start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
+start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
+  --usage-file "$run_dir/usage-groundstation.yaml"
 echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode$([ "$secure" -eq 1 ] && echo ", DDS Security")); logs in $run_dir"
 
 declare -A status_of=()

@@ -79,6 +79,8 @@ class AgentNode {
             uint32_t domain_id, ShutdownSignal& shutdown, AgentOutputFiles files);
   // Runs until shutdown or the simulation ends; returns the process exit code.
   int run();
+  // What this process's DDS readers and writers moved (per topic).
+  const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
 
  private:
   struct OwnState {

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <optional>
 
 #include "agent_node.hpp"
@@ -11,6 +12,7 @@
 int main(int argc, char** argv) {
   // First, before any thread exists (see shutdown.hpp).
   swarm::ShutdownSignal shutdown;
+  const auto started = std::chrono::steady_clock::now();
 
   CLI::App app{
       "agent: runs one UAV of the swarm. It answers simworld's clock with rotor commands, "
@@ -46,6 +48,9 @@ int main(int argc, char** argv) {
       "Write one row per local replan (time, solve time, status) to this CSV file (docs/logs.md)");
   app.add_option("--explored-map", files.explored_map,
                  "Write the explored-area map (OctoMap .bt) to this file at the end of the run");
+  std::string usage_file;
+  app.add_option("--usage-file", usage_file,
+                 "At the end, write CPU time and DDS samples per topic to this YAML file");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
@@ -62,6 +67,8 @@ int main(int argc, char** argv) {
       swarm::agent::AgentNode node(static_cast<uint16_t>(id), scenario, params, mode == "lockstep",
                                    domain_id, shutdown, files);
       code = node.run();
+      if (!usage_file.empty())
+        swarm::dds::write_usage_report(usage_file, log.process_name, started, node.traffic());
     }  // participant deleted here
     spdlog::shutdown();
     return code;

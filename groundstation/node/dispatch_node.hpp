@@ -34,6 +34,8 @@ class DispatchNode {
                uint32_t domain_id, ShutdownSignal& shutdown);
   // Runs the mission to its end; returns the outcome (also in the report).
   MissionOutcome run(const std::string& report_path);
+  // What this process's DDS readers and writers moved (per topic).
+  const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
 
  private:
   void build_mission_sample();

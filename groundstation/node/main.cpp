@@ -1,20 +1,22 @@
 // groundstation: plans the mission, dispatches it to the swarm over DDS,
 // follows it and reports.
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
+#include <chrono>
 #include <cstdio>
 #include <optional>
 
 #include "command_cli.hpp"
 #include "dispatch_node.hpp"
+#include "swarm/common/logging.hpp"
 #include "swarm/exploredmap/merge.hpp"
 #include "swarm/groundstation/commands.hpp"
-#include "swarm/common/logging.hpp"
 
 int main(int argc, char** argv) {
   // First, before any thread exists (see shutdown.hpp).
   swarm::ShutdownSignal shutdown;
+  const auto started = std::chrono::steady_clock::now();
 
   CLI::App app{
       "groundstation: publishes the scenario's mission to the swarm (transient-local, so late "
@@ -34,6 +36,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 64));
   app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
   app.add_option("--report", report, "Write the mission report (Markdown) to this file");
+  std::string usage_file;
+  app.add_option(
+      "--usage-file", usage_file,
+      "At the end of a mission, write CPU time and DDS samples per topic to this YAML file");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
@@ -106,6 +112,8 @@ int main(int argc, char** argv) {
     {
       swarm::groundstation::DispatchNode node(scenario, mission, params, domain_id, shutdown);
       outcome = node.run(report);
+      if (!usage_file.empty())
+        swarm::dds::write_usage_report(usage_file, "groundstation", started, node.traffic());
     }  // participant deleted here
     spdlog::shutdown();
     // A mission that did not complete is reported, not a process failure;

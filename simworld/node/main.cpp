@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <CLI/CLI.hpp>
+#include <chrono>
 #include <optional>
 
 #include "simworld_node.hpp"
@@ -11,6 +12,7 @@
 int main(int argc, char** argv) {
   // First, before any thread exists (see shutdown.hpp).
   swarm::ShutdownSignal shutdown;
+  const auto started = std::chrono::steady_clock::now();
 
   CLI::App app{
       "simworld: simulates the world of a scenario (obstacles, 6-DOF multirotor physics, depth "
@@ -56,6 +58,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--truth-log", truth_log,
                  "Directory for the ground-truth log (states.csv, events.csv); empty: none");
+  std::string usage_file;
+  app.add_option("--usage-file", usage_file,
+                 "At the end, write CPU time and DDS samples per topic to this YAML file");
   app.add_option("--log-level", log.level, std::string("Log level: ") + swarm::log_level_names())
       ->capture_default_str();
   app.add_option("--log-file", log.file, "Also write the log to this file");
@@ -85,6 +90,8 @@ int main(int argc, char** argv) {
     {
       swarm::simworld::SimworldNode node(scenario, params, domain_id, shutdown, truth_log);
       summary = node.run();
+      if (!usage_file.empty())
+        swarm::dds::write_usage_report(usage_file, "simworld", started, node.traffic());
     }  // participant deleted here
     spdlog::info(
         "simworld: {} after {} ticks, {:.2f} s simulated in {:.2f} s wall, {} failed agents, "

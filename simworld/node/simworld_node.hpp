@@ -77,6 +77,8 @@ class SimworldNode {
                ShutdownSignal& shutdown, std::string truth_log_path);
   ~SimworldNode();
   SimworldRunSummary run();
+  // What this process's DDS readers and writers moved (per topic).
+  const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
 
  private:
   void wait_for_agents();

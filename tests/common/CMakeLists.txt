@@ -1,4 +1,4 @@
-swarm_add_test(NAME test_common_config SOURCES test_config.cpp test_scenario.cpp
+swarm_add_test(NAME test_common_config SOURCES test_config.cpp test_scenario.cpp test_process_usage.cpp
                LIBS swarm_common LABELS unit)
 swarm_add_test(NAME test_common_validation SOURCES test_sample_validation.cpp test_liveliness_report.cpp
                LIBS swarm_dds LABELS unit)

@@ -20,6 +20,7 @@ constexpr uint32_t kDomainKeyed = 112;
 constexpr uint32_t kDomainLateJoiner = 113;
 constexpr uint32_t kDomainReject = 114;
 constexpr uint32_t kDomainUavBinding = 115;
+constexpr uint32_t kDomainTraffic = 116;
 
 swarm_msgs_Quat unit_quat() { return {0.5, 0.5, 0.5, 0.5}; }
 
@@ -340,6 +341,44 @@ TEST(DdsUavBinding, WritersOutsideTheUavPartitionsAreNotMatched) {
   dds_subscription_matched_status_t rs{};
   ASSERT_EQ(dds_get_subscription_matched_status(reader.handle(), &rs), DDS_RETCODE_OK);
   EXPECT_EQ(rs.current_count, 1u);  // the bound writer only
+}
+
+TEST(DdsTraffic, LedgerCountsWrittenAndReceivedSamplesWithTheirPayload) {
+  Participant writer_side(kDomainTraffic);
+  Topic<swarm_msgs_Trajectory> wtopic(writer_side);
+  Writer<swarm_msgs_Trajectory> writer(writer_side, wtopic, ForUav{2});
+  Participant reader_side(kDomainTraffic);
+  Topic<swarm_msgs_Trajectory> rtopic(reader_side);
+  Reader<swarm_msgs_Trajectory> reader(reader_side, rtopic, SampleLimits{});
+  ASSERT_TRUE(wait_matched(writer));
+  std::vector<swarm_msgs_Vec3> cps(10, swarm_msgs_Vec3{1.0, 2.0, 3.0});
+  swarm_msgs_Trajectory t{};
+  t.uav_id = 2;
+  t.knot_interval = 0.25;
+  t.degree = 3;
+  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()),
+                      cps.data(), false};
+  constexpr int kSamples = 3;
+  for (int i = 1; i <= kSamples; ++i) {
+    t.seq = static_cast<uint32_t>(i);
+    ASSERT_EQ(writer.write(t), DDS_RETCODE_OK);
+  }
+  // keep-last kTrajectoryDepth (>= 3) per UAV: all three arrive.
+  const int got = take_until(reader_side, reader, kSamples,
+                             [](const swarm_msgs_Trajectory&, const dds_sample_info_t&) {});
+  ASSERT_EQ(got, kSamples);
+  const uint64_t payload = sizeof(swarm_msgs_Trajectory) + cps.size() * sizeof(swarm_msgs_Vec3);
+  const std::vector<TopicUsage> out = writer_side.traffic().snapshot();
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].topic, "swarm/trajectory");
+  EXPECT_EQ(out[0].direction, "out");
+  EXPECT_EQ(out[0].samples, 3u);
+  EXPECT_EQ(out[0].bytes, 3 * payload);
+  const std::vector<TopicUsage> in = reader_side.traffic().snapshot();
+  ASSERT_EQ(in.size(), 1u);
+  EXPECT_EQ(in[0].direction, "in");
+  EXPECT_EQ(in[0].samples, 3u);
+  EXPECT_EQ(in[0].bytes, 3 * payload);
 }
 
 // QoS profiles: what DESIGN.md's table says, read back from the QoS objects.

@@ -374,5 +374,33 @@ TEST(Summary, MeansOverCompletedRunsCollisionsOverAll) {
   EXPECT_EQ(format_mean_std(s.uavs[0].formation_dev_mean_m, 3), "0.300 ± 0.141");
 }
 
+TEST(Summary, ProcessLoadsPerSimulatedSecondAndPerTick) {
+  RunResult r = summary_run(true, 0, 0.2, 0.5);
+  r.ticks_per_sim_s = 100.0;
+  // cpu, samples in, samples out, bytes in, bytes out per simulated s
+  r.processes = {{"simworld", 0.10, 600.0, 1100.0, 6.0e4, 1.2e6},
+                 {"groundstation", 0.05, 700.0, 0.0, 7.0e4, 0.0},
+                 {"agent-1", 0.30, 300.0, 200.0, 2.0e5, 2.0e4},
+                 {"agent-2", 0.50, 500.0, 200.0, 4.0e5, 2.0e4}};
+  RunResult without = summary_run(true, 0, 0.2, 0.5);  // no usage files: no samples
+  const EvaluationSummary s = summarize({r, without});
+  EXPECT_EQ(s.cpu_total.n, 1u);
+  EXPECT_DOUBLE_EQ(s.cpu_total.mean, 0.95);
+  EXPECT_DOUBLE_EQ(s.cpu_simworld.mean, 0.10);
+  EXPECT_DOUBLE_EQ(s.cpu_groundstation.mean, 0.05);
+  EXPECT_DOUBLE_EQ(s.cpu_agent_mean.mean, 0.40);
+  EXPECT_DOUBLE_EQ(s.cpu_agent_max.mean, 0.50);
+  EXPECT_DOUBLE_EQ(s.agent_samples_in.mean, 400.0);
+  EXPECT_DOUBLE_EQ(s.agent_kbytes_in.mean, 300.0);
+  EXPECT_DOUBLE_EQ(s.samples_out_per_tick.mean, 15.0);  // 1500 / 100
+  EXPECT_DOUBLE_EQ(s.samples_in_per_tick.mean, 21.0);   // 2100 / 100
+  const std::string report = render_report("test", s, {r, without});
+  EXPECT_NE(report.find("| CPU s per simulated s: all processes | 0.950 |"), std::string::npos)
+      << report;
+  EXPECT_NE(report.find("| DDS samples per tick, all processes (written; received) | 15.0; 21.0 |"),
+            std::string::npos)
+      << report;
+}
+
 }  // namespace
 }  // namespace swarm::eval

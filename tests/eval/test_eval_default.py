@@ -30,6 +30,41 @@ def is_number(v):
     return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
 
 
+def usage_topics(path):
+    """topic -> direction -> samples, from a usage-<name>.yaml (flow-style rows)."""
+    rows = {}
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line.startswith("- {"):
+                continue
+            fields = dict(kv.split(": ", 1) for kv in line[3:-1].split(", "))
+            rows.setdefault(fields["topic"], {})[fields["direction"]] = int(fields["samples"])
+    return rows
+
+
+def check_process_loads(k, run, run_dir):
+    """Every process reported its CPU time and DDS samples; each agent received
+    only its own UAV's simulator state (one sample per tick, not one per UAV)."""
+    procs = {p["process"]: p for p in run["processes"]}
+    want = {"simworld", "groundstation"} | {f"agent-{i}" for i in range(1, 6)}
+    assert set(procs) == want, f"run {k}: processes {sorted(procs)}"
+    for name, p in procs.items():
+        assert is_number(p["cpu_s_per_sim_s"]) and p["cpu_s_per_sim_s"] > 0.0, (name, p)
+        assert p["samples_in_per_sim_s"] > 0.0, (name, p)
+    ticks_per_s = run["ticks_per_sim_s"]
+    assert is_number(ticks_per_s) and ticks_per_s > 0.0, run["ticks_per_sim_s"]
+    sim_ticks = usage_topics(os.path.join(run_dir, "usage-simworld.yaml"))["sim/clock"]["out"]
+    for i in range(1, 6):
+        topics = usage_topics(os.path.join(run_dir, f"usage-agent-{i}.yaml"))
+        states = topics["sim/state"]["in"]
+        # Start-up states (tick 0, repeated until every agent is there) come on
+        # top of one per tick; another UAV's state would be 5x as many.
+        assert sim_ticks <= states <= 1.5 * sim_ticks, f"run {k} agent {i}: {states} states, {sim_ticks} ticks"
+        frames = topics["sim/depth"]["in"]
+        assert 0 < frames <= 0.2 * sim_ticks, f"run {k} agent {i}: {frames} depth frames, {sim_ticks} ticks"
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin-dir", required=True, help="simworld, agent, groundstation, swarm-worldgen")
@@ -87,6 +122,7 @@ def main():
             assert u["formation_dev_mean_m"] <= MAX_FORMATION_MEAN_M, u
             assert u["traj_dev_mean_m"] <= MAX_TRAJ_MEAN_M, u
         assert run["uavs"][0]["formation_dev_max_m"] == 0.0, "the central UAV is the reference"
+        check_process_loads(k, run, os.path.join(out, f"run-{k:03d}"))
 
     with open(os.path.join(out, "results.csv")) as f:
         rows = list(csv.DictReader(f))

@@ -34,7 +34,8 @@ std::optional<uint16_t> writer_uav(dds_entity_t reader, dds_instance_handle_t pu
   return uav;
 }
 
-Participant::Participant(uint32_t domain_id, bool allow_default_config) : domain_id_(domain_id) {
+Participant::Participant(uint32_t domain_id, bool allow_default_config)
+    : domain_id_(domain_id), traffic_(std::make_unique<TrafficLedger>()) {
   const char* uri = std::getenv("CYCLONEDDS_URI");
   if (!allow_default_config && (uri == nullptr || *uri == '\0')) {
     throw DdsError(
@@ -52,13 +53,16 @@ Participant::~Participant() {
 }
 
 Participant::Participant(Participant&& other) noexcept
-    : handle_(std::exchange(other.handle_, 0)), domain_id_(other.domain_id_) {}
+    : handle_(std::exchange(other.handle_, 0)),
+      domain_id_(other.domain_id_),
+      traffic_(std::move(other.traffic_)) {}
 
 Participant& Participant::operator=(Participant&& other) noexcept {
   if (this != &other) {
     if (handle_ > 0) dds_delete(handle_);
     handle_ = std::exchange(other.handle_, 0);
     domain_id_ = other.domain_id_;
+    traffic_ = std::move(other.traffic_);
   }
   return *this;
 }

@@ -13,6 +13,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
@@ -286,9 +287,19 @@ class Evaluation {
         r.warnings.push_back(std::string("figures: ") + e.what());
       }
     }
-    std::printf("%sswarm-eval: run %d/%d seed %u: %s, sim %.1f s, wall %.0f s%s%s\n",
+    double cpu_per_sim_s = 0.0;
+    for (const swarm::eval::ProcessLoad& p : r.processes) cpu_per_sim_s += p.cpu_s;
+    char load[96] = "";
+    if (r.evaluated) {
+      std::snprintf(load, sizeof(load), ", %.2fx real time", r.real_time_factor);
+      if (!r.processes.empty()) {
+        std::snprintf(load + std::strlen(load), sizeof(load) - std::strlen(load),
+                      ", %.2f CPU s per sim s", cpu_per_sim_s);
+      }
+    }
+    std::printf("%sswarm-eval: run %d/%d seed %u: %s, sim %.1f s, wall %.0f s%s%s%s\n",
                 tty_ ? "\r\033[K" : "", a.index + 1, o_.runs, a.seed,
-                r.completed ? "completed" : "NOT completed", r.sim_time_s, r.launch.wall_s,
+                r.completed ? "completed" : "NOT completed", r.sim_time_s, r.launch.wall_s, load,
                 r.evaluated ? (", collisions " + std::to_string(r.collisions)).c_str() : "",
                 r.failure.empty() ? "" : (" (" + r.failure + ")").c_str());
     std::fflush(stdout);

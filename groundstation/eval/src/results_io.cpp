@@ -89,6 +89,16 @@ nlohmann::json run_to_json(const RunResult& r) {
                     {"count", r.replan.count},
                     {"logs", r.replan.logs},
                     {"by_status", r.replan.by_status}};
+  j["ticks_per_sim_s"] = metric(r.ticks_per_sim_s);
+  j["processes"] = nlohmann::json::array();
+  for (const ProcessLoad& p : r.processes) {
+    j["processes"].push_back({{"process", p.process},
+                              {"cpu_s_per_sim_s", p.cpu_s},
+                              {"samples_in_per_sim_s", p.samples_in},
+                              {"samples_out_per_sim_s", p.samples_out},
+                              {"bytes_in_per_sim_s", p.bytes_in},
+                              {"bytes_out_per_sim_s", p.bytes_out}});
+  }
   j["uavs"] = nlohmann::json::array();
   for (const UavResult& u : r.uavs) {
     const metrics::UavMetrics& d = u.deviation;
@@ -124,6 +134,15 @@ nlohmann::json summary_to_json(const EvaluationSummary& s) {
   j["real_time_factor"] = mean_std_json(s.real_time_factor);
   j["replan_median_ms"] = mean_std_json(s.replan_median_ms);
   j["replan_p99_ms"] = mean_std_json(s.replan_p99_ms);
+  j["cpu_s_per_sim_s"] = {{"simworld", mean_std_json(s.cpu_simworld)},
+                          {"groundstation", mean_std_json(s.cpu_groundstation)},
+                          {"agent_mean", mean_std_json(s.cpu_agent_mean)},
+                          {"agent_max", mean_std_json(s.cpu_agent_max)},
+                          {"total", mean_std_json(s.cpu_total)}};
+  j["agent_samples_in_per_sim_s"] = mean_std_json(s.agent_samples_in);
+  j["agent_kbytes_in_per_sim_s"] = mean_std_json(s.agent_kbytes_in);
+  j["samples_out_per_tick"] = mean_std_json(s.samples_out_per_tick);
+  j["samples_in_per_tick"] = mean_std_json(s.samples_in_per_tick);
   j["uavs"] = nlohmann::json::array();
   for (const UavSummary& u : s.uavs) {
     j["uavs"].push_back({{"id", u.id},

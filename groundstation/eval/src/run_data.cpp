@@ -75,6 +75,8 @@ RunData load_run(const std::string& run_dir, const std::string& scenario_file) {
   d.truth = truthlog::read_truth_log((std::filesystem::path(run_dir) / "truth").string());
   const std::regex reference_name(R"(reference-(\d+)\.csv)");
   const std::regex planner_name(R"(planner-(\d+)\.csv)");
+  const std::regex usage_name(R"(usage-[a-z0-9-]+\.yaml)");
+  std::map<std::string, ProcessUsage> usage;  // by file name: a stable order
   for (const auto& entry : std::filesystem::directory_iterator(run_dir)) {
     const std::string file = entry.path().filename().string();
     std::smatch m;
@@ -85,11 +87,14 @@ RunData load_run(const std::string& run_dir, const std::string& scenario_file) {
       } else if (std::regex_match(file, m, planner_name)) {
         if (auto log = metrics::read_replan_log(entry.path().string()))
           d.replan_logs.push_back(*log);
+      } else if (std::regex_match(file, usage_name)) {
+        usage.emplace(file, read_process_usage(entry.path().string()));
       }
     } catch (const std::exception& e) {
       d.warnings.push_back(e.what());
     }
   }
+  for (auto& [file, u] : usage) d.usage.push_back(std::move(u));
   if (d.references.empty()) d.warnings.push_back(run_dir + ": no readable reference-<id>.csv");
   if (d.replan_logs.empty())
     d.warnings.push_back(run_dir + ": no planner-<id>.csv (no replan data)");

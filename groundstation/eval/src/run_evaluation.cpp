@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <exception>
 
@@ -8,6 +9,47 @@
 #include "swarm/metrics/mission_events.hpp"
 
 namespace swarm::eval {
+namespace {
+
+// Per simulated second; agents in id order after simworld and the ground
+// station. `ticks_per_sim_s` from the sim/clock samples simworld wrote.
+std::vector<ProcessLoad> process_loads(const std::vector<ProcessUsage>& usage, double sim_s,
+                                       double* ticks_per_sim_s) {
+  std::vector<ProcessLoad> out;
+  if (sim_s <= 0.0) return out;
+  for (const ProcessUsage& u : usage) {
+    ProcessLoad l;
+    l.process = u.process;
+    l.cpu_s = u.cpu_s() / sim_s;
+    l.samples_in = static_cast<double>(u.samples("in")) / sim_s;
+    l.samples_out = static_cast<double>(u.samples("out")) / sim_s;
+    l.bytes_in = static_cast<double>(u.bytes("in")) / sim_s;
+    l.bytes_out = static_cast<double>(u.bytes("out")) / sim_s;
+    out.push_back(l);
+    if (u.process == "simworld") {
+      for (const TopicUsage& t : u.topics)
+        if (t.topic == "sim/clock" && t.direction == "out")
+          *ticks_per_sim_s = static_cast<double>(t.samples) / sim_s;
+    }
+  }
+  auto rank = [](const ProcessLoad& l) -> std::pair<int, int> {
+    if (l.process == "simworld") return {0, 0};
+    if (l.process == "groundstation") return {1, 0};
+    const std::string prefix = "agent-";
+    if (l.process.rfind(prefix, 0) == 0) {
+      try {
+        return {2, std::stoi(l.process.substr(prefix.size()))};
+      } catch (const std::exception&) {
+      }
+    }
+    return {3, 0};
+  };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const ProcessLoad& a, const ProcessLoad& b) { return rank(a) < rank(b); });
+  return out;
+}
+
+}  // namespace
 
 RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
                        const std::string& scenario_file, const LaunchOutcome& launch,
@@ -59,6 +101,7 @@ RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
     r.route_start_s = deviation.route_start_s;
     r.route_end_s = deviation.route_end_s;
     r.replan = metrics::replan_stats(run.replan_logs);
+    r.processes = process_loads(run.usage, events.sim_end_s, &r.ticks_per_sim_s);
     if (run.report) {
       r.mission_outcome = run.report->outcome;
       r.prize_collected = run.report->prize_collected();

@@ -27,6 +27,43 @@ std::string fixed(double v, int digits) {
   return b;
 }
 
+// One run's process loads into the summary's samples (nothing when the run
+// has no usage files).
+void add_process_loads(const RunResult& r, std::vector<double>& cpu_sim,
+                       std::vector<double>& cpu_gs, std::vector<double>& cpu_agent,
+                       std::vector<double>& cpu_agent_max, std::vector<double>& cpu_total,
+                       std::vector<double>& agent_in, std::vector<double>& agent_kb_in,
+                       std::vector<double>& out_per_tick, std::vector<double>& in_per_tick) {
+  if (r.processes.empty()) return;
+  double total = 0.0, agents = 0.0, agent_cpu = 0.0, agent_max = 0.0, in = 0.0, kb = 0.0;
+  double written = 0.0, received = 0.0;
+  for (const ProcessLoad& p : r.processes) {
+    total += p.cpu_s;
+    written += p.samples_out;
+    received += p.samples_in;
+    if (p.process == "simworld") cpu_sim.push_back(p.cpu_s);
+    if (p.process == "groundstation") cpu_gs.push_back(p.cpu_s);
+    if (p.process.rfind("agent-", 0) == 0) {
+      agents += 1.0;
+      agent_cpu += p.cpu_s;
+      agent_max = std::max(agent_max, p.cpu_s);
+      in += p.samples_in;
+      kb += p.bytes_in / 1000.0;
+    }
+  }
+  cpu_total.push_back(total);
+  if (agents > 0.0) {
+    cpu_agent.push_back(agent_cpu / agents);
+    cpu_agent_max.push_back(agent_max);
+    agent_in.push_back(in / agents);
+    agent_kb_in.push_back(kb / agents);
+  }
+  if (r.ticks_per_sim_s > 0.0) {
+    out_per_tick.push_back(written / r.ticks_per_sim_s);
+    in_per_tick.push_back(received / r.ticks_per_sim_s);
+  }
+}
+
 }  // namespace
 
 MeanStd mean_std(const std::vector<double>& values) {
@@ -47,7 +84,8 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   EvaluationSummary s;
   s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
   std::vector<double> clearance, coverage, ratio, prize, prize_planned, pois, pois_planned,
-      completion, rtf, sim, replan_median, replan_p99, replan_count;
+      completion, rtf, sim, replan_median, replan_p99, replan_count, cpu_sim, cpu_gs, cpu_agent,
+      cpu_agent_max, cpu_total, agent_in, agent_kb_in, out_per_tick, in_per_tick;
   struct PerUav {
     bool central = false;
     std::vector<double> fm, fp, fx, tm, tx, pl, mc;
@@ -79,6 +117,8 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
       replan_median.push_back(r.replan.median_ms);
       replan_p99.push_back(r.replan.p99_ms);
     }
+    add_process_loads(r, cpu_sim, cpu_gs, cpu_agent, cpu_agent_max, cpu_total, agent_in,
+                      agent_kb_in, out_per_tick, in_per_tick);
     for (const UavResult& u : r.uavs) {
       PerUav& p = per_uav[u.deviation.uav_id];
       p.central = u.deviation.central;
@@ -104,6 +144,15 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   s.replan_median_ms = mean_std(replan_median);
   s.replan_p99_ms = mean_std(replan_p99);
   s.replan_count = mean_std(replan_count);
+  s.cpu_simworld = mean_std(cpu_sim);
+  s.cpu_groundstation = mean_std(cpu_gs);
+  s.cpu_agent_mean = mean_std(cpu_agent);
+  s.cpu_agent_max = mean_std(cpu_agent_max);
+  s.cpu_total = mean_std(cpu_total);
+  s.agent_samples_in = mean_std(agent_in);
+  s.agent_kbytes_in = mean_std(agent_kb_in);
+  s.samples_out_per_tick = mean_std(out_per_tick);
+  s.samples_in_per_tick = mean_std(in_per_tick);
   for (const auto& [id, p] : per_uav) {
     UavSummary u;
     u.id = id;
@@ -193,6 +242,19 @@ std::string render_report(const std::string& scenario_name, const EvaluationSumm
   out << "| simulated time (s) | " << format_mean_std(s.sim_time_s, 1) << " |\n";
   out << "| real-time factor (sim s / wall s) | " << format_mean_std(s.real_time_factor, 2)
       << " |\n";
+  out << "| CPU s per simulated s: simworld | " << format_mean_std(s.cpu_simworld, 3) << " |\n";
+  out << "| CPU s per simulated s: ground station | " << format_mean_std(s.cpu_groundstation, 3)
+      << " |\n";
+  out << "| CPU s per simulated s: agent (mean; busiest) | " << format_mean_std(s.cpu_agent_mean, 3)
+      << "; " << format_mean_std(s.cpu_agent_max, 3) << " |\n";
+  out << "| CPU s per simulated s: all processes | " << format_mean_std(s.cpu_total, 3) << " |\n";
+  out << "| DDS samples received per simulated s, per agent | "
+      << format_mean_std(s.agent_samples_in, 0) << " |\n";
+  out << "| DDS payload kB received per simulated s, per agent | "
+      << format_mean_std(s.agent_kbytes_in, 1) << " |\n";
+  out << "| DDS samples per tick, all processes (written; received) | "
+      << format_mean_std(s.samples_out_per_tick, 1) << "; "
+      << format_mean_std(s.samples_in_per_tick, 1) << " |\n";
   out << "| replans per run | " << format_mean_std(s.replan_count, 0) << " |\n";
   out << "| replan median (ms) | " << format_mean_std(s.replan_median_ms, 2) << " |\n";
   out << "| replan p99 (ms) | " << format_mean_std(s.replan_p99_ms, 2) << " |\n";

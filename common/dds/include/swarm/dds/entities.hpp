@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -19,6 +20,7 @@
 #include "swarm/dds/error.hpp"
 #include "swarm/dds/qos.hpp"
 #include "swarm/dds/topics.hpp"
+#include "swarm/dds/traffic.hpp"
 #include "swarm/dds/validate.hpp"
 
 namespace swarm::dds {
@@ -38,10 +40,14 @@ class Participant {
 
   dds_entity_t handle() const { return handle_; }
   uint32_t domain_id() const { return domain_id_; }
+  // What this participant's readers and writers moved (traffic.hpp). On the
+  // heap, so that the counters the readers and writers hold survive a move.
+  TrafficLedger& traffic() const { return *traffic_; }
 
  private:
   dds_entity_t handle_ = 0;
   uint32_t domain_id_ = 0;
+  std::unique_ptr<TrafficLedger> traffic_;
 };
 
 // The partitions of the per-UAV topics (topics.hpp, kPerUav).
@@ -97,7 +103,11 @@ class Writer {
       : Writer(participant, topic, uav, TopicTraits<T>::kDefaultQos) {}
 
   // Loop-time call: returns DDS_RETCODE_OK or the failure code, never throws.
-  dds_return_t write(const T& sample) const { return dds_write(handle_, &sample); }
+  dds_return_t write(const T& sample) const {
+    const dds_return_t rc = dds_write(handle_, &sample);
+    if (rc == DDS_RETCODE_OK) sent_->add(payload_bytes(sample));
+    return rc;
+  }
   // Marks the sample's instance as gone (e.g. an agent shutting down).
   dds_return_t dispose(const T& sample) const { return dds_dispose(handle_, &sample); }
 
@@ -113,8 +123,10 @@ class Writer {
   void create(const Participant& participant, const Topic<T>& topic, QosPtr qos) {
     handle_ = check(dds_create_writer(participant.handle(), topic.handle(), qos.get(), nullptr),
                     std::string("create writer on ") + TopicTraits<T>::kName);
+    sent_ = &participant.traffic().count(TopicTraits<T>::kName, TrafficDirection::kOut);
   }
   dds_entity_t handle_ = 0;
+  TrafficCount* sent_ = nullptr;  // owned by the participant's ledger
 };
 
 // The UAV id a matched writer publishes for: the UAV of its only partition
@@ -138,8 +150,7 @@ class Reader {
       : limits_(std::move(limits)) {
     QosPtr qos = make_qos(profile, timing);
     if constexpr (TopicTraits<T>::kPerUav) dds_qset_partition1(qos.get(), kAllUavsPartition);
-    handle_ = check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr),
-                    std::string("create reader on ") + TopicTraits<T>::kName);
+    create(participant, topic, std::move(qos));
   }
   Reader(const Participant& participant, const Topic<T>& topic, SampleLimits limits)
       : Reader(participant, topic, TopicTraits<T>::kDefaultQos, std::move(limits)) {}
@@ -175,6 +186,7 @@ class Reader {
     for (int i = 0; i < n; ++i) {
       if (!infos[i].valid_data) continue;  // instance state changes only
       const T& sample = *static_cast<const T*>(samples[i]);
+      received_->add(payload_bytes(sample));
       if (auto reason = validate_sample(sample, limits_)) {
         rejects_.record(TopicTraits<T>::kName, *reason);
         continue;
@@ -190,6 +202,12 @@ class Reader {
     }
     const dds_return_t rc = dds_return_loan(handle_, samples, n);
     return rc < 0 ? rc : delivered;
+  }
+
+  void create(const Participant& participant, const Topic<T>& topic, QosPtr qos) {
+    handle_ = check(dds_create_reader(participant.handle(), topic.handle(), qos.get(), nullptr),
+                    std::string("create reader on ") + TopicTraits<T>::kName);
+    received_ = &participant.traffic().count(TopicTraits<T>::kName, TrafficDirection::kIn);
   }
 
   // nullopt when the sample's uav_id is its writer's UAV, else the reason.
@@ -209,6 +227,7 @@ class Reader {
   dds_entity_t handle_ = 0;
   SampleLimits limits_;
   RejectCounter rejects_;
+  TrafficCount* received_ = nullptr;                      // owned by the participant's ledger
   std::map<dds_instance_handle_t, uint16_t> writer_uav_;  // per-UAV topics
 };
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarm/agent/formation_shape.hpp"
+#include "swarm/common/process_usage.hpp"
 #include "swarm/eval/mission_report.hpp"
 #include "swarm/metrics/clearance.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
@@ -43,6 +44,7 @@ struct RunData {
   truthlog::TruthLog truth;
   std::map<uint16_t, std::vector<metrics::ReferenceSample>> references;
   std::vector<metrics::ReplanLog> replan_logs;  // the planner-<id>.csv files that exist
+  std::vector<ProcessUsage> usage;  // the usage-<name>.yaml files that exist, by file name
   std::optional<MissionReport> report;
   // The tour: the report's POI order with positions from the POI file (or
   // the scenario's hand-written waypoints); without a report, the POI file's

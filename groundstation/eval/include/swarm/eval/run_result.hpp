@@ -26,6 +26,17 @@ struct UavResult {
   double min_clearance_m = 0.0;   // smallest obstacle or UAV clearance of this UAV
 };
 
+// One process's use of the machine over a run, per simulated second (its
+// usage-<name>.yaml, process_usage.hpp).
+struct ProcessLoad {
+  std::string process;       // "simworld", "groundstation", "agent-3"
+  double cpu_s = 0.0;        // CPU s (user + system, all threads) per simulated s
+  double samples_in = 0.0;   // DDS samples received per simulated s
+  double samples_out = 0.0;  // DDS samples written per simulated s
+  double bytes_in = 0.0;     // payload bytes received per simulated s
+  double bytes_out = 0.0;    // payload bytes written per simulated s
+};
+
 struct RunResult {
   int index = 0;
   unsigned seed = 0;
@@ -68,6 +79,10 @@ struct RunResult {
   double route_end_s = 0.0;
   metrics::ReplanStats replan;
   std::vector<UavResult> uavs;  // ascending id
+  // The processes that wrote a usage file (simworld, groundstation, agents
+  // by id); empty when none did (e.g. every process was killed).
+  std::vector<ProcessLoad> processes;
+  double ticks_per_sim_s = 0.0;  // sim/clock samples simworld wrote per simulated s
 };
 
 // Evaluates a finished (or failed) run directory; never throws: a run whose

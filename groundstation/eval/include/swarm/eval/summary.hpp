@@ -41,6 +41,13 @@ struct EvaluationSummary {
   MeanStd min_clearance_m, coverage_efficiency, coverage_area_ratio, prize_collected, prize_planned,
       pois_in_window, pois_planned, completion_time_s, real_time_factor, sim_time_s,
       replan_median_ms, replan_p99_ms, replan_count;
+  // Machine use per simulated second, over the completed runs with usage
+  // files: CPU s of simworld, the ground station, an agent (mean over the
+  // agents of a run, and the busiest one), all processes; DDS samples and
+  // payload kB an agent receives (mean over the agents); samples written
+  // and received by all processes per tick.
+  MeanStd cpu_simworld, cpu_groundstation, cpu_agent_mean, cpu_agent_max, cpu_total,
+      agent_samples_in, agent_kbytes_in, samples_out_per_tick, samples_in_per_tick;
   std::vector<UavSummary> uavs;  // ascending id
 };
 
