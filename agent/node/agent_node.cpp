@@ -106,10 +106,10 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       command_topic_(participant_),
       clock_reader_(participant_, clock_topic_, dds::swarm_limits(scenario.swarm().count)),
       state_reader_(
-          participant_, state_topic_,
+          participant_, state_topic_, dds::ForUav{uav_id},
           lockstep ? dds::QosProfile::kSimStateLockstep : dds::QosProfile::kSimStateRealtime,
           dds::swarm_limits(scenario.swarm().count)),
-      depth_reader_(participant_, depth_topic_,
+      depth_reader_(participant_, depth_topic_, dds::ForUav{uav_id},
                     lockstep ? dds::QosProfile::kDepthLockstep : dds::QosProfile::kDepth,
                     dds::swarm_limits(scenario.swarm().count)),
       events_reader_(participant_, events_topic_, dds::swarm_limits(scenario.swarm().count)),

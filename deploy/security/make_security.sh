@@ -14,14 +14,16 @@
 #                       it to CYCLONEDDS_URI after the network configuration:
 #                       CYCLONEDDS_URI=file://net.xml,file://OUT/config/agent3.xml
 #
-# Grants (topic names as in DESIGN.md). The per-UAV topics swarm/* and
-# sim/actuators live in one partition per UAV ("uav3", common/dds topics.hpp);
-# their readers subscribe to "uav*"; everything else is in the default
-# partition:
+# Grants (topic names as in DESIGN.md). The per-UAV topics swarm/*,
+# sim/actuators, sim/state and sim/depth live in one partition per UAV
+# ("uav3", common/dds topics.hpp); readers of the agents' topics subscribe to
+# "uav*", an agent reads sim/state and sim/depth in its own partition only;
+# everything else is in the default partition:
 #   groundstation  publish gs/mission gs/command; subscribe everything
 #   agentN         publish swarm/* sim/actuators in partition uavN only;
-#                  subscribe swarm/* (uav*), sim/* gs/*
-#   simworld       publish sim/clock sim/state sim/depth sim/events;
+#                  subscribe swarm/* (uav*), sim/state sim/depth (uavN),
+#                  sim/clock sim/events gs/*
+#   simworld       publish sim/clock sim/events; sim/state sim/depth (uav*);
 #                  subscribe sim/actuators swarm/heartbeat (uav*), gs/command
 #   monitor        subscribe everything, publish nothing (swarm-monitor)
 #   perf           everything, any partition, but only on the ddsperf
@@ -176,16 +178,18 @@ all_uavs="uav*"  # the readers' partition of the per-UAV topics
   echo '     xsi:noNamespaceSchemaLocation="http://www.omg.org/spec/DDS-SECURITY/20170801/omg_shared_ca_permissions.xsd">'
   echo '  <permissions>'
   grant groundstation < <(rule publish "gs/mission gs/command"; rule subscribe "*"
-                          rule subscribe "swarm/* sim/actuators" "$all_uavs")
-  grant simworld < <(rule publish "sim/clock sim/state sim/depth sim/events"
+                          rule subscribe "swarm/* sim/*" "$all_uavs")
+  grant simworld < <(rule publish "sim/clock sim/events"
+                     rule publish "sim/state sim/depth" "$all_uavs"
                      rule subscribe "gs/command"
                      rule subscribe "sim/actuators swarm/heartbeat" "$all_uavs")
-  grant monitor < <(rule subscribe "*"; rule subscribe "swarm/* sim/actuators" "$all_uavs")
+  grant monitor < <(rule subscribe "*"; rule subscribe "swarm/* sim/*" "$all_uavs")
   # ddsperf uses a partition of its own.
   grant perf "$perf_domain_id" < <(rule publish "*" "*"; rule subscribe "*" "*")
   for id in $(seq 1 "$agents"); do
     grant "agent$id" < <(rule publish "swarm/* sim/actuators" "uav$id"
-                         rule subscribe "sim/* gs/*"
+                         rule subscribe "sim/clock sim/events gs/*"
+                         rule subscribe "sim/state sim/depth" "uav$id"
                          rule subscribe "swarm/*" "$all_uavs")
   done
   echo '  </permissions>'

@@ -75,6 +75,17 @@ Simulation make_simulation(const Scenario& scenario, const SimulationParams& par
                     vehicle::VehicleParams::load_file(scenario.vehicle_file()), std::move(spawns));
 }
 
+template <class T>
+std::vector<dds::Writer<T>> per_uav_writers(const dds::Participant& participant,
+                                            const dds::Topic<T>& topic,
+                                            const std::vector<uint16_t>& ids,
+                                            dds::QosProfile profile) {
+  std::vector<dds::Writer<T>> writers;
+  writers.reserve(ids.size());
+  for (uint16_t id : ids) writers.emplace_back(participant, topic, dds::ForUav{id}, profile);
+  return writers;
+}
+
 }  // namespace
 
 void SimworldNodeParams::load(const ConfigNode& node) {
@@ -110,12 +121,14 @@ SimworldNode::SimworldNode(const Scenario& scenario, SimworldNodeParams params, 
       heartbeat_topic_(participant_),
       command_topic_(participant_),
       clock_writer_(participant_, clock_topic_),
-      state_writer_(participant_, state_topic_,
-                    params_.mode == ClockMode::kLockstep ? dds::QosProfile::kSimStateLockstep
-                                                         : dds::QosProfile::kSimStateRealtime),
-      depth_writer_(participant_, depth_topic_,
-                    params_.mode == ClockMode::kLockstep ? dds::QosProfile::kDepthLockstep
-                                                         : dds::QosProfile::kDepth),
+      state_writers_(per_uav_writers(participant_, state_topic_, ids_,
+                                     params_.mode == ClockMode::kLockstep
+                                         ? dds::QosProfile::kSimStateLockstep
+                                         : dds::QosProfile::kSimStateRealtime)),
+      depth_writers_(per_uav_writers(participant_, depth_topic_, ids_,
+                                     params_.mode == ClockMode::kLockstep
+                                         ? dds::QosProfile::kDepthLockstep
+                                         : dds::QosProfile::kDepth)),
       events_writer_(participant_, events_topic_),
       actuators_reader_(participant_, actuators_topic_, dds::swarm_limits(scenario.swarm().count)),
       heartbeat_reader_(participant_, heartbeat_topic_, dds::swarm_limits(scenario.swarm().count)),
@@ -246,7 +259,7 @@ void SimworldNode::publish_tick_outputs() {
     m.depth_mm._length = static_cast<uint32_t>(f.depth_mm.size());
     m.depth_mm._maximum = m.depth_mm._length;
     m.depth_mm._release = false;
-    if (const dds_return_t rc = depth_writer_.write(m); rc < 0) {
+    if (const dds_return_t rc = depth_writers_[i].write(m); rc < 0) {
       spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
     }
   }
@@ -292,7 +305,7 @@ void SimworldNode::publish_states() {
               (s.crashed ? swarm_msgs_SIM_FLAG_CRASHED : 0) |
               (s.failsafe ? swarm_msgs_SIM_FLAG_FAILSAFE : 0);
     m.depth_seq = depth_seq_[i];
-    if (const dds_return_t rc = state_writer_.write(m); rc < 0) {
+    if (const dds_return_t rc = state_writers_[i].write(m); rc < 0) {
       spdlog::error("simworld: writing sim/state for {} failed: {}", id, dds::retcode_text(rc));
     }
   }

@@ -124,8 +124,10 @@ class SimworldNode {
   dds::Topic<swarm_msgs_Heartbeat> heartbeat_topic_;
   dds::Topic<swarm_msgs_Command> command_topic_;
   dds::Writer<swarm_msgs_Clock> clock_writer_;
-  dds::Writer<swarm_msgs_SimState> state_writer_;
-  dds::Writer<swarm_msgs_DepthImage> depth_writer_;
+  // One writer per UAV (index as ids_), each in that UAV's partition: a
+  // UAV's state and depth go only to its own agent.
+  std::vector<dds::Writer<swarm_msgs_SimState>> state_writers_;
+  std::vector<dds::Writer<swarm_msgs_DepthImage>> depth_writers_;
   dds::Writer<swarm_msgs_SimEvent> events_writer_;
   dds::Reader<swarm_msgs_Actuators> actuators_reader_;
   dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;

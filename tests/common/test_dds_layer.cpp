@@ -343,6 +343,41 @@ TEST(DdsUavBinding, WritersOutsideTheUavPartitionsAreNotMatched) {
   EXPECT_EQ(rs.current_count, 1u);  // the bound writer only
 }
 
+TEST(DdsUavBinding, AReaderForOneUavGetsOnlyThatUavsSamples) {
+  // simworld's per-UAV writers of sim/state, an agent's reader for UAV 2:
+  // the writer of UAV 3 is not even matched with it, so nothing is sent.
+  Participant sim(kDomainUavBinding);
+  Topic<swarm_msgs_SimState> sim_topic(sim);
+  Writer<swarm_msgs_SimState> for_2(sim, sim_topic, ForUav{2}, QosProfile::kSimStateLockstep);
+  Writer<swarm_msgs_SimState> for_3(sim, sim_topic, ForUav{3}, QosProfile::kSimStateLockstep);
+  Participant agent(kDomainUavBinding);
+  Topic<swarm_msgs_SimState> topic(agent);
+  Reader<swarm_msgs_SimState> reader(agent, topic, ForUav{2}, QosProfile::kSimStateLockstep,
+                                     SampleLimits{});
+  ASSERT_TRUE(wait_matched(for_2));
+  EXPECT_EQ(for_3.matched_readers(), 0);
+  swarm_msgs_SimState s{};
+  s.orientation = unit_quat();
+  s.uav_id = 3;
+  ASSERT_EQ(for_3.write(s), DDS_RETCODE_OK);
+  s.uav_id = 2;
+  s.tick = 7;
+  ASSERT_EQ(for_2.write(s), DDS_RETCODE_OK);
+  std::vector<uint16_t> delivered;
+  take_until(agent, reader, 1, [&](const swarm_msgs_SimState& r, const dds_sample_info_t&) {
+    delivered.push_back(r.uav_id);
+  });
+  EXPECT_EQ(delivered, std::vector<uint16_t>{2});
+  EXPECT_EQ(reader.rejects().total(), 0u);
+  // Nothing of UAV 3 was received, not even to be dropped.
+  const std::vector<TopicUsage> in = agent.traffic().snapshot();
+  ASSERT_EQ(in.size(), 1u);
+  EXPECT_EQ(in[0].samples, 1u);
+  EXPECT_THROW(Reader<swarm_msgs_SimState>(agent, topic, ForUav{0}, QosProfile::kSimStateLockstep,
+                                           SampleLimits{}),
+               DdsError);
+}
+
 TEST(DdsTraffic, LedgerCountsWrittenAndReceivedSamplesWithTheirPayload) {
   Participant writer_side(kDomainTraffic);
   Topic<swarm_msgs_Trajectory> wtopic(writer_side);

@@ -77,8 +77,8 @@ class Topic {
   dds_entity_t handle_;
 };
 
-// A writer of a topic for the whole swarm (gs/*, sim/* but sim/actuators),
-// or of a per-UAV topic for one UAV (ForUav): in that UAV's partition.
+// A writer of a topic for the whole swarm (gs/*, sim/clock, sim/events), or
+// of a per-UAV topic for one UAV (ForUav): in that UAV's partition.
 template <class T>
 class Writer {
  public:
@@ -154,6 +154,20 @@ class Reader {
   }
   Reader(const Participant& participant, const Topic<T>& topic, SampleLimits limits)
       : Reader(participant, topic, TopicTraits<T>::kDefaultQos, std::move(limits)) {}
+  // A reader of one UAV's samples of a per-UAV topic (an agent reading the
+  // simulator's state and depth of its own UAV): it subscribes to that UAV's
+  // partition only, so the writers of other UAVs do not send to it at all.
+  Reader(const Participant& participant, const Topic<T>& topic, ForUav uav, QosProfile profile,
+         SampleLimits limits) requires(TopicTraits<T>::kPerUav)
+      : limits_(std::move(limits)) {
+    if (uav.id == 0) {
+      throw DdsError(std::string("reader on ") + TopicTraits<T>::kName + " for UAV id 0",
+                     DDS_RETCODE_BAD_PARAMETER);
+    }
+    QosPtr qos = make_qos(profile);
+    dds_qset_partition1(qos.get(), uav_partition(uav.id).c_str());
+    create(participant, topic, std::move(qos));
+  }
 
   // Takes up to kMaxBatch samples and calls on_sample(const T&,
   // const dds_sample_info_t&) for each valid one. Returns the number of

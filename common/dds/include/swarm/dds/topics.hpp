@@ -14,11 +14,16 @@ namespace swarm::dds {
 template <class T>
 struct TopicTraits;
 
-// kPerUav: a topic each agent writes about its own UAV only (its uav_id key).
-// Its writers publish in the partition of that UAV ("uav3"), its readers
-// subscribe to every UAV's ("uav*") and reject a sample whose uav_id is not
-// its writer's (entities.hpp). With DDS Security the permissions grant agent
-// N the partition "uavN" only, which binds its identity to its UAV id.
+// kPerUav: a topic whose every sample is about one UAV (its uav_id key). Its
+// writers publish in the partition of that UAV ("uav3"); a reader subscribes
+// either to every UAV's partition ("uav*") or to one UAV's only, and rejects
+// a sample whose uav_id is not its writer's (entities.hpp).
+// - Written by the agents about themselves (swarm/*, sim/actuators): with DDS
+//   Security the permissions grant agent N the partition "uavN" only, which
+//   binds its identity to its UAV id.
+// - Written by simworld for one UAV (sim/state, sim/depth): each agent reads
+//   its own UAV's partition only, so a sample is sent only to the agent it is
+//   for and the traffic grows with N, not N^2.
 #define SWARM_TOPIC(Type, topic_name, qos, per_uav)                            \
   template <>                                                                  \
   struct TopicTraits<Type> {                                                   \
@@ -34,8 +39,8 @@ SWARM_TOPIC(swarm_msgs_Heartbeat, "swarm/heartbeat", QosProfile::kHeartbeat, tru
 SWARM_TOPIC(swarm_msgs_Mission, "gs/mission", QosProfile::kMission, false);
 SWARM_TOPIC(swarm_msgs_Command, "gs/command", QosProfile::kCommand, false);
 SWARM_TOPIC(swarm_msgs_Clock, "sim/clock", QosProfile::kClock, false);
-SWARM_TOPIC(swarm_msgs_SimState, "sim/state", QosProfile::kSimStateLockstep, false);
-SWARM_TOPIC(swarm_msgs_DepthImage, "sim/depth", QosProfile::kDepth, false);
+SWARM_TOPIC(swarm_msgs_SimState, "sim/state", QosProfile::kSimStateLockstep, true);
+SWARM_TOPIC(swarm_msgs_DepthImage, "sim/depth", QosProfile::kDepth, true);
 SWARM_TOPIC(swarm_msgs_Actuators, "sim/actuators", QosProfile::kActuators, true);
 SWARM_TOPIC(swarm_msgs_SimEvent, "sim/events", QosProfile::kEvents, false);
 
