@@ -12,6 +12,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -168,7 +169,29 @@ bool in_path(const std::string& name) {
   return false;
 }
 
-std::optional<double> process_cpu_s(pid_t pid) {
+namespace {
+
+// Sum over the process's threads of the time on a CPU, in ns, from
+// /proc/<pid>/task/<tid>/schedstat (first field); nullopt without schedstat.
+std::optional<double> schedstat_cpu_s(pid_t pid) {
+  std::error_code ec;
+  std::filesystem::directory_iterator tasks("/proc/" + std::to_string(pid) + "/task", ec);
+  if (ec) return std::nullopt;
+  unsigned long long sum_ns = 0;
+  bool any = false;
+  for (const auto& task : tasks) {
+    std::ifstream f(task.path() / "schedstat");
+    unsigned long long on_cpu_ns = 0;
+    if (f >> on_cpu_ns) {
+      sum_ns += on_cpu_ns;
+      any = true;
+    }
+  }
+  if (!any) return std::nullopt;
+  return static_cast<double>(sum_ns) * 1e-9;
+}
+
+std::optional<double> stat_cpu_s(pid_t pid) {
   std::ifstream f("/proc/" + std::to_string(pid) + "/stat");
   std::string line;
   if (!std::getline(f, line)) return std::nullopt;
@@ -185,6 +208,15 @@ std::optional<double> process_cpu_s(pid_t pid) {
   const long ticks_per_s = sysconf(_SC_CLK_TCK);
   if (ticks_per_s <= 0) return std::nullopt;
   return static_cast<double>(utime + stime) / static_cast<double>(ticks_per_s);
+}
+
+}  // namespace
+
+std::optional<double> process_cpu_s(pid_t pid) {
+  // schedstat counts in ns; stat only in clock ticks (10 ms), too coarse
+  // for a few hundred microseconds per tick over a short run.
+  if (auto s = schedstat_cpu_s(pid)) return s;
+  return stat_cpu_s(pid);
 }
 
 std::optional<double> self_cpu_s() {

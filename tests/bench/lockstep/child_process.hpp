@@ -48,9 +48,9 @@ class ChildProcess {
 // True if `name` is an executable file in one of PATH's directories.
 bool in_path(const std::string& name);
 
-// CPU time (user + system, all threads) a running process has used so far,
-// from /proc/<pid>/stat, in seconds (resolution one clock tick, 10 ms);
-// nullopt if it cannot be read.
+// CPU time (all live threads) a running process has used so far, in
+// seconds: from /proc/<pid>/task/*/schedstat (ns), else /proc/<pid>/stat
+// (user + system, one clock tick, 10 ms); nullopt if neither can be read.
 std::optional<double> process_cpu_s(pid_t pid);
 
 // CPU time of this process (all threads), from getrusage, in seconds.
