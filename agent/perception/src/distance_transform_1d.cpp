@@ -34,38 +34,66 @@ void opposite_state_squared_distance(const std::uint8_t* occupied, int n, std::i
 
 LowerEnvelope::LowerEnvelope(int max_length)
     : sites_(static_cast<std::size_t>(max_length)),
-      bounds_(static_cast<std::size_t>(max_length) + 1) {}
+      site_height_(static_cast<std::size_t>(max_length)),
+      bound_numerator_(static_cast<std::size_t>(max_length)),
+      bound_denominator_(static_cast<std::size_t>(max_length)) {}
 
-void LowerEnvelope::transform(const std::int32_t* f, int n, std::int32_t* out) {
+template <class IsSite>
+int LowerEnvelope::build(const std::int32_t* f, int n, IsSite is_site) {
   int* v = sites_.data();
-  double* z = bounds_.data();
+  std::int64_t* h = site_height_.data();
+  std::int64_t* num = bound_numerator_.data();
+  std::int64_t* den = bound_denominator_.data();
   int k = -1;  // index of the rightmost parabola in the envelope
   for (int q = 0; q < n; ++q) {
-    if (f[q] == kInfiniteSquaredDistance) continue;
-    const std::int64_t fq = static_cast<std::int64_t>(f[q]) + static_cast<std::int64_t>(q) * q;
-    double s = 0.0;
+    if (!is_site(q)) continue;
+    const std::int64_t hq = static_cast<std::int64_t>(f[q]) + static_cast<std::int64_t>(q) * q;
+    // Parabola q lies below parabola p right of (hq - hp) / (2 (q - p)); p
+    // is dropped while that is at or left of p's own left bound.
+    std::int64_t s_num = 0;
+    std::int64_t s_den = 1;
     while (k >= 0) {
-      const int p = v[k];
-      const std::int64_t fp = static_cast<std::int64_t>(f[p]) + static_cast<std::int64_t>(p) * p;
-      // Where parabola q starts to lie below parabola p.
-      s = static_cast<double>(fq - fp) / (2.0 * (q - p));
-      if (s > z[k]) break;
+      s_num = hq - h[k];
+      s_den = 2 * static_cast<std::int64_t>(q - v[k]);
+      if (k == 0 || s_num * den[k] > num[k] * s_den) break;
       --k;
     }
     ++k;
     v[k] = q;
-    z[k] = k == 0 ? -std::numeric_limits<double>::infinity() : s;
+    h[k] = hq;
+    num[k] = s_num;
+    den[k] = s_den;
   }
-  if (k < 0) {
+  return k;
+}
+
+void LowerEnvelope::transform(const std::int32_t* f, int n, std::int32_t* out) {
+  const int last = build(f, n, [f](int q) { return f[q] != kInfiniteSquaredDistance; });
+  if (last < 0) {
     std::fill(out, out + n, kInfiniteSquaredDistance);
     return;
   }
-  z[k + 1] = std::numeric_limits<double>::infinity();
   int j = 0;
   for (int i = 0; i < n; ++i) {
-    while (z[j + 1] < i) ++j;
-    const int d = i - v[j];
-    out[i] = f[v[j]] + d * d;
+    // Next parabola once its left bound is below i.
+    while (j < last && bound_numerator_[j + 1] < i * bound_denominator_[j + 1]) ++j;
+    const int d = i - sites_[j];
+    out[i] = f[sites_[j]] + d * d;
+  }
+}
+
+void LowerEnvelope::fold_min_same_state(const std::int32_t* f, const std::uint8_t* state,
+                                        std::uint8_t site_state, int n, std::int32_t* out) {
+  const int last = build(f, n, [f, state, site_state](int q) {
+    return state[q] == site_state && f[q] != kInfiniteSquaredDistance;
+  });
+  if (last < 0) return;
+  int j = 0;
+  for (int i = 0; i < n; ++i) {
+    while (j < last && bound_numerator_[j + 1] < i * bound_denominator_[j + 1]) ++j;
+    if (state[i] != site_state) continue;
+    const int d = i - sites_[j];
+    out[i] = std::min(out[i], f[sites_[j]] + d * d);
   }
 }
 

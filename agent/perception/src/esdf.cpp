@@ -7,6 +7,11 @@ namespace swarm::perception {
 
 namespace {
 
+// Most changed y-pass values a z line is patched for rather than recomputed
+// (measured on the benchmark flight: patching costs about a fifth of a
+// recomputation per change).
+constexpr int kMaxPatchedChanges = 4;
+
 double window_diagonal(const WindowGeometry& geometry) {
   return geometry.size().cast<double>().norm() * geometry.resolution();
 }
@@ -29,6 +34,8 @@ Esdf::Esdf(const WindowGeometry& geometry, bool initial_occupied, double max_dis
       cell_(geometry.voxel_count(), initial_occupied ? kOccupiedBit : 0),
       x_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
       y_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
+      y_seen_by_z_(geometry.voxel_count(), kInfiniteSquaredDistance),
+      z_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
       sdf_(geometry.voxel_count(), initial_occupied ? -saturation_distance_ : saturation_distance_),
       dirty_x_(static_cast<std::size_t>(geometry.size().y()) * geometry.size().z(), 0),
       x_line_occupied_(dirty_x_.size(),
@@ -40,11 +47,25 @@ Esdf::Esdf(const WindowGeometry& geometry, bool initial_occupied, double max_dis
   const auto n = static_cast<std::size_t>(geometry.size().maxCoeff());
   line_occupied_.resize(n);
   line_values_.resize(n);
-  line_input_.resize(n);
-  line_positive_.resize(n);
-  line_negative_.resize(n);
+  line_previous_.resize(n);
   line_result_.resize(n);
   line_index_.resize(n);
+  // Every finite field value is the squared distance between two voxel
+  // centres of the window, at most the squared diagonal in cells, and at
+  // most max_squared_cells_; the table holds the stored magnitude of each
+  // (the same float expression the field has always been computed with).
+  const Eigen::Vector3i steps = geometry.size() - Eigen::Vector3i::Ones();
+  const std::int64_t diagonal_squared = static_cast<std::int64_t>(steps.x()) * steps.x() +
+                                        static_cast<std::int64_t>(steps.y()) * steps.y() +
+                                        static_cast<std::int64_t>(steps.z()) * steps.z();
+  max_tabulated_squared_ =
+      static_cast<std::int32_t>(std::min<std::int64_t>(diagonal_squared, max_squared_cells_));
+  const float resolution = static_cast<float>(geometry.resolution());
+  magnitude_of_squared_.resize(static_cast<std::size_t>(max_tabulated_squared_) + 1);
+  for (std::int32_t squared = 0; squared <= max_tabulated_squared_; ++squared) {
+    magnitude_of_squared_[static_cast<std::size_t>(squared)] =
+        std::sqrt(static_cast<float>(squared)) * resolution;
+  }
 }
 
 std::size_t Esdf::x_line_of(std::size_t index) const {
@@ -141,34 +162,13 @@ void Esdf::signed_envelope(int n) {
   // squared offset. Negative field at an occupied voxel: the same with the
   // roles swapped. The zero-valued sites of the other sign reduce to the
   // squared distance to the nearest other-sign voxel of the line (two cheap
-  // sweeps), so each envelope holds only same-sign sites with finite values.
+  // sweeps), so each envelope holds only same-sign sites with finite values
+  // and is folded into that distance at the same-sign voxels only.
   opposite_state_squared_distance(line_occupied_.data(), n, line_result_.data());
-  bool any_positive_site = false;
-  bool any_negative_site = false;
-  for (int i = 0; i < n; ++i) {
-    const bool finite = line_values_[i] != kInfiniteSquaredDistance;
-    if (line_occupied_[i]) {
-      line_input_[i] = kInfiniteSquaredDistance;
-      line_negative_[i] = line_values_[i];
-      any_negative_site = any_negative_site || finite;
-    } else {
-      line_input_[i] = line_values_[i];
-      line_negative_[i] = kInfiniteSquaredDistance;
-      any_positive_site = any_positive_site || finite;
-    }
-  }
-  if (any_positive_site) {
-    envelope_.transform(line_input_.data(), n, line_positive_.data());
-    for (int i = 0; i < n; ++i) {
-      if (!line_occupied_[i]) line_result_[i] = std::min(line_result_[i], line_positive_[i]);
-    }
-  }
-  if (any_negative_site) {
-    envelope_.transform(line_negative_.data(), n, line_positive_.data());
-    for (int i = 0; i < n; ++i) {
-      if (line_occupied_[i]) line_result_[i] = std::min(line_result_[i], line_positive_[i]);
-    }
-  }
+  envelope_.fold_min_same_state(line_values_.data(), line_occupied_.data(), 0, n,
+                                line_result_.data());
+  envelope_.fold_min_same_state(line_values_.data(), line_occupied_.data(), 1, n,
+                                line_result_.data());
 }
 
 void Esdf::saturate(int n) {
@@ -251,7 +251,6 @@ void Esdf::run_y_pass(EsdfUpdateStats& stats) {
 void Esdf::run_z_pass(EsdfUpdateStats& stats) {
   const Eigen::Vector3i& size = geometry_.size();
   const int nz = size.z();
-  const float resolution = static_cast<float>(geometry_.resolution());
   for (int rx = 0; rx < size.x(); ++rx) {
     for (int ry = 0; ry < size.y(); ++ry) {
       std::uint8_t& dirty = dirty_z_[static_cast<std::size_t>(rx) * size.y() + ry];
@@ -259,23 +258,81 @@ void Esdf::run_z_pass(EsdfUpdateStats& stats) {
       dirty = 0;
       ++stats.z_lines;
       const std::size_t base = geometry_.linear(rx, ry, 0);
+      bool forced = full_z_;
       for (int lz = 0; lz < nz; ++lz) {
         const std::size_t index = base + geometry_.ring(2, lz);
         line_index_[lz] = index;
         line_occupied_[lz] = cell_[index] & kOccupiedBit;
         line_values_[lz] = y_pass_[index];
+        line_previous_[lz] = y_seen_by_z_[index];
+        line_result_[lz] = z_pass_[index];
+        forced = forced || (cell_[index] & kForcedBit) != 0;
       }
-      signed_envelope(nz);
-      saturate(nz);
-      for (int lz = 0; lz < nz; ++lz) {
-        const std::int32_t squared = line_result_[lz];
-        const float magnitude = squared == kInfiniteSquaredDistance
-                                    ? saturation_distance_
-                                    : std::sqrt(static_cast<float>(squared)) * resolution;
-        sdf_[line_index_[lz]] = line_occupied_[lz] ? -magnitude : magnitude;
+      if (forced || !patch_z_line(nz)) {
+        signed_envelope(nz);
+        saturate(nz);
+        for (int lz = 0; lz < nz; ++lz) store_z_result(lz);
+      }
+      std::copy(y_pass_.begin() + base, y_pass_.begin() + base + nz, y_seen_by_z_.begin() + base);
+    }
+  }
+}
+
+bool Esdf::patch_z_line(int n) {
+  // No voxel of the line changed state, so every output is the previous
+  // output (line_result_) with the changed inputs' terms replaced; squared
+  // terms above max_squared_cells_ never matter (they saturate).
+  const std::int64_t max_term = max_squared_cells_;
+  int changed = 0;
+  for (int j = 0; j < n; ++j) changed += line_values_[j] != line_previous_[j] ? 1 : 0;
+  // Each change costs up to a pass over its reach on both sides: beyond a few
+  // the envelope recomputation is cheaper.
+  if (changed > kMaxPatchedChanges) return false;
+  // An input that grew (or vanished) changes nothing if its old term was
+  // strictly above the output at every voxel of its state within reach:
+  // it was nowhere a minimiser (ties count as minimisers).
+  for (int j = 0; j < n; ++j) {
+    const std::int32_t old_value = line_previous_[j];
+    if (line_values_[j] <= old_value) continue;
+    const std::uint8_t state = line_occupied_[j];
+    for (int d = 0; old_value + static_cast<std::int64_t>(d) * d <= max_term; ++d) {
+      const std::int64_t term = old_value + static_cast<std::int64_t>(d) * d;
+      if (j - d < 0 && j + d >= n) break;
+      if (j - d >= 0 && line_occupied_[j - d] == state && term <= line_result_[j - d]) {
+        return false;
+      }
+      if (j + d < n && line_occupied_[j + d] == state && term <= line_result_[j + d]) {
+        return false;
       }
     }
   }
+  // The remaining changes are decreases: each output is the minimum of the
+  // old one and the decreased inputs' new terms.
+  for (int j = 0; j < n; ++j) {
+    const std::int32_t value = line_values_[j];
+    if (value >= line_previous_[j]) continue;
+    const std::uint8_t state = line_occupied_[j];
+    for (int d = 0; value + static_cast<std::int64_t>(d) * d <= max_term; ++d) {
+      const auto term = static_cast<std::int32_t>(value + d * d);
+      if (j - d < 0 && j + d >= n) break;
+      for (const int i : {j - d, j + d}) {
+        if (i < 0 || i >= n || line_occupied_[i] != state || term >= line_result_[i]) continue;
+        line_result_[i] = term;
+        store_z_result(i);
+      }
+    }
+  }
+  return true;
+}
+
+void Esdf::store_z_result(int i) {
+  const std::int32_t squared = line_result_[i];
+  const std::size_t index = line_index_[i];
+  z_pass_[index] = squared;
+  const float magnitude = squared <= max_tabulated_squared_
+                              ? magnitude_of_squared_[static_cast<std::size_t>(squared)]
+                              : saturation_distance_;
+  sdf_[index] = line_occupied_[i] ? -magnitude : magnitude;
 }
 
 Esdf::Corner Esdf::locate(const Eigen::Vector3d& p) const {

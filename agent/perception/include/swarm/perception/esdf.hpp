@@ -99,6 +99,13 @@ class Esdf {
   void signed_envelope(int n);
   // Drops line_result_ values above max_squared_cells_.
   void saturate(int n);
+  // Brings a z line without state changes up to date from its previous
+  // output and the y-pass values that changed (line_previous_ -> line_values_);
+  // false (nothing written) when a grown input may have been a minimiser, so
+  // the line must be recomputed.
+  bool patch_z_line(int n);
+  // Writes line_result_[i] to z_pass_ and the field.
+  void store_z_result(int i);
 
   struct Corner {
     std::size_t index[8];
@@ -114,6 +121,13 @@ class Esdf {
   std::vector<std::uint8_t> cell_;    // kOccupiedBit | kForcedBit
   std::vector<std::int32_t> x_pass_;  // squared cells, sign given by the voxel's occupancy
   std::vector<std::int32_t> y_pass_;
+  // The y-pass values the z pass last read (equal to y_pass_ outside dirty
+  // z lines), and the z-pass result: squared cells, infinite when saturated.
+  std::vector<std::int32_t> y_seen_by_z_;
+  std::vector<std::int32_t> z_pass_;
+  // Field magnitude [m] of each squared distance up to max_tabulated_squared_.
+  std::vector<float> magnitude_of_squared_;
+  std::int32_t max_tabulated_squared_ = 0;
   std::vector<float> sdf_;
   std::vector<std::uint8_t> dirty_x_;  // per x line, index ry * nz + rz
   // Per x line: occupied voxels now, and whether the line was uniform (all
@@ -136,9 +150,7 @@ class Esdf {
   LowerEnvelope envelope_;
   std::vector<std::uint8_t> line_occupied_;
   std::vector<std::int32_t> line_values_;
-  std::vector<std::int32_t> line_input_;
-  std::vector<std::int32_t> line_positive_;
-  std::vector<std::int32_t> line_negative_;
+  std::vector<std::int32_t> line_previous_;
   std::vector<std::int32_t> line_result_;
   std::vector<std::size_t> line_index_;
 };
