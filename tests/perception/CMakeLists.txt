@@ -8,7 +8,8 @@ target_link_libraries(perception_test_scene PUBLIC agent_perception Eigen3::Eige
 swarm_target_settings(perception_test_scene)
 
 swarm_add_test(NAME test_perception_esdf
-  SOURCES test_distance_transform_1d.cpp test_esdf.cpp test_rolling_window.cpp
+  SOURCES test_distance_transform_1d.cpp test_esdf.cpp test_esdf_incremental.cpp
+          test_rolling_window.cpp
   LIBS agent_perception
   LABELS unit)
 
