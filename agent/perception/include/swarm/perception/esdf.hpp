@@ -18,7 +18,11 @@
 // y lines holding a voxel whose x-pass result changed, z lines holding a voxel
 // whose y-pass result changed. This is exact (it recomputes every line whose
 // input differs), and its cost follows the extent of the change rather than
-// the window. Moving the window changes the domain of every line along the
+// the window. A dirty z line with no state change and at most a few changed
+// inputs is patched instead of recomputed: decreased inputs fold their new
+// terms into the stored result, and a grown input changes nothing if its old
+// term was strictly above the result wherever it reached; otherwise the line
+// is recomputed (same integers either way). Moving the window changes the domain of every line along the
 // moved axes, so those passes run in full on the next update.
 #pragma once
 
