@@ -22,8 +22,8 @@
 // inputs is patched instead of recomputed: decreased inputs fold their new
 // terms into the stored result, and a grown input changes nothing if its old
 // term was strictly above the result wherever it reached; otherwise the line
-// is recomputed (same integers either way). Moving the window changes the domain of every line along the
-// moved axes, so those passes run in full on the next update.
+// is recomputed (same integers either way). Moving the window changes the domain of every line
+// along the moved axes, so those passes run in full on the next update.
 #pragma once
 
 #include <Eigen/Core>
