@@ -5,6 +5,7 @@ add_library(swarm_common STATIC
   src/shutdown.cpp
   src/scenario.cpp
   src/process_usage.cpp
+  src/stage_clock.cpp
 )
 target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)

@@ -17,6 +17,10 @@ using dds::to_msg;
 // Longest single wait, so that timers (heartbeat, input timeout) run even
 // when nothing arrives.
 constexpr std::chrono::milliseconds kMaxWaitSlice{50};
+// Periods are counted on the grid k * period; a tick time within this
+// fraction of a period below a grid point counts as on it (tick times are
+// sums of dt and carry rounding).
+constexpr double kOdometryGridSlack = 1e-6;
 
 swarm_msgs_AgentState to_msg(MissionState s) {
   return static_cast<swarm_msgs_AgentState>(static_cast<int>(s));
@@ -69,6 +73,7 @@ void AgentNodeParams::load(const ConfigNode& node) {
   node.read("heartbeat_period_s", heartbeat_period_s, Bounds<double>{0.01, 0.9});
   node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.5, 600.0});
   node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
+  node.read("odometry_period_s", odometry_period_s, Bounds<double>{0.0, 1.0});
   node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
   node.read("peer_mask_radius_m", peer_mask_radius_m, Bounds<double>{0.0, 10.0});
   node.read_enum("estimation", estimation,
@@ -487,6 +492,8 @@ void AgentNode::apply_due_commands(double now) {
 }
 
 void AgentNode::run_tick(const Tick& tick) {
+  if (answered_tick_ == 0) stages_.restart();  // profile the ticks, not the start-up
+  stages_.enter(kStageFlight);
   clock_.update(tick.sim_time);
   // The view first: a command waits while simworld does not list this agent.
   update_membership(tick);
@@ -511,13 +518,17 @@ void AgentNode::run_tick(const Tick& tick) {
     spdlog::debug("agent {}: tick {} state {:.17g} {:.17g} {:.17g}", id_, tick.tick,
                   own_.position.x(), own_.position.y(), own_.position.z());
   }
+  stages_.enter(kStagePerception);
   integrate_depth(tick, peers);
+  stages_.enter(kStageFlight);
   FlightWorld world;
   world.field = &esdf_field_;
   world.peers = peers;
   world.own_in_formation = !membership_.has_mission() || membership_.in_formation(id_);
   const FlightOutput out =
       flight_.step(fsm_.state(), tick.sim_time, tick.dt, est, progress.landed, progress, world);
+  if (out.replan) stages_.attribute(kStagePlanning, 1e-3 * out.replan->solve_ms);
+  stages_.enter(kStageOutput);
   rotor_speeds_ = out.rotor_speeds;
   // Broadcast before answering the tick, so that the answer's
   // trajectory_seq covers it.
@@ -565,7 +576,14 @@ void AgentNode::run_tick(const Tick& tick) {
   a.rotor_speeds._length = static_cast<uint32_t>(rotor_speeds_.size());
   a.rotor_speeds._maximum = a.rotor_speeds._length;
   a.rotor_speeds._release = false;
-  publish_odometry(est);
+  // On the grid k * odometry_period_s of simulated time, so that every run
+  // publishes the same samples.
+  const double period = params_.odometry_period_s;
+  if (period <= 0.0 || tick.sim_time >= next_odometry_s_ - kOdometryGridSlack * period) {
+    publish_odometry(est);
+    if (period > 0.0)
+      next_odometry_s_ = (std::floor(tick.sim_time / period + kOdometryGridSlack) + 1.0) * period;
+  }
   // Out of the swarm (dropped, or a late joiner not yet readmitted), the
   // agent does not answer: simworld ignores a failed agent's answers, and
   // a tick that still lists its id is its dead predecessor's.
@@ -615,13 +633,16 @@ int AgentNode::run() {
   spdlog::info("agent {}: waiting for simworld's clock", id_);
   publish_heartbeat();
   while (!shutdown_.requested() && !sim_ended_) {
+    stages_.enter(kStageWait);
     waitset_.wait(kMaxWaitSlice);
+    stages_.enter(kStageInputs);
     take_inputs();
     handle_mission_preparation();
     if (pending_tick_ && tick_ready(*pending_tick_)) {
       run_tick(*pending_tick_);
       pending_tick_.reset();
     }
+    stages_.enter(kStageOther);
     const double wall = wall_now();
     excuse_own_stop(wall);
     if (wall - last_heartbeat_wall_ >= params_.heartbeat_period_s) publish_heartbeat();

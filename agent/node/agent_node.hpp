@@ -24,6 +24,7 @@
 #include "swarm/common/clock.hpp"
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
+#include "swarm/common/stage_clock.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/dds/status_listener.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
@@ -46,6 +47,12 @@ struct AgentNodeParams {
   // s (wall): how long to wait for the peers' trajectories that a lockstep
   // tick announces before planning without them (and logging it).
   double peer_sync_timeout_s = 0.5;
+  // s (simulated): swarm/odometry period. Only observers read it (the
+  // ground station judges POI arrivals on the central UAV's, the monitor
+  // shows it); the peers use each other's trajectories. 0.05 s = 20 Hz
+  // places an arrival within 0.1 m at the paper's 2 m/s cruise, at a fifth
+  // of the control rate's messages. 0 publishes every tick.
+  double odometry_period_s = 0.05;
   // s: flight-time estimate at start (the fleet database refines it later).
   double endurance_s = 1200.0;
   // m: depth pixels this close to a peer's planned position are dropped
@@ -81,6 +88,8 @@ class AgentNode {
   int run();
   // What this process's DDS readers and writers moved (per topic).
   const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
+  // Wall time of the main loop per stage (the stage names of AgentStage).
+  std::vector<StageUsage> stage_times() const { return stages_.totals(); }
 
  private:
   struct OwnState {
@@ -184,8 +193,23 @@ class AgentNode {
   dds::WaitSet waitset_;
 
   std::chrono::steady_clock::time_point wall_origin_;
+  // Where the main loop's wall time goes (usage report): waiting on the
+  // waitset, taking inputs, depth into the local map, the local planner,
+  // the rest of the flight step (estimation, peer prediction, control,
+  // state machine), writing outputs and logs, everything else.
+  enum AgentStage : std::size_t {
+    kStageOther,
+    kStageWait,
+    kStageInputs,
+    kStagePerception,
+    kStagePlanning,
+    kStageFlight,
+    kStageOutput
+  };
+  StageClock stages_{{"other", "wait", "inputs", "perception", "planning", "flight", "output"}};
   std::optional<Tick> pending_tick_;  // newest tick not yet answered
   uint64_t answered_tick_ = 0;
+  double next_odometry_s_ = -1.0;  // simulated time of the next swarm/odometry sample
   OwnState own_;
   bool have_state_ = false;
   bool late_joiner_ = false;  // first state showed the clock running (lockstep)

@@ -68,7 +68,8 @@ int main(int argc, char** argv) {
                                    domain_id, shutdown, files);
       code = node.run();
       if (!usage_file.empty())
-        swarm::dds::write_usage_report(usage_file, log.process_name, started, node.traffic());
+        swarm::dds::write_usage_report(usage_file, log.process_name, started, node.traffic(),
+                                       node.stage_times());
     }  // participant deleted here
     spdlog::shutdown();
     return code;

@@ -67,6 +67,9 @@ bool write_process_usage(const std::string& path, const ProcessUsage& usage, std
       out << "  - {topic: " << t.topic << ", direction: " << t.direction
           << ", samples: " << t.samples << ", bytes: " << t.bytes << "}\n";
     }
+    if (!usage.stages.empty()) out << "stages:\n";
+    for (const StageUsage& st : usage.stages)
+      out << "  - {stage: " << st.stage << ", wall_s: " << st.wall_s << "}\n";
     if (!out.flush()) {
       if (error) *error = "cannot write '" + tmp + "'";
       return false;
@@ -103,6 +106,13 @@ ProcessUsage read_process_usage(const std::string& path) {
     row.bytes = static_cast<uint64_t>(bytes);
     t.reject_unknown_keys();
     u.topics.push_back(std::move(row));
+  }
+  for (const ConfigNode& st : root.child_list("stages")) {
+    StageUsage row;
+    st.require("stage", row.stage);
+    st.require("wall_s", row.wall_s, non_negative);
+    st.reject_unknown_keys();
+    u.stages.push_back(std::move(row));
   }
   root.reject_unknown_keys();
   return u;

@@ -26,6 +26,7 @@ simworld:
 agent:
   heartbeat_period_s: 0.2  # s wall, inside the 1 s liveliness lease
   input_timeout_s: 2.0     # s wall without clock/state before FAILSAFE (>= 0.5)
+  odometry_period_s: 0.05  # s simulated between swarm/odometry samples (observers only; 0: every tick)
   membership:
     lost_after_s: 1.0          # s wall, real time: heartbeat age -> peer lost
     rejoin_slot_radius_m: 0.5  # m: a rejoined UAV this close to its slot is in formation again

@@ -4,6 +4,13 @@
   loopback interface (DESIGN.md, "Local networking rule"). Multicast is enabled
   on lo so that SPDP discovery works without a peer list. The participant
   index goes up to 120 so that a 25-UAV swarm plus tools fits on one host.
+
+  Loopback has a 64 KiB MTU: messages up to 60000 bytes with fragments of
+  58000 carry a 38 KB depth frame in one datagram instead of 29 (Cyclone's
+  defaults of 14720 and 1344 bytes are sized for Ethernet), and one receive
+  thread serves all sockets, so a tick's state and clock wake one thread
+  instead of two. Both cut the lockstep's CPU per tick
+  (docs/performance.md, "Cyclone configuration").
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
@@ -13,10 +20,15 @@
       </Interfaces>
       <AllowMulticast>true</AllowMulticast>
       <DontRoute>true</DontRoute>
+      <MaxMessageSize>60000B</MaxMessageSize>
+      <FragmentSize>58000B</FragmentSize>
     </General>
     <Discovery>
       <ParticipantIndex>auto</ParticipantIndex>
       <MaxAutoParticipantIndex>120</MaxAutoParticipantIndex>
     </Discovery>
+    <Internal>
+      <MultipleReceiveThreads>false</MultipleReceiveThreads>
+    </Internal>
   </Domain>
 </CycloneDDS>

@@ -91,7 +91,8 @@ int main(int argc, char** argv) {
       swarm::simworld::SimworldNode node(scenario, params, domain_id, shutdown, truth_log);
       summary = node.run();
       if (!usage_file.empty())
-        swarm::dds::write_usage_report(usage_file, "simworld", started, node.traffic());
+        swarm::dds::write_usage_report(usage_file, "simworld", started, node.traffic(),
+                                       node.stage_times());
     }  // participant deleted here
     spdlog::info(
         "simworld: {} after {} ticks, {:.2f} s simulated in {:.2f} s wall, {} failed agents, "

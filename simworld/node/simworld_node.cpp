@@ -242,7 +242,9 @@ void SimworldNode::publish_tick_outputs() {
   for (std::size_t i = 0; i < ids_.size(); ++i) {
     const uint16_t id = ids_[i];
     if (!sim_.depth_due(id) || !lockstep_.live().count(id)) continue;
+    stages_.enter(kStageRender);
     DepthFrame f = sim_.render_depth(id);
+    stages_.enter(kStagePublish);
     swarm_msgs_DepthImage m{};
     m.uav_id = id;
     m.seq = ++depth_seq_[i];
@@ -413,6 +415,7 @@ bool SimworldNode::mission_over() {
 
 SimworldRunSummary SimworldNode::run() {
   wait_for_agents();
+  stages_.restart();  // the clock's run, not the start-up
   const double wall_start = wall_now();
   std::fill(last_command_wall_.begin(), last_command_wall_.end(), wall_start);
   double next_progress = params_.progress_period_s;
@@ -421,8 +424,11 @@ SimworldRunSummary SimworldNode::run() {
     if (params_.mode == ClockMode::kLockstep) {
       // Between ticks: the clock of this tick lists anyone readmitted now.
       readmit_rejoiners();
+      stages_.enter(kStagePace);
       pace_lockstep();
+      stages_.enter(kStagePublish);
       publish_tick_outputs();
+      stages_.enter(kStageWait);
       collect_answers_lockstep();
     } else {
       // Real time: the tick is due at wall_start + sim_time / factor.
@@ -434,13 +440,17 @@ SimworldRunSummary SimworldNode::run() {
             std::chrono::nanoseconds(static_cast<int64_t>(std::max(due - wall_now(), 0.0) * 1e9))));
       }
       collect_commands_realtime(wall_now());
+      stages_.enter(kStagePublish);
       publish_tick_outputs();
     }
     if (shutdown_.requested()) break;
+    stages_.enter(kStagePhysics);
     publish_events(sim_.step());
+    stages_.enter(kStageTruthLog);
     if (truth_log_) {
       for (uint16_t id : ids_) truth_log_->write_state(to_state_record(id, sim_.truth(id)));
     }
+    stages_.enter(kStageOther);
     if (mission_over()) {
       spdlog::info("simworld: every UAV has landed; ending the run at t={:.2f} s", sim_.time());
       all_landed_ended_ = true;

@@ -14,6 +14,7 @@
 
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
+#include "swarm/common/stage_clock.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/dds/status_listener.hpp"
 #include "swarm/simworld/lockstep.hpp"
@@ -79,6 +80,8 @@ class SimworldNode {
   SimworldRunSummary run();
   // What this process's DDS readers and writers moved (per topic).
   const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
+  // Wall time of the clock loop per stage (since the clock started).
+  std::vector<StageUsage> stage_times() const { return stages_.totals(); }
 
  private:
   void wait_for_agents();
@@ -136,6 +139,20 @@ class SimworldNode {
   dds::WaitSet waitset_;
 
   std::chrono::steady_clock::time_point wall_origin_;
+  // Where the clock loop's wall time goes (usage report): lockstep pacing,
+  // writing state, depth and clock, rendering depth, waiting for the
+  // agents' answers (and taking them), physics and collisions, the truth
+  // log, everything else.
+  enum SimStage : std::size_t {
+    kStageOther,
+    kStagePace,
+    kStagePublish,
+    kStageRender,
+    kStageWait,
+    kStagePhysics,
+    kStageTruthLog
+  };
+  StageClock stages_{{"other", "pace", "publish", "render", "wait", "physics", "truth_log"}};
   uint64_t tick_ = 0;
   uint64_t collisions_ = 0;
   bool any_flew_ = false;

@@ -8,6 +8,7 @@
 
 #include "swarm/common/config.hpp"
 #include "swarm/common/process_usage.hpp"
+#include "swarm/common/stage_clock.hpp"
 
 namespace swarm {
 namespace {
@@ -29,6 +30,7 @@ TEST(ProcessUsage, WriteThenReadGivesTheSameFigures) {
   u.topics = {{"sim/depth", "in", 3001, 5'000'000'123ULL},
               {"sim/state", "in", 20011, 2881584},
               {"sim/actuators", "out", 20000, 1280000}};
+  u.stages = {{"wait", 40.5}, {"perception", 12.25}};
   const std::string path = temp_path("usage-roundtrip");
   std::string error;
   ASSERT_TRUE(write_process_usage(path, u, &error)) << error;
@@ -43,6 +45,9 @@ TEST(ProcessUsage, WriteThenReadGivesTheSameFigures) {
   EXPECT_EQ(r.samples("in"), 23012u);
   EXPECT_EQ(r.samples("out"), 20000u);
   EXPECT_EQ(r.bytes("out"), 1280000u);
+  ASSERT_EQ(r.stages.size(), 2u);
+  EXPECT_EQ(r.stages[1].stage, "perception");
+  EXPECT_DOUBLE_EQ(r.stages[1].wall_s, 12.25);
   std::filesystem::remove(path);
 }
 
@@ -88,6 +93,45 @@ TEST(ProcessUsage, MalformedFilesAreErrorsNamingFileAndKey) {
     }
   }
   std::filesystem::remove(path);
+}
+
+// Busy-waits `seconds` of wall time (a sleep could oversleep by more than
+// the tolerance on a loaded machine; a busy wait is bounded below only).
+void spin_for(double seconds) {
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < until) {
+  }
+}
+
+TEST(StageClock, EachStageGetsTheTimeUntilTheNextMark) {
+  StageClock clock({"other", "a", "b"});
+  const auto began = std::chrono::steady_clock::now();
+  clock.enter(1);
+  spin_for(0.2);
+  clock.enter(2);
+  spin_for(0.1);
+  clock.attribute(1, 0.04);  // measured inside b, belongs to a
+  clock.enter(0);
+  const double spent =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
+  const std::vector<StageUsage> t = clock.totals();
+  ASSERT_EQ(t.size(), 3u);
+  EXPECT_EQ(t[1].stage, "a");
+  EXPECT_GE(t[1].wall_s, 0.24);
+  EXPECT_GE(t[2].wall_s, 0.06);
+  // The attributed time moved, it was not added: a + b is no more than the
+  // time spent between the first and the last mark.
+  EXPECT_LE(t[1].wall_s + t[2].wall_s, spent);
+  clock.restart();
+  for (const StageUsage& s : clock.totals()) EXPECT_LT(s.wall_s, 0.24) << s.stage;
+}
+
+TEST(StageClock, AnUnknownStageIsIgnoredNotAThrow) {
+  StageClock clock({"other", "a"});
+  clock.enter(7);
+  clock.attribute(9, 1.0);
+  clock.enter(1);
+  EXPECT_EQ(clock.totals().size(), 2u);
 }
 
 }  // namespace

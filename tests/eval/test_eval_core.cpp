@@ -382,6 +382,10 @@ TEST(Summary, ProcessLoadsPerSimulatedSecondAndPerTick) {
                  {"groundstation", 0.05, 700.0, 0.0, 7.0e4, 0.0},
                  {"agent-1", 0.30, 300.0, 200.0, 2.0e5, 2.0e4},
                  {"agent-2", 0.50, 500.0, 200.0, 4.0e5, 2.0e4}};
+  // Wall s per simulated s: at 100 ticks per s, 0.2 -> 2 ms per tick.
+  r.processes[0].stages = {{"wait", 0.2}, {"render", 0.1}};
+  r.processes[2].stages = {{"wait", 0.1}, {"perception", 0.3}};
+  r.processes[3].stages = {{"wait", 0.3}, {"perception", 0.1}};
   RunResult without = summary_run(true, 0, 0.2, 0.5);  // no usage files: no samples
   const EvaluationSummary s = summarize({r, without});
   EXPECT_EQ(s.cpu_total.n, 1u);
@@ -400,6 +404,12 @@ TEST(Summary, ProcessLoadsPerSimulatedSecondAndPerTick) {
   EXPECT_NE(report.find("| DDS samples per tick, all processes (written; received) | 15.0; 21.0 |"),
             std::string::npos)
       << report;
+  ASSERT_EQ(s.simworld_stage_ms.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.simworld_stage_ms[0].second.mean, 2.0);
+  ASSERT_EQ(s.agent_stage_ms.size(), 2u);
+  EXPECT_EQ(s.agent_stage_ms[1].first, "perception");
+  EXPECT_DOUBLE_EQ(s.agent_stage_ms[1].second.mean, 2.0);  // (3 + 1) / 2 ms
+  EXPECT_NE(report.find("| render | 1.000 | 33.3 |"), std::string::npos) << report;
 }
 
 }  // namespace

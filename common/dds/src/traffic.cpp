@@ -27,10 +27,11 @@ const char* to_string(TrafficDirection direction) {
 }
 
 bool write_usage_report(const std::string& path, const std::string& process,
-                        std::chrono::steady_clock::time_point started,
-                        const TrafficLedger& ledger) {
+                        std::chrono::steady_clock::time_point started, const TrafficLedger& ledger,
+                        std::vector<StageUsage> stages) {
   ProcessUsage usage = measure_process_usage(process, started);
   usage.topics = ledger.snapshot();
+  usage.stages = std::move(stages);
   std::string error;
   if (!write_process_usage(path, usage, &error)) {
     spdlog::error("{}: usage report not written: {}", process, error);

@@ -37,6 +37,12 @@ bool write_atomically(const std::filesystem::path& path, const std::string& text
   return !ec;
 }
 
+nlohmann::json stages_json(const std::vector<StageUsage>& stages) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const StageUsage& st : stages) j[st.stage] = st.wall_s;
+  return j;
+}
+
 }  // namespace
 
 nlohmann::json run_to_json(const RunResult& r) {
@@ -97,7 +103,8 @@ nlohmann::json run_to_json(const RunResult& r) {
                               {"samples_in_per_sim_s", p.samples_in},
                               {"samples_out_per_sim_s", p.samples_out},
                               {"bytes_in_per_sim_s", p.bytes_in},
-                              {"bytes_out_per_sim_s", p.bytes_out}});
+                              {"bytes_out_per_sim_s", p.bytes_out},
+                              {"stage_wall_s_per_sim_s", stages_json(p.stages)}});
   }
   j["uavs"] = nlohmann::json::array();
   for (const UavResult& u : r.uavs) {
@@ -118,6 +125,11 @@ nlohmann::json run_to_json(const RunResult& r) {
 }
 
 nlohmann::json summary_to_json(const EvaluationSummary& s) {
+  auto stage_ms = [](const std::vector<std::pair<std::string, MeanStd>>& stages) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& [name, v] : stages) j[name] = mean_std_json(v);
+    return j;
+  };
   nlohmann::json j;
   j["runs"] = s.runs;
   j["completed"] = s.completed;
@@ -143,6 +155,8 @@ nlohmann::json summary_to_json(const EvaluationSummary& s) {
   j["agent_kbytes_in_per_sim_s"] = mean_std_json(s.agent_kbytes_in);
   j["samples_out_per_tick"] = mean_std_json(s.samples_out_per_tick);
   j["samples_in_per_tick"] = mean_std_json(s.samples_in_per_tick);
+  j["stage_ms_per_tick"] = {{"simworld", stage_ms(s.simworld_stage_ms)},
+                            {"agent_mean", stage_ms(s.agent_stage_ms)}};
   j["uavs"] = nlohmann::json::array();
   for (const UavSummary& u : s.uavs) {
     j["uavs"].push_back({{"id", u.id},

@@ -25,6 +25,7 @@ std::vector<ProcessLoad> process_loads(const std::vector<ProcessUsage>& usage, d
     l.samples_out = static_cast<double>(u.samples("out")) / sim_s;
     l.bytes_in = static_cast<double>(u.bytes("in")) / sim_s;
     l.bytes_out = static_cast<double>(u.bytes("out")) / sim_s;
+    for (const StageUsage& st : u.stages) l.stages.push_back({st.stage, st.wall_s / sim_s});
     out.push_back(l);
     if (u.process == "simworld") {
       for (const TopicUsage& t : u.topics)

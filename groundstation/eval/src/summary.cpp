@@ -64,6 +64,38 @@ void add_process_loads(const RunResult& r, std::vector<double>& cpu_sim,
   }
 }
 
+// Stage name -> ms per tick of one run, simworld's and the agents' mean.
+void add_stage_times(const RunResult& r,
+                     std::vector<std::pair<std::string, std::vector<double>>>& simworld,
+                     std::vector<std::pair<std::string, std::vector<double>>>& agent) {
+  if (r.ticks_per_sim_s <= 0.0) return;
+  auto slot = [](std::vector<std::pair<std::string, std::vector<double>>>& v,
+                 const std::string& name) -> std::vector<double>& {
+    for (auto& [n, values] : v)
+      if (n == name) return values;
+    return v.emplace_back(name, std::vector<double>{}).second;
+  };
+  const double ms_per_tick = 1000.0 / r.ticks_per_sim_s;  // (wall s / sim s) -> ms / tick
+  std::vector<std::pair<std::string, double>> agent_sum;
+  int agents = 0;
+  for (const ProcessLoad& p : r.processes) {
+    if (p.stages.empty()) continue;
+    if (p.process == "simworld") {
+      for (const StageUsage& st : p.stages)
+        slot(simworld, st.stage).push_back(st.wall_s * ms_per_tick);
+    } else if (p.process.rfind("agent-", 0) == 0) {
+      ++agents;
+      for (const StageUsage& st : p.stages) {
+        auto it = std::find_if(agent_sum.begin(), agent_sum.end(),
+                               [&](const auto& e) { return e.first == st.stage; });
+        if (it == agent_sum.end()) it = agent_sum.insert(agent_sum.end(), {st.stage, 0.0});
+        it->second += st.wall_s * ms_per_tick;
+      }
+    }
+  }
+  for (const auto& [name, total] : agent_sum) slot(agent, name).push_back(total / agents);
+}
+
 }  // namespace
 
 MeanStd mean_std(const std::vector<double>& values) {
@@ -91,6 +123,7 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
     std::vector<double> fm, fp, fx, tm, tx, pl, mc;
   };
   std::map<uint16_t, PerUav> per_uav;
+  std::vector<std::pair<std::string, std::vector<double>>> sim_stages, agent_stages;
   for (const RunResult& r : runs) {
     ++s.runs;
     s.completed += r.completed ? 1 : 0;
@@ -119,6 +152,7 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
     }
     add_process_loads(r, cpu_sim, cpu_gs, cpu_agent, cpu_agent_max, cpu_total, agent_in,
                       agent_kb_in, out_per_tick, in_per_tick);
+    add_stage_times(r, sim_stages, agent_stages);
     for (const UavResult& u : r.uavs) {
       PerUav& p = per_uav[u.deviation.uav_id];
       p.central = u.deviation.central;
@@ -153,6 +187,8 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   s.agent_kbytes_in = mean_std(agent_kb_in);
   s.samples_out_per_tick = mean_std(out_per_tick);
   s.samples_in_per_tick = mean_std(in_per_tick);
+  for (const auto& [name, v] : sim_stages) s.simworld_stage_ms.emplace_back(name, mean_std(v));
+  for (const auto& [name, v] : agent_stages) s.agent_stage_ms.emplace_back(name, mean_std(v));
   for (const auto& [id, p] : per_uav) {
     UavSummary u;
     u.id = id;
@@ -168,6 +204,29 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   }
   return s;
 }
+
+namespace {
+
+// "Where the wall time goes": one table per process kind, ms per tick.
+std::string stage_table(const EvaluationSummary& s) {
+  std::ostringstream out;
+  for (const auto& [title, stages] : {std::pair{"simworld", &s.simworld_stage_ms},
+                                      std::pair{"agent (mean)", &s.agent_stage_ms}}) {
+    if (stages->empty()) continue;
+    double total = 0.0;
+    for (const auto& [name, v] : *stages) total += v.mean;
+    out << "\n## Where the wall time goes: " << title
+        << " (ms per tick)\n\n| stage | ms | % |\n|---|---|---|\n";
+    for (const auto& [name, v] : *stages) {
+      out << "| " << name << " | " << format_mean_std(v, 3) << " | "
+          << fixed(total > 0.0 ? 100.0 * v.mean / total : 0.0, 1) << " |\n";
+    }
+    out << "| total | " << fixed(total, 3) << " | 100.0 |\n";
+  }
+  return out.str();
+}
+
+}  // namespace
 
 std::string render_report(const std::string& scenario_name, const EvaluationSummary& s,
                           const std::vector<RunResult>& runs) {
@@ -258,6 +317,7 @@ std::string render_report(const std::string& scenario_name, const EvaluationSumm
   out << "| replans per run | " << format_mean_std(s.replan_count, 0) << " |\n";
   out << "| replan median (ms) | " << format_mean_std(s.replan_median_ms, 2) << " |\n";
   out << "| replan p99 (ms) | " << format_mean_std(s.replan_p99_ms, 2) << " |\n";
+  out << stage_table(s);
   out << "\n## Runs\n\n| run | seed | completed | collisions | min clearance (m) | coverage (%) | "
          "prize | sim s | RTF | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunResult& r : runs) {

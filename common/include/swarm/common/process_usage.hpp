@@ -11,6 +11,8 @@
 //   max_rss_kb: 81234     # peak resident set, KiB
 //   topics:
 //     - {topic: sim/state, direction: in, samples: 20011, bytes: 2881584}
+//   stages:               # optional: wall s of the main loop per stage
+//     - {stage: wait, wall_s: 40.2}
 #pragma once
 
 #include <chrono>
@@ -28,6 +30,12 @@ struct TopicUsage {
   uint64_t bytes = 0;
 };
 
+// Wall time the process's main loop spent in one stage (stage_clock.hpp).
+struct StageUsage {
+  std::string stage;
+  double wall_s = 0.0;
+};
+
 struct ProcessUsage {
   std::string process;
   double wall_s = 0.0;
@@ -35,6 +43,7 @@ struct ProcessUsage {
   double cpu_sys_s = 0.0;
   uint64_t max_rss_kb = 0;
   std::vector<TopicUsage> topics;
+  std::vector<StageUsage> stages;  // empty: the process does not time its stages
 
   double cpu_s() const { return cpu_user_s + cpu_sys_s; }
   // Sums over topics (both directions).

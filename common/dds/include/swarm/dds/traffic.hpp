@@ -60,7 +60,8 @@ const char* to_string(TrafficDirection direction);  // "out", "in"
 // to `path`; logs and returns false on failure (the end of a run reports,
 // it does not throw).
 bool write_usage_report(const std::string& path, const std::string& process,
-                        std::chrono::steady_clock::time_point started, const TrafficLedger& ledger);
+                        std::chrono::steady_clock::time_point started, const TrafficLedger& ledger,
+                        std::vector<StageUsage> stages = {});
 
 // In-memory payload of a sample (see the header comment).
 template <class T>

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/common/process_usage.hpp"
 #include "swarm/eval/evaluation_params.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
 #include "swarm/metrics/replan_log.hpp"
@@ -35,6 +36,9 @@ struct ProcessLoad {
   double samples_out = 0.0;  // DDS samples written per simulated s
   double bytes_in = 0.0;     // payload bytes received per simulated s
   double bytes_out = 0.0;    // payload bytes written per simulated s
+  // Wall s of the main loop per simulated s, per stage (agents and
+  // simworld time their loops; stage_clock.hpp).
+  std::vector<StageUsage> stages;
 };
 
 struct RunResult {

@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "swarm/eval/run_result.hpp"
@@ -48,6 +49,10 @@ struct EvaluationSummary {
   // and received by all processes per tick.
   MeanStd cpu_simworld, cpu_groundstation, cpu_agent_mean, cpu_agent_max, cpu_total,
       agent_samples_in, agent_kbytes_in, samples_out_per_tick, samples_in_per_tick;
+  // Where the main loops' wall time goes, ms per tick per stage: simworld's
+  // and an agent's (mean over the agents of a run), over the completed
+  // runs with usage files; stages in the order the processes report them.
+  std::vector<std::pair<std::string, MeanStd>> simworld_stage_ms, agent_stage_ms;
   std::vector<UavSummary> uavs;  // ascending id
 };
 
