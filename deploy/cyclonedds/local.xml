@@ -7,10 +7,16 @@
 
   Loopback has a 64 KiB MTU: messages up to 60000 bytes with fragments of
   58000 carry a 38 KB depth frame in one datagram instead of 29 (Cyclone's
-  defaults of 14720 and 1344 bytes are sized for Ethernet), and one receive
+  defaults of 14720 and 1344 bytes are sized for Ethernet). One receive
   thread serves all sockets, so a tick's state and clock wake one thread
-  instead of two. Both cut the lockstep's CPU per tick
-  (docs/performance.md, "Cyclone configuration").
+  instead of two. Reliable writers send their periodic heartbeats every
+  500 ms instead of every 100 ms: each heartbeat draws an ACKNACK from
+  every reader, and on loopback a sample is lost only to a full socket
+  buffer; such a sample waits up to 0.5 s for its repair, which the
+  lockstep's failure rule (answer timeout with DDS liveliness lost) does
+  not take for a failure.
+  All three cut the lockstep's CPU per tick (docs/performance.md, "Cyclone
+  configuration for loopback").
 -->
 <CycloneDDS xmlns="https://cdds.io/config">
   <Domain Id="any">
@@ -29,6 +35,7 @@
     </Discovery>
     <Internal>
       <MultipleReceiveThreads>false</MultipleReceiveThreads>
+      <HeartbeatInterval>500ms</HeartbeatInterval>
     </Internal>
   </Domain>
 </CycloneDDS>

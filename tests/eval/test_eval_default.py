@@ -36,8 +36,8 @@ def usage_topics(path):
     with open(path) as f:
         for line in f:
             line = line.strip()
-            if not line.startswith("- {"):
-                continue
+            if not line.startswith("- {topic: "):
+                continue  # the other keys, and the rows of `stages`
             fields = dict(kv.split(": ", 1) for kv in line[3:-1].split(", "))
             rows.setdefault(fields["topic"], {})[fields["direction"]] = int(fields["samples"])
     return rows

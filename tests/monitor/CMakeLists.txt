@@ -16,7 +16,7 @@ set_tests_properties(monitor.during_mission PROPERTIES
   LABELS integration TIMEOUT 600
   ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
 
-# The DDS node in-process against synthetic publishers (domain 171).
+# The DDS node in-process against synthetic publishers (domains 171, 173).
 swarm_add_test(NAME test_monitor_dds
   SOURCES test_monitor_dds.cpp
   LIBS swarm_monitor_node

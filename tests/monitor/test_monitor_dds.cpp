@@ -1,4 +1,4 @@
-// The monitor's DDS node in-process against synthetic publishers on domain 171
+// The monitor's DDS node in-process against synthetic publishers on domains 171 and 173
 // (tests/monitor owns 170-175): samples reach the view, invalid samples are
 // rejected and counted, a writer with weaker QoS is reported as a mismatch
 // both by the monitor's own reader status and from the built-in topics,
@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <string>
 #include <thread>
 
 #include "monitor_node.hpp"
@@ -21,6 +22,15 @@ namespace swarm::monitor {
 namespace {
 
 constexpr uint32_t kDomain = 171;
+// ctest runs each test of this file as its own process, in parallel: the
+// vanished-writer test gets a domain of its own, or each test would see the
+// other's writers.
+constexpr uint32_t kVanishedWriterDomain = 173;
+
+uint32_t test_domain() {
+  const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  return name.rfind("VanishedWriter", 0) == 0 ? kVanishedWriterDomain : kDomain;
+}
 constexpr uint32_t kMissionId = 9;
 
 swarm_msgs_Heartbeat heartbeat(uint16_t id, uint32_t seq) {
@@ -58,8 +68,8 @@ const UavSnapshot* find(const Snapshot& s, uint16_t id) {
 class MonitorDds : public ::testing::Test {
  protected:
   MonitorDds()
-      : node_(kDomain, params(), shutdown_),
-        swarm_(kDomain),
+      : node_(test_domain(), params(), shutdown_),
+        swarm_(test_domain()),
         heartbeat_topic_(swarm_),
         odometry_topic_(swarm_),
         mission_topic_(swarm_),
@@ -69,7 +79,7 @@ class MonitorDds : public ::testing::Test {
         weak_heartbeat_writer_(swarm_, heartbeat_topic_, dds::ForUav{3},
                                dds::QosProfile::kHeartbeat, dds::HeartbeatTiming{5.0, 5.0}),
         mission_writer_(swarm_, mission_topic_) {
-    second_.emplace(kDomain);
+    second_.emplace(test_domain());
     second_topic_.emplace(*second_);
     second_writer_.emplace(*second_, *second_topic_, dds::ForUav{2});
   }

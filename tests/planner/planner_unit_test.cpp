@@ -2,6 +2,12 @@
 // brake fallback, continuity, monotone optimization, formation membership.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <span>
+#include <vector>
+
 #include "scenario_harness.hpp"
 #include "swarm/bspline/fitting.hpp"
 #include "swarm/planner/brake_fallback.hpp"
@@ -143,6 +149,76 @@ TEST(ReplanTrigger, FiresForObstaclesAndPeersOnly) {
   const std::vector<PeerTrajectory> crossing{
       {3, straight_spline(Eigen::Vector3d(4, -3, 1), Eigen::Vector3d(0, 2, 0), 0.0), true}};
   EXPECT_EQ(check_replan_trigger(line, 0.0, nullptr, crossing, params), ReplanTrigger::kPeer);
+}
+
+// The trigger's rule sampled over every peer, without the box test that
+// check_replan_trigger uses to leave far peers out: the reference.
+ReplanTrigger reference_trigger(const bspline::UniformBSpline& current, double now_s,
+                                std::span<const PeerTrajectory> peers,
+                                const PlannerParams& params) {
+  const std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
+  const double start = std::max(now_s, current.start_time());
+  const double step = current.knot_interval() / params.check.samples_per_segment;
+  const int count = static_cast<int>(std::ceil((current.end_time() - start) / step));
+  for (int k = 0; k <= count; ++k) {
+    const double t = std::min(start + k * step, current.end_time());
+    for (const PeerPrediction& peer : predictions) {
+      if ((current.evaluate(t) - peer.position(t)).norm() < params.trigger.peer_distance_m)
+        return ReplanTrigger::kPeer;
+    }
+  }
+  return ReplanTrigger::kNone;
+}
+
+Eigen::Matrix3Xd random_points(std::mt19937& rng, int n, const Eigen::Vector3d& centre,
+                               double spread) {
+  std::uniform_real_distribution<double> u(-spread, spread);
+  Eigen::Matrix3Xd p(3, n);
+  for (int i = 0; i < n; ++i) p.col(i) = centre + Eigen::Vector3d(u(rng), u(rng), 0.3 * u(rng));
+  return p;
+}
+
+TEST(ReplanTrigger, LeavingFarPeersOutChangesNoTrigger) {
+  const PlannerParams params;
+  int peer_triggers = 0;
+  for (unsigned seed = 1; seed <= 300; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> where(-6.0, 6.0);
+    const bspline::UniformBSpline current(3, 0.0, 0.3, random_points(rng, 10, {0, 0, 2}, 2.0));
+    std::vector<PeerTrajectory> peers;
+    for (uint16_t id = 2; id <= 9; ++id) {
+      const Eigen::Vector3d centre(where(rng), where(rng), 2.0);
+      // Some peers' plans are old (held at their position now), some fresh.
+      const double start = id % 3 == 0 ? -5.0 : 0.0;
+      peers.push_back(
+          {id, bspline::UniformBSpline(3, start, 0.3, random_points(rng, 8, centre, 1.5)), true});
+    }
+    const double now = 0.1 * (seed % 7);
+    const ReplanTrigger expected = reference_trigger(current, now, peers, params);
+    peer_triggers += expected == ReplanTrigger::kPeer ? 1 : 0;
+    EXPECT_EQ(check_replan_trigger(current, now, nullptr, peers, params), expected)
+        << "seed " << seed;
+  }
+  // The scenes mix both outcomes, so the comparison means something.
+  EXPECT_GT(peer_triggers, 30);
+  EXPECT_LT(peer_triggers, 270);
+}
+
+TEST(ReplanTrigger, APeerJustInsideTheTriggerDistanceIsNotLeftOut) {
+  // Parallel straight plans: their boxes are as tight as they can be, so the
+  // box distance is the true distance and a peer at 0.99 of the trigger
+  // distance must still trigger while one at 1.01 must not.
+  const PlannerParams params;
+  const double d = params.trigger.peer_distance_m;
+  const auto own = straight_spline(Eigen::Vector3d(0, 0, 2), Eigen::Vector3d(2, 0, 0), 0.0);
+  for (const double factor : {0.6, 0.8, 0.99, 1.01, 1.2}) {
+    const std::vector<PeerTrajectory> beside{
+        {2, straight_spline(Eigen::Vector3d(0, factor * d, 2), Eigen::Vector3d(2, 0, 0), 0.0),
+         true}};
+    const ReplanTrigger expected = factor < 1.0 ? ReplanTrigger::kPeer : ReplanTrigger::kNone;
+    EXPECT_EQ(reference_trigger(own, 0.0, beside, params), expected) << factor;
+    EXPECT_EQ(check_replan_trigger(own, 0.0, nullptr, beside, params), expected) << factor;
+  }
 }
 
 TEST(BrakeFallback, StaysOnCurrentPathAndEndsAtRest) {

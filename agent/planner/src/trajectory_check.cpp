@@ -1,5 +1,6 @@
 #include "swarm/planner/trajectory_check.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -66,6 +67,25 @@ void for_each_sample(const bspline::UniformBSpline& spline, double from_s, int p
   for (int k = 0; k <= count; ++k) {
     if (!fn(std::min(start + k * step, end))) return;
   }
+}
+
+using AlignedBox = Eigen::AlignedBox3d;
+
+// Slack on the box test for rounding in the spline's weights and in the
+// norms [m]: far below any trigger distance, far above double rounding at
+// the world's coordinates.
+constexpr double kBoxDistanceRounding = 1e-6;
+
+AlignedBox control_point_box(const bspline::UniformBSpline& spline) {
+  const Eigen::Matrix3Xd& cp = spline.control_points();
+  return AlignedBox(cp.rowwise().minCoeff(), cp.rowwise().maxCoeff());
+}
+
+// Euclidean distance between two boxes (0 when they overlap).
+double box_distance(const AlignedBox& a, const AlignedBox& b) {
+  const Eigen::Vector3d gap =
+      (a.min() - b.max()).cwiseMax(b.min() - a.max()).cwiseMax(Eigen::Vector3d::Zero());
+  return gap.norm();
 }
 
 }  // namespace
@@ -142,7 +162,17 @@ ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, doubl
                                    std::span<const PeerTrajectory> peers,
                                    const PlannerParams& params) {
   if (current.empty()) return ReplanTrigger::kNone;
-  const std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
+  std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
+  // A B-spline stays inside the box of its control points (its basis is a
+  // partition of unity with non-negative weights, and evaluation clamps to
+  // the domain): a peer whose box is farther from the plan's box than the
+  // trigger distance can never trigger, so it is left out of the sampling.
+  const AlignedBox own = control_point_box(current);
+  std::erase_if(predictions, [&](const PeerPrediction& peer) {
+    const AlignedBox box = peer.use == PeerUse::kFresh ? control_point_box(*peer.spline)
+                                                       : AlignedBox(peer.held_position);
+    return box_distance(own, box) > params.trigger.peer_distance_m + kBoxDistanceRounding;
+  });
   ReplanTrigger trigger = ReplanTrigger::kNone;
   // The check's density is enough: a trigger is a coarser question.
   for_each_sample(current, now_s, params.check.samples_per_segment, [&](double t) {

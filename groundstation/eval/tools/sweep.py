@@ -4,7 +4,8 @@ paper scenario (config/scenarios/paper-<N>.yaml; N = 5 is paper.yaml) and
 prints one row per size: completion, collisions, minimum clearance,
 formation deviation (mean over the non-central UAVs of their mean, and the
 largest max), trajectory deviation mean, real-time factor (simulated s per
-wall s) and replan median / p99.
+wall s), CPU s per simulated s of all processes, DDS samples per tick of
+all processes (written; received) and replan median / p99.
 
   python3 groundstation/eval/tools/sweep.py --bin-dir build/bin --out runs/sweep
   python3 groundstation/eval/tools/sweep.py --sizes 3 4 5 --runs 2
@@ -32,6 +33,7 @@ def summarize(size, results):
     clearance = min((r["min_clearance_m"] for r in runs if r.get("min_clearance_m") is not None),
                     default=float("nan"))
     form_means, form_max, traj_means, rtf, med, p99 = [], [], [], [], [], []
+    cpu, written, received = [], [], []
     for r in runs:
         for u in r.get("uavs", []):
             if not u.get("central") and u.get("formation_dev_mean_m") is not None:
@@ -41,6 +43,13 @@ def summarize(size, results):
                 traj_means.append(u["traj_dev_mean_m"])
         if r.get("real_time_factor") is not None:
             rtf.append(r["real_time_factor"])
+        procs = r.get("processes") or []
+        ticks = r.get("ticks_per_sim_s")
+        if procs:
+            cpu.append(sum(p["cpu_s_per_sim_s"] for p in procs))
+            if ticks:
+                written.append(sum(p["samples_out_per_sim_s"] for p in procs) / ticks)
+                received.append(sum(p["samples_in_per_sim_s"] for p in procs) / ticks)
         rp = r.get("replan_ms") or {}
         if rp.get("median") is not None:
             med.append(rp["median"])
@@ -51,6 +60,7 @@ def summarize(size, results):
 
     return (f"| {size} | {done}/{len(runs)} | {collisions} | {clearance:.3f} | {mean(form_means):.2f} | "
             f"{max(form_max, default=float('nan')):.2f} | {mean(traj_means):.2f} | {mean(rtf):.2f} | "
+            f"{mean(cpu):.2f} | {mean(written):.1f}; {mean(received):.1f} | "
             f"{mean(med):.2f} | {mean(p99):.2f} |")
 
 
@@ -85,20 +95,21 @@ def main():
                                   capture_output=True, text=True, timeout=args.timeout_s)
         except subprocess.TimeoutExpired:
             print(f"sweep: {scenario} exceeded {args.timeout_s:.0f} s wall; skipped", flush=True)
-            rows.append(f"| {size} | timeout | | | | | | | | |")
+            rows.append(f"| {size} | timeout | | | | | | | | | | |")
             continue
         results_path = os.path.join(out, "results.json")
         if proc.returncode != 0 or not os.path.isfile(results_path):
             print(proc.stderr[-2000:], file=sys.stderr)
             print(f"sweep: {scenario}: swarm-eval exit code {proc.returncode}", flush=True)
-            rows.append(f"| {size} | failed (exit {proc.returncode}) | | | | | | | | |")
+            rows.append(f"| {size} | failed (exit {proc.returncode}) | | | | | | | | | | |")
             continue
         with open(results_path) as f:
             rows.append(summarize(size, json.load(f)))
         print(f"sweep: {scenario} done in {time.monotonic() - started:.0f} s wall", flush=True)
     table = ["| UAVs | completed | collisions | min clearance (m) | formation dev mean (m) | "
-             "formation dev max (m) | traj dev mean (m) | real-time factor | replan median (ms) | "
-             "replan p99 (ms) |", "|---|---|---|---|---|---|---|---|---|---|"] + rows
+             "formation dev max (m) | traj dev mean (m) | real-time factor | CPU s per sim s | "
+             "DDS samples per tick (written; received) | replan median (ms) | replan p99 (ms) |",
+             "|---|---|---|---|---|---|---|---|---|---|---|---|"] + rows
     text = "\n".join(table)
     print(text)
     with open(os.path.join(args.out, "sweep.md"), "w") as f:
