@@ -3,6 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <string>
+#include <vector>
 
 #include "swarm/perception/local_map.hpp"
 #include "synthetic_scene.hpp"
@@ -112,6 +115,70 @@ TEST(DepthIntegration, OcclusionPaddingMarksTheHiddenSideUntilSeen) {
   LocalMap plain(off);
   EXPECT_EQ(plain.integrate_frame(wall_frame(3.02)).integration.padded_voxels, 0u);
   EXPECT_EQ(plain.voxel_class({3.25, 0.0, 0.0}), VoxelClass::kUnknown);
+}
+
+// The grid's unknown bits (what the occlusion padding tests whole boxes of
+// voxels with) equal a brute-force check of every voxel's class after every
+// frame, window move (along all three axes, so that boxes cross the ring's
+// wrap-around) and forced class change; any_unknown agrees with a visit of
+// every voxel of random boxes.
+TEST(DepthIntegration, UnknownBitsMatchVoxelClassesThroughFlightAndWindowMoves) {
+  constexpr int kFrames = 40;
+  constexpr double kStep = 0.15;           // [m] per frame: several recentres
+  constexpr double kClimbPerFrame = 0.04;  // [m]: the window moves along z too
+  constexpr int kBoxesPerFrame = 200;
+  constexpr int kMaxBoxEdge = 12;  // [voxels]
+  std::vector<Eigen::Vector3d> path;
+  for (int k = 0; k < kFrames; ++k) {
+    path.emplace_back(-3.0 + k * kStep, 0.5 * std::sin(0.2 * k), 1.0 + k * kClimbPerFrame);
+  }
+  const test::Scene scene = test::Scene::random(11, 30, {-8, -6}, {8, 6}, path, 1.0, true);
+  const test::CameraModel camera;
+  LocalMap map(default_params(), path[0]);
+  std::mt19937_64 rng(5);
+  auto check = [&](const std::string& when) {
+    const OccupancyGrid& grid = map.occupancy();
+    const WindowGeometry& g = grid.geometry();
+    std::size_t mismatches = 0;
+    for (std::size_t i = 0; i < g.voxel_count(); ++i) {
+      mismatches += grid.unknown_bit(i) != (grid.voxel_class(i) == VoxelClass::kUnknown) ? 1 : 0;
+    }
+    EXPECT_EQ(mismatches, 0u) << when;
+    for (int b = 0; b < kBoxesPerFrame; ++b) {
+      Eigen::Vector3i lo, hi;
+      for (int a = 0; a < 3; ++a) {
+        const int edge = std::uniform_int_distribution<int>(0, kMaxBoxEdge - 1)(rng);
+        lo[a] = std::uniform_int_distribution<int>(0, g.size()[a] - 1 - edge)(rng);
+        hi[a] = lo[a] + edge;
+      }
+      bool brute = false;
+      for (int x = lo.x(); x <= hi.x(); ++x) {
+        for (int y = lo.y(); y <= hi.y(); ++y) {
+          for (int z = lo.z(); z <= hi.z(); ++z) {
+            brute = brute || grid.voxel_class(g.index_local(x, y, z)) == VoxelClass::kUnknown;
+          }
+        }
+      }
+      ASSERT_EQ(grid.any_unknown(lo, hi), brute)
+          << when << " box " << lo.transpose() << " .. " << hi.transpose();
+    }
+  };
+  check("start");
+  for (int k = 0; k < kFrames; ++k) {
+    const double yaw = 0.6 * std::sin(0.3 * k);
+    ASSERT_TRUE(
+        map.integrate_frame(scene.render(camera, path[k], test::camera_orientation_for_yaw(yaw)))
+            .ok);
+    check("frame " + std::to_string(k));
+    // Forced classes, to unknown and back, near the camera.
+    for (int f = 0; f < 20; ++f) {
+      Eigen::Vector3d p = path[k];
+      for (int a = 0; a < 3; ++a) p[a] += std::uniform_real_distribution<double>(-2.0, 2.0)(rng);
+      const auto forced = static_cast<VoxelClass>(std::uniform_int_distribution<int>(0, 2)(rng));
+      map.set_voxel_class(p, forced);
+    }
+    check("forced classes after frame " + std::to_string(k));
+  }
 }
 
 TEST(DepthIntegration, BeyondMaxRangeClearsUpToMaxRangeOnly) {

@@ -75,8 +75,7 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
   const int stride = params_.pixel_stride;
   // Half-voxel steps along the ray so that no voxel behind the surface is skipped.
   const double padding_step = 0.5 * geometry.resolution();
-  const int padding_steps =
-      static_cast<int>(std::floor(params_.occlusion_padding_m / padding_step));
+  const bool padding = padding_steps(geometry) > 0;
   for (int v = 0; v < image.height; v += stride) {
     const double ray_y = (v - image.cy) / image.fy;
     for (int u = 0; u < image.width; u += stride) {
@@ -86,14 +85,9 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
       if (z < params_.min_range_m || z > params_.max_range_m) continue;
       const Eigen::Vector3d p_camera((u - image.cx) / image.fx * z, ray_y * z, z);
       const Eigen::Vector3d p_world = camera_to_world * p_camera + image.camera_position;
-      if (padding_steps > 0) {
-        const Eigen::Vector3d step = camera_to_world * p_camera.normalized() * padding_step;
-        for (int k = 1; k <= padding_steps; ++k) {
-          const Eigen::Vector3i behind = geometry.global_index(p_world + k * step);
-          if (geometry.contains(behind)) {
-            occluded_.push_back(static_cast<std::uint32_t>(geometry.index(behind)));
-          }
-        }
+      if (padding) {
+        padding_rays_.push_back(
+            {p_world, Eigen::Vector3d(camera_to_world * p_camera.normalized() * padding_step)});
       }
       const Eigen::Vector3i g = geometry.global_index(p_world);
       if (!geometry.contains(g)) continue;
@@ -105,17 +99,43 @@ void DepthIntegrator::integrate_hits(const DepthImage& image,
   }
 }
 
+int DepthIntegrator::padding_steps(const WindowGeometry& geometry) const {
+  const double padding_step = 0.5 * geometry.resolution();
+  return static_cast<int>(std::floor(params_.occlusion_padding_m / padding_step));
+}
+
 void DepthIntegrator::pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
                                    IntegrationStats& stats) {
   // After this frame's hits and misses: a voxel observed now or before is
   // no longer unknown, and the first padding hit makes it occupied, so each
-  // voxel is padded at most once however many rays pass behind it.
-  for (const std::uint32_t index : occluded_) {
-    if (grid.voxel_class(index) != VoxelClass::kUnknown) continue;
-    ++stats.padded_voxels;
-    if (grid.observe_hit(index)) changed.push_back(index);
+  // voxel is padded at most once however many rays pass behind it. Rays are
+  // walked in pixel order, samples in order along each ray.
+  const WindowGeometry& geometry = grid.geometry();
+  const int steps = padding_steps(geometry);
+  const Eigen::Vector3i last_cell = geometry.size() - Eigen::Vector3i::Ones();
+  for (const PaddingRay& ray : padding_rays_) {
+    auto sample = [&ray, &geometry](int k) {
+      return geometry.global_index(ray.start + k * ray.step);
+    };
+    // Each coordinate of start + k * step, hence its floor, is monotonic in
+    // k (every rounding step is), so every sample lies in the box spanned by
+    // the first and the last. If the part of that box inside the window holds
+    // no unknown voxel, no sample would pad anything: the ray is skipped.
+    const Eigen::Vector3i first = sample(1) - geometry.origin();
+    const Eigen::Vector3i last = sample(steps) - geometry.origin();
+    const Eigen::Vector3i lo = first.cwiseMin(last).cwiseMax(0);
+    const Eigen::Vector3i hi = first.cwiseMax(last).cwiseMin(last_cell);
+    if ((lo.array() > hi.array()).any() || !grid.any_unknown(lo, hi)) continue;
+    for (int k = 1; k <= steps; ++k) {
+      const Eigen::Vector3i behind = sample(k);
+      if (!geometry.contains(behind)) continue;
+      const std::size_t index = geometry.index(behind);
+      if (grid.voxel_class(index) != VoxelClass::kUnknown) continue;
+      ++stats.padded_voxels;
+      if (grid.observe_hit(index)) changed.push_back(static_cast<std::uint32_t>(index));
+    }
   }
-  occluded_.clear();
+  padding_rays_.clear();
 }
 
 void DepthIntegrator::integrate_free_space(const DepthImage& image,

@@ -52,14 +52,22 @@ class DepthIntegrator {
   void integrate_free_space(const DepthImage& image, const Eigen::Matrix3d& camera_to_world,
                             OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
                             IntegrationStats& stats);
-  // Marks the still-unknown voxels of occluded_ occupied (occlusion_padding_m).
+  // Marks the still-unknown voxels along padding_rays_ occupied (occlusion_padding_m).
   void pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_t>& changed,
                     IntegrationStats& stats);
+  // Half-voxel samples behind each hit that the padding visits.
+  int padding_steps(const WindowGeometry& geometry) const;
+
+  // The padding samples of one hit are start + k * step, k = 1 .. padding_steps [m].
+  struct PaddingRay {
+    Eigen::Vector3d start;
+    Eigen::Vector3d step;
+  };
 
   IntegrationParams params_;
-  std::vector<std::uint32_t> hits_;      // scratch: voxels hit in the current frame
-  std::vector<float> free_depth_;        // scratch: per pixel, free up to this depth [m]
-  std::vector<std::uint32_t> occluded_;  // scratch: voxels just behind this frame's hits
+  std::vector<std::uint32_t> hits_;       // scratch: voxels hit in the current frame
+  std::vector<float> free_depth_;         // scratch: per pixel, free up to this depth [m]
+  std::vector<PaddingRay> padding_rays_;  // scratch: this frame's hits, in pixel order
 };
 
 }  // namespace swarm::perception

@@ -4,6 +4,12 @@
 // a voxel is kUnknown until the first hit or miss, then kOccupied above the
 // occupancy threshold and kFree otherwise. Voxels that leave the window are
 // forgotten: the slabs that enter it start kUnknown.
+//
+// The grid also keeps one bit per voxel, set while it is kUnknown, packed
+// along each z line (storage order) in 64-bit words and kept exact by every
+// class change, so that a box of voxels is shown free of unknown voxels with
+// a few word tests per z line instead of a visit per voxel (the occlusion
+// padding skips whole rays this way).
 #pragma once
 
 #include <cstdint>
@@ -54,16 +60,35 @@ class OccupancyGrid {
   // Moves the window; voxels entering it become kUnknown.
   void shift_to(const Eigen::Vector3i& new_origin);
 
+  // True if a voxel of the window-local box lo..hi (inclusive,
+  // 0 <= lo <= hi < size on every axis) is kUnknown.
+  bool any_unknown(const Eigen::Vector3i& lo, const Eigen::Vector3i& hi) const;
+  // The unknown bit of a voxel as stored (tests compare it with voxel_class).
+  bool unknown_bit(std::size_t index) const {
+    const auto nz = static_cast<std::size_t>(geometry_.size().z());
+    const std::size_t rz = index % nz;
+    const std::uint64_t word = unknown_bits_[index / nz * words_per_line_ + rz / kBitsPerWord];
+    return ((word >> (rz % kBitsPerWord)) & 1u) != 0;
+  }
+
  private:
   static constexpr std::uint8_t kClassMask = 0x3;
   static constexpr std::uint8_t kMarkBit = 0x4;
+  static constexpr std::uint8_t kUnknownClass = static_cast<std::uint8_t>(VoxelClass::kUnknown);
+  static constexpr int kBitsPerWord = 64;
 
   bool observe(std::size_t index, float delta);
+  // Sets or clears the unknown bit of a storage index.
+  void set_unknown_bit(std::size_t index, bool unknown);
 
   WindowGeometry geometry_;
   LogOddsModel model_;
   std::vector<float> log_odds_;
   std::vector<std::uint8_t> flags_;
+  // Per z line (rx * ny + ry), words_per_line_ words; bit rz % 64 of word
+  // rz / 64 is set while voxel (rx, ry, rz) is kUnknown.
+  int words_per_line_;
+  std::vector<std::uint64_t> unknown_bits_;
 };
 
 }  // namespace swarm::perception
