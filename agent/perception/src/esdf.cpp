@@ -11,6 +11,9 @@ namespace {
 // (measured on the benchmark flight: patching costs about a fifth of a
 // recomputation per change).
 constexpr int kMaxPatchedChanges = 4;
+// The same for the x-pass values of a y line (measured on the benchmark
+// flight; a y line is 2.5 times longer than a z line).
+constexpr int kMaxPatchedYChanges = 8;
 
 double window_diagonal(const WindowGeometry& geometry) {
   return geometry.size().cast<double>().norm() * geometry.resolution();
@@ -33,6 +36,7 @@ Esdf::Esdf(const WindowGeometry& geometry, bool initial_occupied, double max_dis
                              : kInfiniteSquaredDistance - 1),
       cell_(geometry.voxel_count(), initial_occupied ? kOccupiedBit : 0),
       x_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
+      x_seen_by_y_(geometry.voxel_count(), kInfiniteSquaredDistance),
       y_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
       y_seen_by_z_(geometry.voxel_count(), kInfiniteSquaredDistance),
       z_pass_(geometry.voxel_count(), kInfiniteSquaredDistance),
@@ -229,21 +233,28 @@ void Esdf::run_y_pass(EsdfUpdateStats& stats) {
       if (!full_y_ && !dirty) continue;
       dirty = 0;
       ++stats.y_lines;
+      bool forced = full_y_;
       for (int ly = 0; ly < ny; ++ly) {
         const std::size_t index = geometry_.linear(rx, geometry_.ring(1, ly), rz);
         line_index_[ly] = index;
         line_occupied_[ly] = cell_[index] & kOccupiedBit;
         line_values_[ly] = x_pass_[index];
+        line_previous_[ly] = x_seen_by_y_[index];
+        line_result_[ly] = y_pass_[index];
+        forced = forced || (cell_[index] & kForcedBit) != 0;
       }
-      signed_envelope(ny);
-      saturate(ny);
-      for (int ly = 0; ly < ny; ++ly) {
-        const std::size_t index = line_index_[ly];
-        if (line_result_[ly] != y_pass_[index] || (cell_[index] & kForcedBit)) {
-          y_pass_[index] = line_result_[ly];
-          dirty_z_[static_cast<std::size_t>(rx) * ny + geometry_.ring(1, ly)] = 1;
+      if (forced || !patch_line(ny, kMaxPatchedYChanges, PatchedPass::kY)) {
+        signed_envelope(ny);
+        saturate(ny);
+        for (int ly = 0; ly < ny; ++ly) {
+          const std::size_t index = line_index_[ly];
+          if (line_result_[ly] != y_pass_[index] || (cell_[index] & kForcedBit)) {
+            y_pass_[index] = line_result_[ly];
+            dirty_z_[static_cast<std::size_t>(rx) * ny + geometry_.ring(1, ly)] = 1;
+          }
         }
       }
+      for (int ly = 0; ly < ny; ++ly) x_seen_by_y_[line_index_[ly]] = line_values_[ly];
     }
   }
 }
@@ -268,7 +279,7 @@ void Esdf::run_z_pass(EsdfUpdateStats& stats) {
         line_result_[lz] = z_pass_[index];
         forced = forced || (cell_[index] & kForcedBit) != 0;
       }
-      if (forced || !patch_z_line(nz)) {
+      if (forced || !patch_line(nz, kMaxPatchedChanges, PatchedPass::kZ)) {
         signed_envelope(nz);
         saturate(nz);
         for (int lz = 0; lz < nz; ++lz) store_z_result(lz);
@@ -278,16 +289,17 @@ void Esdf::run_z_pass(EsdfUpdateStats& stats) {
   }
 }
 
-bool Esdf::patch_z_line(int n) {
+bool Esdf::patch_line(int n, int max_changes, PatchedPass pass) {
   // No voxel of the line changed state, so every output is the previous
   // output (line_result_) with the changed inputs' terms replaced; squared
-  // terms above max_squared_cells_ never matter (they saturate).
+  // terms above max_squared_cells_ never matter (they saturate). The y and z
+  // passes compute the same transform of their inputs, so this holds for both.
   const std::int64_t max_term = max_squared_cells_;
   int changed = 0;
   for (int j = 0; j < n; ++j) changed += line_values_[j] != line_previous_[j] ? 1 : 0;
   // Each change costs up to a pass over its reach on both sides: beyond a few
   // the envelope recomputation is cheaper.
-  if (changed > kMaxPatchedChanges) return false;
+  if (changed > max_changes) return false;
   // An input that grew (or vanished) changes nothing if its old term was
   // strictly above the output at every voxel of its state within reach:
   // it was nowhere a minimiser (ties count as minimisers).
@@ -318,11 +330,23 @@ bool Esdf::patch_z_line(int n) {
       for (const int i : {j - d, j + d}) {
         if (i < 0 || i >= n || line_occupied_[i] != state || term >= line_result_[i]) continue;
         line_result_[i] = term;
-        store_z_result(i);
+        if (pass == PatchedPass::kZ) {
+          store_z_result(i);
+        } else {
+          store_y_result(i);
+        }
       }
     }
   }
   return true;
+}
+
+void Esdf::store_y_result(int i) {
+  // Only decreased values are stored here, so the value changed and its z
+  // line must follow.
+  const std::size_t index = line_index_[i];
+  y_pass_[index] = line_result_[i];
+  dirty_z_[index / static_cast<std::size_t>(geometry_.size().z())] = 1;
 }
 
 void Esdf::store_z_result(int i) {

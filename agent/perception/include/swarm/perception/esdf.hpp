@@ -18,12 +18,14 @@
 // y lines holding a voxel whose x-pass result changed, z lines holding a voxel
 // whose y-pass result changed. This is exact (it recomputes every line whose
 // input differs), and its cost follows the extent of the change rather than
-// the window. A dirty z line with no state change and at most a few changed
-// inputs is patched instead of recomputed: decreased inputs fold their new
-// terms into the stored result, and a grown input changes nothing if its old
-// term was strictly above the result wherever it reached; otherwise the line
-// is recomputed (same integers either way). Moving the window changes the domain of every line
-// along the moved axes, so those passes run in full on the next update.
+// the window. A dirty y or z line with no state change and at most a few
+// changed inputs is patched instead of recomputed: decreased inputs fold
+// their new terms into the stored result, and a grown input changes nothing
+// if its old term was strictly above the result wherever it reached;
+// otherwise the line is recomputed (same integers either way). Each patched
+// pass keeps the inputs it last read (x_seen_by_y_, y_seen_by_z_) to find
+// the changed ones. Moving the window changes the domain of every line along
+// the moved axes, so those passes run in full on the next update.
 #pragma once
 
 #include <Eigen/Core>
@@ -103,11 +105,15 @@ class Esdf {
   void signed_envelope(int n);
   // Drops line_result_ values above max_squared_cells_.
   void saturate(int n);
-  // Brings a z line without state changes up to date from its previous
-  // output and the y-pass values that changed (line_previous_ -> line_values_);
-  // false (nothing written) when a grown input may have been a minimiser, so
-  // the line must be recomputed.
-  bool patch_z_line(int n);
+  enum class PatchedPass { kY, kZ };
+  // Brings a y or z line without state changes up to date from its previous
+  // output and the previous-pass values that changed (line_previous_ ->
+  // line_values_); false (nothing written) when more than max_changes
+  // changed or a grown input may have been a minimiser, so the line must be
+  // recomputed.
+  bool patch_line(int n, int max_changes, PatchedPass pass);
+  // Writes a decreased line_result_[i] to y_pass_ and marks its z line dirty.
+  void store_y_result(int i);
   // Writes line_result_[i] to z_pass_ and the field.
   void store_z_result(int i);
 
@@ -124,6 +130,8 @@ class Esdf {
   std::int32_t max_squared_cells_;
   std::vector<std::uint8_t> cell_;    // kOccupiedBit | kForcedBit
   std::vector<std::int32_t> x_pass_;  // squared cells, sign given by the voxel's occupancy
+  // The x-pass values the y pass last read (equal to x_pass_ outside dirty y lines).
+  std::vector<std::int32_t> x_seen_by_y_;
   std::vector<std::int32_t> y_pass_;
   // The y-pass values the z pass last read (equal to y_pass_ outside dirty
   // z lines), and the z-pass result: squared cells, infinite when saturated.
