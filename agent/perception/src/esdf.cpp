@@ -234,14 +234,21 @@ void Esdf::run_y_pass(EsdfUpdateStats& stats) {
       dirty = 0;
       ++stats.y_lines;
       bool forced = full_y_;
+      // Storage index of (rx, ring(1, ly), rz), stepped along the ring.
+      int ry = geometry_.ring(1, 0);
+      std::size_t index = geometry_.linear(rx, ry, rz);
       for (int ly = 0; ly < ny; ++ly) {
-        const std::size_t index = geometry_.linear(rx, geometry_.ring(1, ly), rz);
         line_index_[ly] = index;
         line_occupied_[ly] = cell_[index] & kOccupiedBit;
         line_values_[ly] = x_pass_[index];
         line_previous_[ly] = x_seen_by_y_[index];
         line_result_[ly] = y_pass_[index];
         forced = forced || (cell_[index] & kForcedBit) != 0;
+        index += nz;
+        if (++ry == ny) {
+          ry = 0;
+          index -= ny * nz;
+        }
       }
       if (forced || !patch_line(ny, kMaxPatchedYChanges, PatchedPass::kY)) {
         signed_envelope(ny);

@@ -87,20 +87,6 @@ bool OccupancyGrid::any_unknown(const Eigen::Vector3i& lo, const Eigen::Vector3i
   return false;
 }
 
-bool OccupancyGrid::observe(std::size_t index, float delta) {
-  const float value = std::clamp(log_odds_[index] + delta, model_.min, model_.max);
-  log_odds_[index] = value;
-  const auto new_class =
-      value > model_.occupied_threshold ? VoxelClass::kOccupied : VoxelClass::kFree;
-  const std::uint8_t old_flags = flags_[index];
-  if ((old_flags & kClassMask) == static_cast<std::uint8_t>(new_class)) return false;
-  // An observation never makes a voxel unknown.
-  if ((old_flags & kClassMask) == kUnknownClass) set_unknown_bit(index, false);
-  flags_[index] =
-      static_cast<std::uint8_t>((old_flags & ~kClassMask) | static_cast<std::uint8_t>(new_class));
-  return true;
-}
-
 bool OccupancyGrid::set_class(std::size_t index, VoxelClass voxel_class) {
   const VoxelClass old = this->voxel_class(index);
   switch (voxel_class) {

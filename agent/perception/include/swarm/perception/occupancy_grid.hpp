@@ -12,6 +12,7 @@
 // padding skips whole rays this way).
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -90,5 +91,20 @@ class OccupancyGrid {
   int words_per_line_;
   std::vector<std::uint64_t> unknown_bits_;
 };
+
+// Inline: called for every voxel of the frustum in each frame.
+inline bool OccupancyGrid::observe(std::size_t index, float delta) {
+  const float value = std::clamp(log_odds_[index] + delta, model_.min, model_.max);
+  log_odds_[index] = value;
+  const auto new_class =
+      value > model_.occupied_threshold ? VoxelClass::kOccupied : VoxelClass::kFree;
+  const std::uint8_t old_flags = flags_[index];
+  if ((old_flags & kClassMask) == static_cast<std::uint8_t>(new_class)) return false;
+  // An observation never makes a voxel unknown.
+  if ((old_flags & kClassMask) == kUnknownClass) set_unknown_bit(index, false);
+  flags_[index] =
+      static_cast<std::uint8_t>((old_flags & ~kClassMask) | static_cast<std::uint8_t>(new_class));
+  return true;
+}
 
 }  // namespace swarm::perception
