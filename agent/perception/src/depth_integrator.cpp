@@ -113,6 +113,12 @@ void DepthIntegrator::pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_
   const WindowGeometry& geometry = grid.geometry();
   const int steps = padding_steps(geometry);
   const Eigen::Vector3i last_cell = geometry.size() - Eigen::Vector3i::Ones();
+  // The last box found to hold no unknown voxel (initially empty). Padding
+  // only turns unknown voxels occupied, so it stays so for the whole walk,
+  // and so does every box inside it: neighbouring pixels' rays mostly need
+  // no query.
+  Eigen::Vector3i known_lo = Eigen::Vector3i::Ones();
+  Eigen::Vector3i known_hi = Eigen::Vector3i::Zero();
   for (const PaddingRay& ray : padding_rays_) {
     auto sample = [&ray, &geometry](int k) {
       return geometry.global_index(ray.start + k * ray.step);
@@ -125,7 +131,13 @@ void DepthIntegrator::pad_occluded(OccupancyGrid& grid, std::vector<std::uint32_
     const Eigen::Vector3i last = sample(steps) - geometry.origin();
     const Eigen::Vector3i lo = first.cwiseMin(last).cwiseMax(0);
     const Eigen::Vector3i hi = first.cwiseMax(last).cwiseMin(last_cell);
-    if ((lo.array() > hi.array()).any() || !grid.any_unknown(lo, hi)) continue;
+    if ((lo.array() > hi.array()).any()) continue;
+    if ((lo.array() >= known_lo.array()).all() && (hi.array() <= known_hi.array()).all()) continue;
+    if (!grid.any_unknown(lo, hi)) {
+      known_lo = lo;
+      known_hi = hi;
+      continue;
+    }
     for (int k = 1; k <= steps; ++k) {
       const Eigen::Vector3i behind = sample(k);
       if (!geometry.contains(behind)) continue;
