@@ -181,6 +181,37 @@ TEST(DepthIntegration, UnknownBitsMatchVoxelClassesThroughFlightAndWindowMoves) 
   }
 }
 
+// The padding skip relies on this: the voxels of start + k * step (k = 1 ..
+// n, the expression the padding walk evaluates) move monotonically along
+// each axis, so all lie in the box of the first and the last sample.
+TEST(DepthIntegration, PaddingSamplesLieInTheBoxOfTheFirstAndLast) {
+  constexpr int kRays = 200000;
+  constexpr int kSteps = 10;             // 0.5 m padding in half-voxel steps
+  constexpr double kHalfVoxel = 0.05;    // [m]
+  constexpr double kWorldExtent = 30.0;  // [m]
+  const WindowGeometry geometry(0.1, Eigen::Vector3i(100, 100, 40));
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> coordinate(-kWorldExtent, kWorldExtent);
+  std::normal_distribution<double> direction(0.0, 1.0);
+  for (int r = 0; r < kRays; ++r) {
+    const Eigen::Vector3d start(coordinate(rng), coordinate(rng), coordinate(rng));
+    Eigen::Vector3d dir(direction(rng), direction(rng), direction(rng));
+    // Some rays exactly along an axis or a diagonal, where floors tie.
+    if (r % 7 == 0) dir = Eigen::Vector3d::UnitX() * (r % 2 ? 1.0 : -1.0);
+    if (r % 11 == 0) dir = Eigen::Vector3d(1.0, -1.0, 1.0);
+    const Eigen::Vector3d step = dir.normalized() * kHalfVoxel;
+    auto sample = [&](int k) { return geometry.global_index(start + k * step); };
+    const Eigen::Vector3i first = sample(1);
+    const Eigen::Vector3i last = sample(kSteps);
+    for (int k = 1; k <= kSteps; ++k) {
+      const Eigen::Vector3i g = sample(k);
+      ASSERT_TRUE((g.array() >= first.cwiseMin(last).array()).all() &&
+                  (g.array() <= first.cwiseMax(last).array()).all())
+          << "ray " << r << " sample " << k;
+    }
+  }
+}
+
 TEST(DepthIntegration, BeyondMaxRangeClearsUpToMaxRangeOnly) {
   LocalMapParams params = default_params();                 // max range 5 m
   params.window.size_m = Eigen::Vector3d(14.0, 10.0, 4.0);  // x in [-7, 7)
