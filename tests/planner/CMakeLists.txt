@@ -6,7 +6,7 @@ swarm_add_test(NAME planner_scenario_test SOURCES planner_scenario_test.cpp
   LIBS agent_planner agent_perception LABELS unit)
 target_compile_definitions(planner_scenario_test PRIVATE
   SWARM_PLANNER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/planner")
-swarm_add_test(NAME planner_unit_test SOURCES planner_unit_test.cpp
+swarm_add_test(NAME planner_unit_test SOURCES planner_unit_test.cpp trajectory_check_test.cpp
   LIBS agent_planner LABELS unit)
 target_compile_definitions(planner_unit_test PRIVATE
   SWARM_PLANNER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/planner")

@@ -38,7 +38,6 @@ class StageClock {
  private:
   std::vector<std::string> names_;
   std::vector<double> seconds_;
-  std::vector<double> moved_;  // attributed out of the running stage, not yet ended
   std::size_t running_ = 0;
   Clock::time_point since_;
 };
