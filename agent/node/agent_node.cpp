@@ -302,21 +302,21 @@ bool AgentNode::tick_ready(const Tick& tick) {
 
 std::vector<planner::PeerTrajectory> AgentNode::peers_for_tick(const Tick& tick) const {
   std::vector<planner::PeerTrajectory> out;
-  std::map<uint16_t, uint32_t> announced;
-  for (const auto& [id, seq] : tick.live) announced[id] = seq;
+  out.reserve(peer_history_.size() + lost_bodies_.size());
   for (const auto& [id, history] : peer_history_) {
     if (history.empty() || lost_bodies_.count(id)) continue;
-    auto live = announced.find(id);
+    const auto live = std::find_if(tick.live.begin(), tick.live.end(),
+                                   [id = id](const auto& entry) { return entry.first == id; });
     // In lockstep, the plan the clock announces (the newest at or below
     // it); in real time, the newest.
     auto it = history.end();
-    if (tick.lockstep && live != announced.end()) {
+    if (tick.lockstep && live != tick.live.end()) {
       it = history.upper_bound(live->second);
       if (it == history.begin()) continue;
     }
     --it;
     const bool is_live = membership_.has_mission() ? membership_.is_live(id)
-                                                   : !tick.lockstep || live != announced.end();
+                                                   : !tick.lockstep || live != tick.live.end();
     // A rejoined peer catching up is avoided, not in the formation term.
     const bool in_formation = !membership_.has_mission() || membership_.in_formation(id);
     out.push_back({id, it->second, is_live, in_formation});
@@ -369,8 +369,11 @@ void AgentNode::integrate_depth(const Tick& tick,
   const perception::FrameUpdate u = local_map_.integrate_frame(img);
   if (u.ok) {
     ++depth_frames_;
-    explored_.insert_scan(img.camera_position,
-                          perception::backproject_to_world(img, params_.explored_map.pixel_stride));
+    if (explored_.scan_due(img.stamp_s)) {
+      explored_.insert_scan(
+          img.stamp_s, img.camera_position,
+          perception::backproject_to_world(img, params_.explored_map.pixel_stride));
+    }
   } else if (++depth_rejected_ <= 5) {
     spdlog::warn("agent {}: tick {}: depth frame rejected: {}", id_, tick.tick, u.error);
   }

@@ -8,3 +8,4 @@ clamp_min: 0.1192
 clamp_max: 0.971
 occupied_threshold: 0.5
 pixel_stride: 4           # every n-th pixel of each depth frame is inserted
+scan_period_s: 0.2        # simulated time between inserted scans; 0 = every frame [s]

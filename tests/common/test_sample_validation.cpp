@@ -100,7 +100,8 @@ TEST(SampleValidation, TrajectoryShape) {
 }
 
 TEST(SampleValidation, MissionConsistency) {
-  std::vector<swarm_msgs_Waypoint> wps = {{0, {0, 0, 0}, 0, 0, 100, 0}, {1, {5, 0, 2}, 3, 2, 10, 1}};
+  std::vector<swarm_msgs_Waypoint> wps = {{0, {0, 0, 0}, 0, 0, 100, 0},
+                                          {1, {5, 0, 2}, 3, 2, 10, 1}};
   std::vector<swarm_msgs_FormationSlot> slots = {{1, {0, 0, 0}}, {2, {2, 0, 0}}};
   swarm_msgs_Mission m{};
   m.mission_id = 1;
@@ -134,7 +135,8 @@ TEST(SampleValidation, DepthImageSize) {
   d.cx = 8;
   d.cy = 6;
   d.camera_orientation = {1, 0, 0, 0};
-  d.depth_mm = {static_cast<uint32_t>(px.size()), static_cast<uint32_t>(px.size()), px.data(), false};
+  d.depth_mm = {static_cast<uint32_t>(px.size()), static_cast<uint32_t>(px.size()), px.data(),
+                false};
   EXPECT_FALSE(validate_sample(d, five_uavs()).has_value());
   d.depth_mm._length = 100;
   expect_rejected(validate_sample(d, five_uavs()), "depth_mm");
@@ -157,6 +159,14 @@ TEST(SampleValidation, ActuatorsAndClock) {
   c.tick = 1;
   c.dt = kNaN;
   expect_rejected(validate_sample(c, five_uavs()), "dt");
+  c.dt = 0.01;
+  std::vector<swarm_msgs_TrajectoryMark> live = {{1, 3}, {2, 4}, {3, 0}};
+  c.live = {3, 3, live.data(), false};
+  EXPECT_FALSE(validate_sample(c, five_uavs()).has_value());
+  live[2].uav_id = 1;  // UAV 1 listed twice, with different trajectory seqs
+  expect_rejected(validate_sample(c, five_uavs()), "live");
+  live[2].uav_id = 9;  // not in the mission's fleet
+  expect_rejected(validate_sample(c, five_uavs()), "uav_id");
 }
 
 TEST(RejectCounter, CountsPerTopic) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <vector>
 
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/exploredmap/merge.hpp"
@@ -61,6 +62,7 @@ TEST(ExploredMap, ParamsLoadAndReject) {
                                "/config/perception/explored_map.yaml"));
   EXPECT_DOUBLE_EQ(p.resolution_m, 0.4);
   EXPECT_EQ(p.pixel_stride, 4);
+  EXPECT_DOUBLE_EQ(p.scan_period_s, 0.2);
   auto load = [](const std::string& text) {
     ExploredMapParams q;
     q.load(ConfigNode::from_string(text, "bad.yaml"));
@@ -69,6 +71,46 @@ TEST(ExploredMap, ParamsLoadAndReject) {
   EXPECT_THROW(load("prob_miss: 0.6"), ConfigError);
   EXPECT_THROW(load("occupied_threshold: 0.99"), ConfigError);
   EXPECT_THROW(load("resolution_m: -1"), ConfigError);
+  EXPECT_THROW(load("scan_period_s: -0.1"), ConfigError);
+  EXPECT_THROW(load("scan_period_s: .nan"), ConfigError);
+}
+
+// 15 Hz frame stamps as the simulator produces them: the first 100 Hz tick at
+// or after k / 15 s. A 0.2 s period takes every third frame, none skipped by
+// rounding.
+double frame_stamp(int k) {
+  const double tick_s = 0.01;
+  return std::ceil(static_cast<double>(k) / 15.0 / tick_s - 1e-9) * tick_s;
+}
+
+TEST(ExploredMap, ScansAreInsertedAtTheScanPeriod) {
+  ExploredMapParams params;
+  params.scan_period_s = 0.2;
+  ExploredMap map(params);
+  std::vector<int> inserted;
+  for (int k = 0; k < 31; ++k) {
+    const double stamp = frame_stamp(k);
+    if (!map.scan_due(stamp)) continue;
+    inserted.push_back(k);
+    // Each inserted scan sees its own leaf, one 0.4 m leaf further along x per frame.
+    map.insert_scan(stamp, {0.2, 0.2, 1.0}, {Eigen::Vector3d(0.2 + 0.4 * k, 5.0, 1.0)});
+  }
+  EXPECT_EQ(inserted, (std::vector<int>{0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30}));
+  EXPECT_EQ(map.occupied({0.2 + 0.4 * 3, 5.0, 1.0}), std::optional<bool>(true));
+  EXPECT_EQ(map.occupied({0.2 + 0.4 * 4, 5.0, 1.0}), std::nullopt);  // frame 4 was not due
+
+  ExploredMapParams every_frame;
+  every_frame.scan_period_s = 0.0;
+  ExploredMap all(every_frame);
+  int due = 0;
+  for (int k = 0; k < 31; ++k) {
+    const double stamp = frame_stamp(k);
+    if (all.scan_due(stamp)) {
+      ++due;
+      all.insert_scan(stamp, {0.2, 0.2, 1.0}, {});
+    }
+  }
+  EXPECT_EQ(due, 31);
 }
 
 TEST(ExploredMap, WriteFailureIsReported) {

@@ -48,7 +48,8 @@ class Check {
     finite(field, q.w).finite(field, q.x).finite(field, q.y).finite(field, q.z);
     if (!bad_) {
       const double n2 = q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z;
-      if (std::abs(n2 - 1.0) > l_.quaternion_norm_tolerance) fail(field, "is not a unit quaternion", n2);
+      if (std::abs(n2 - 1.0) > l_.quaternion_norm_tolerance)
+        fail(field, "is not a unit quaternion", n2);
     }
     return *this;
   }
@@ -139,13 +140,14 @@ std::optional<std::string> validate_sample(const swarm_msgs_Mission& s, const Sa
   Check c(l);
   c.that(s.mission_id > 0, "mission_id", "must be > 0");
   c.time("start_time", s.start_time);
-  c.that(s.waypoints._length >= 1 && s.waypoints._length <= swarm_msgs_MAX_WAYPOINTS,
-         "waypoints", "must hold 1.." + std::to_string(swarm_msgs_MAX_WAYPOINTS) + " entries");
+  c.that(s.waypoints._length >= 1 && s.waypoints._length <= swarm_msgs_MAX_WAYPOINTS, "waypoints",
+         "must hold 1.." + std::to_string(swarm_msgs_MAX_WAYPOINTS) + " entries");
   for (uint32_t i = 0; i < s.waypoints._length; ++i) {
     const swarm_msgs_Waypoint& w = s.waypoints._buffer[i];
     c.position("waypoints[i].position", w.position);
     c.time("waypoints[i].planned_arrival", w.planned_arrival);
-    c.time("waypoints[i].window_open", w.window_open).time("waypoints[i].window_close", w.window_close);
+    c.time("waypoints[i].window_open", w.window_open)
+        .time("waypoints[i].window_close", w.window_close);
     c.that(w.window_open <= w.window_close, "waypoints[i]", "window closes before it opens");
     c.range("waypoints[i].service_time", w.service_time, 0.0, l.max_time_s);
   }
@@ -156,7 +158,8 @@ std::optional<std::string> validate_sample(const swarm_msgs_Mission& s, const Sa
   bool central_in_slots = false;
   for (uint32_t i = 0; i < s.formation.slots._length; ++i) {
     const swarm_msgs_FormationSlot& slot = s.formation.slots._buffer[i];
-    c.uav_id("formation.slots[i].uav_id", slot.uav_id).position("formation.slots[i].offset", slot.offset);
+    c.uav_id("formation.slots[i].uav_id", slot.uav_id)
+        .position("formation.slots[i].offset", slot.offset);
     for (uint32_t j = 0; j < i; ++j) {
       c.that(s.formation.slots._buffer[j].uav_id != slot.uav_id, "formation.slots",
              "assigns UAV " + std::to_string(slot.uav_id) + " twice");
@@ -185,7 +188,15 @@ std::optional<std::string> validate_sample(const swarm_msgs_Clock& s, const Samp
   c.that(s.tick >= 1, "tick", "must be >= 1");
   c.time("sim_time", s.sim_time).range("dt", s.dt, 1e-5, 1.0);
   c.that(s.live._length <= swarm_msgs_MAX_UAVS, "live", "exceeds the bound");
-  for (uint32_t i = 0; i < s.live._length; ++i) c.uav_id("live[i].uav_id", s.live._buffer[i].uav_id);
+  for (uint32_t i = 0; i < s.live._length; ++i)
+    c.uav_id("live[i].uav_id", s.live._buffer[i].uav_id);
+  // One entry per UAV: a reader looks each id up once.
+  bool unique = true;
+  for (uint32_t i = 0; i < s.live._length && unique; ++i) {
+    for (uint32_t j = i + 1; j < s.live._length && unique; ++j)
+      unique = s.live._buffer[i].uav_id != s.live._buffer[j].uav_id;
+  }
+  c.that(unique, "live", "lists a uav id twice");
   return c.result();
 }
 
@@ -210,7 +221,8 @@ std::optional<std::string> validate_sample(const swarm_msgs_DepthImage& s, const
          "length does not equal width * height");
   c.range("fx", s.fx, 1.0, 1e5).range("fy", s.fy, 1.0, 1e5);
   c.range("cx", s.cx, 0.0, s.width).range("cy", s.cy, 0.0, s.height);
-  c.position("camera_position", s.camera_position).quaternion("camera_orientation", s.camera_orientation);
+  c.position("camera_position", s.camera_position)
+      .quaternion("camera_orientation", s.camera_orientation);
   return c.result();
 }
 

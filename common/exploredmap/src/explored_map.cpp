@@ -1,5 +1,6 @@
 #include "swarm/exploredmap/explored_map.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <stdexcept>
 
@@ -20,11 +21,16 @@ void ExploredMapParams::load(const ConfigNode& node) {
   node.read("clamp_max", clamp_max, probability);
   node.read("occupied_threshold", occupied_threshold, probability);
   node.read("pixel_stride", pixel_stride, Bounds<int>{1, 64});
+  node.read("scan_period_s", scan_period_s, Bounds<double>{0.0, 10.0});
   node.reject_unknown_keys();
   validate();
 }
 
 void ExploredMapParams::validate() const {
+  if (!(std::isfinite(scan_period_s) && scan_period_s >= 0.0)) {
+    throw ConfigError("explored map: scan_period_s must be a finite number >= 0, got " +
+                      text(scan_period_s));
+  }
   if (!(prob_miss < 0.5 && 0.5 < prob_hit)) {
     throw ConfigError("explored map: need prob_miss < 0.5 < prob_hit, got " + text(prob_miss) +
                       " and " + text(prob_hit));
@@ -50,6 +56,20 @@ ExploredMap::ExploredMap(const ExploredMapParams& params)
     : params_(params), tree_(std::make_unique<octomap::OcTree>(params.resolution_m)) {
   params_.validate();
   apply_sensor_model(params_, *tree_);
+}
+
+bool ExploredMap::scan_due(double stamp_s) const {
+  // Frame stamps are multiples of the camera period in floating point; the
+  // tolerance keeps a period that is a multiple of it from skipping a frame.
+  constexpr double kStampTolerance_s = 1e-6;
+  return !last_scan_stamp_s_ ||
+         stamp_s - *last_scan_stamp_s_ >= params_.scan_period_s - kStampTolerance_s;
+}
+
+void ExploredMap::insert_scan(double stamp_s, const Eigen::Vector3d& sensor_origin,
+                              const std::vector<Eigen::Vector3d>& endpoints) {
+  insert_scan(sensor_origin, endpoints);
+  last_scan_stamp_s_ = stamp_s;
 }
 
 void ExploredMap::insert_scan(const Eigen::Vector3d& sensor_origin,

@@ -31,6 +31,12 @@ struct ExploredMapParams {
   // Every n-th pixel row/column the agent passes in (backproject_to_world
   // stride): at 0.4 m leaves a 160x120 frame is dense enough at stride 4.
   int pixel_stride = 4;
+  // Simulated time between two inserted scans [s]. The map is built for the
+  // whole mission at 0.4 m leaves: at the paper's 1-2 m/s consecutive 15 Hz
+  // frames see the same leaves, so 5 Hz keeps the coverage at a third of
+  // the cost (OctoMap's ray insertion was a sixth of an agent's CPU at 15 Hz).
+  // 0 inserts every frame.
+  double scan_period_s = 0.2;
 
   void load(const ConfigNode& node);
   void validate() const;
@@ -39,6 +45,15 @@ struct ExploredMapParams {
 class ExploredMap {
  public:
   explicit ExploredMap(const ExploredMapParams& params);
+
+  // Whether a scan stamped `stamp_s` (simulated time) is due: the first one
+  // always, later ones once scan_period_s after the last inserted one.
+  bool scan_due(double stamp_s) const;
+
+  // Integrates one scan taken at `stamp_s` (simulated time, s), due or not;
+  // the next scan is due scan_period_s after it.
+  void insert_scan(double stamp_s, const Eigen::Vector3d& sensor_origin,
+                   const std::vector<Eigen::Vector3d>& endpoints);
 
   // Integrates one scan: free space along each ray from `sensor_origin` to its
   // endpoint (world frame, metres), a hit at the endpoint if within max range.
@@ -58,6 +73,7 @@ class ExploredMap {
  private:
   ExploredMapParams params_;
   std::unique_ptr<octomap::OcTree> tree_;
+  std::optional<double> last_scan_stamp_s_;
 };
 
 // Applies the probability parameters of `params` to an OcTree.
