@@ -67,6 +67,9 @@ check:                       # an optimized plan is used only if it passes these
 trigger:                     # immediate replan when the executed trajectory comes this close
   obstacle_distance_m: 0.7   # [m], <= tau
   peer_distance_m: 1.0       # [m], <= D_r
+  clearance_drop_m: 0.1      # beyond near_horizon_s: a plan accepted closer than obstacle_distance_m
+                             # triggers once this much closer than accepted [m]
+  near_horizon_s: 1.2        # within it obstacle_distance_m always holds (about braking time at 3 m/s) [s]
 peers:                       # stale-peer rule (peer_prediction.hpp)
   stale_age_s: 0.5           # older (or heartbeat lost): held at its current position [s]
   drop_age_s: 3.0            # older: ignored [s]

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <span>
 #include <vector>
@@ -81,6 +82,55 @@ TEST(ReplanTrigger, FiresForObstaclesAndPeersOnly) {
   const std::vector<PeerTrajectory> crossing{
       {3, straight_spline(Eigen::Vector3d(4, -3, 1), Eigen::Vector3d(0, 2, 0), 0.0), true}};
   EXPECT_EQ(check_replan_trigger(line, 0.0, nullptr, crossing, params), ReplanTrigger::kPeer);
+}
+
+// A plan accepted 0.6 m from a trunk (inside the 0.7 m trigger distance)
+// triggers, beyond the near horizon, only when the field says it came
+// closer than it was accepted with, by more than clearance_drop_m, or closer
+// than the check allows.
+TEST(ReplanTrigger, PlanAcceptedCloseTriggersOnlyWhenItsClearanceDrops) {
+  const PlannerParams params;
+  ASSERT_DOUBLE_EQ(params.trigger.obstacle_distance_m, 0.7);
+  ASSERT_DOUBLE_EQ(params.trigger.clearance_drop_m, 0.1);
+  ASSERT_DOUBLE_EQ(params.check.min_obstacle_distance_m, 0.4);
+  const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
+  // Trunks of radius 0.5 m beside the path at x = 4 m (reached at t = 2 s,
+  // beyond the near horizon); the line passes 1.1, 1.05, 0.95 m from their
+  // axes: 0.6, 0.55, 0.45 m clearance.
+  const AnalyticDistanceField accepted_with({{Eigen::Vector2d(4, 1.1), 0.5, 0, 5}}, {});
+  const AnalyticDistanceField slightly_closer({{Eigen::Vector2d(4, 1.05), 0.5, 0, 5}}, {});
+  const AnalyticDistanceField much_closer({{Eigen::Vector2d(4, 0.95), 0.5, 0, 5}}, {});
+  const CheckReport accepted = check_trajectory(line, 0.0, &accepted_with, {}, params);
+  ASSERT_TRUE(accepted.ok());
+  ASSERT_NEAR(accepted.min_obstacle_distance_m, 0.6, 0.01);  // sampled every 0.08 m
+  const double clearance = accepted.min_obstacle_distance_m;
+  EXPECT_NEAR(obstacle_trigger_distance(clearance, params), 0.5, 0.01);
+  // Unknown clearance (a fallback plan): the full trigger distance.
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &accepted_with, {}, params), ReplanTrigger::kObstacle);
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &accepted_with, {}, params, clearance),
+            ReplanTrigger::kNone);
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &slightly_closer, {}, params, clearance),
+            ReplanTrigger::kNone);
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &much_closer, {}, params, clearance),
+            ReplanTrigger::kObstacle);
+  // The threshold never leaves [check.min_obstacle_distance_m, obstacle_distance_m].
+  EXPECT_DOUBLE_EQ(obstacle_trigger_distance(0.3, params), 0.4);
+  EXPECT_DOUBLE_EQ(obstacle_trigger_distance(5.0, params), 0.7);
+  EXPECT_DOUBLE_EQ(obstacle_trigger_distance(std::numeric_limits<double>::infinity(), params), 0.7);
+  // Within near_horizon_s (1.2 s, here 2.4 m) of now the full trigger
+  // distance holds: the same trunk 1 m ahead triggers.
+  ASSERT_DOUBLE_EQ(params.trigger.near_horizon_s, 1.2);
+  const AnalyticDistanceField ahead({{Eigen::Vector2d(1.0, 1.1), 0.5, 0, 5}}, {});
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &ahead, {}, params, clearance),
+            ReplanTrigger::kObstacle);
+  // The trunk of accepted_with comes within the near horizon later on.
+  EXPECT_EQ(check_replan_trigger(line, 1.0, &accepted_with, {}, params, clearance),
+            ReplanTrigger::kObstacle);
+  // A plan accepted at 0.45 m (a recovery): below 0.4 m it triggers.
+  const AnalyticDistanceField below_check({{Eigen::Vector2d(4, 0.85), 0.5, 0, 5}}, {});
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &much_closer, {}, params, 0.45), ReplanTrigger::kNone);
+  EXPECT_EQ(check_replan_trigger(line, 0.0, &below_check, {}, params, 0.45),
+            ReplanTrigger::kObstacle);
 }
 
 // The trigger's rule sampled over every peer, without the box test that

@@ -267,7 +267,8 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
   bool replan = executing_.empty() || t >= next_replan_ - 1e-9;
   planner::ReplanTrigger trigger = planner::ReplanTrigger::kNone;
   if (!replan) {
-    trigger = planner_->needs_replan(executing_, t, world.field, world.peers);
+    trigger =
+        planner_->needs_replan(executing_, t, world.field, world.peers, executing_clearance_m_);
     replan = trigger != planner::ReplanTrigger::kNone;
   }
   if (replan) {
@@ -303,6 +304,11 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
     if (!r.trajectory.empty()) {
       executing_ = std::move(r.trajectory);
       out.new_plan = executing_;
+      // Only an optimized plan was checked as it is; a fallback keeps the
+      // full trigger distance.
+      executing_clearance_m_ = r.status == planner::PlanStatus::kOptimized
+                                   ? r.check.min_obstacle_distance_m
+                                   : std::numeric_limits<double>::infinity();
     }
     next_replan_ = t + params_.replan_period_s;
   }

@@ -110,6 +110,8 @@ void CheckParams::load(const ConfigNode& node) {
 void TriggerParams::load(const ConfigNode& node) {
   node.read("obstacle_distance_m", obstacle_distance_m, Bounds<double>{0.0, 100.0});
   node.read("peer_distance_m", peer_distance_m, Bounds<double>{0.0, 100.0});
+  node.read("clearance_drop_m", clearance_drop_m, Bounds<double>{0.0, 10.0});
+  node.read("near_horizon_s", near_horizon_s, Bounds<double>{0.0, 100.0});
   node.reject_unknown_keys();
 }
 

@@ -157,11 +157,18 @@ CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_
   return report;
 }
 
+double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params) {
+  const double lowered = accepted_clearance_m - params.trigger.clearance_drop_m;
+  return std::min(params.trigger.obstacle_distance_m,
+                  std::max(lowered, params.check.min_obstacle_distance_m));
+}
+
 ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, double now_s,
                                    const DistanceField* field,
                                    std::span<const PeerTrajectory> peers,
-                                   const PlannerParams& params) {
+                                   const PlannerParams& params, double accepted_clearance_m) {
   if (current.empty()) return ReplanTrigger::kNone;
+  const double far_obstacle_distance = obstacle_trigger_distance(accepted_clearance_m, params);
   std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
   // A B-spline stays inside the box of its control points (its basis is a
   // partition of unity with non-negative weights, and evaluation clamps to
@@ -177,7 +184,10 @@ ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, doubl
   // The check's density is enough: a trigger is a coarser question.
   for_each_sample(current, now_s, params.check.samples_per_segment, [&](double t) {
     const Eigen::Vector3d p = current.evaluate(t, 0);
-    if (field && field->query(p).distance < params.trigger.obstacle_distance_m) {
+    const double obstacle_distance = t - now_s <= params.trigger.near_horizon_s
+                                         ? params.trigger.obstacle_distance_m
+                                         : far_obstacle_distance;
+    if (field && field->query(p).distance < obstacle_distance) {
       trigger = ReplanTrigger::kObstacle;
       return false;
     }

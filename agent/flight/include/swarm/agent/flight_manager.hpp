@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -191,6 +192,9 @@ class FlightManager {
   std::optional<planner::LocalPlanner> planner_;
   std::unique_ptr<planner::ReferenceSource> slot_source_;  // sim time -> slot reference
   bspline::UniformBSpline executing_;
+  // executing_'s obstacle clearance when the planner accepted it [m]
+  // (infinity: not an optimized, checked plan).
+  double executing_clearance_m_ = std::numeric_limits<double>::infinity();
   double next_replan_ = 0.0;
 };
 

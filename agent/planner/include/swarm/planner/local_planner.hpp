@@ -123,9 +123,9 @@ class LocalPlanner {
 
   // On-demand trigger for the current trajectory (see trajectory_check.hpp).
   ReplanTrigger needs_replan(const bspline::UniformBSpline& current, double now_s,
-                             const DistanceField* field,
-                             std::span<const PeerTrajectory> peers) const {
-    return check_replan_trigger(current, now_s, field, peers, params_);
+                             const DistanceField* field, std::span<const PeerTrajectory> peers,
+                             double accepted_clearance_m) const {
+    return check_replan_trigger(current, now_s, field, peers, params_, accepted_clearance_m);
   }
 
   const PlannerParams& params() const { return params_; }

@@ -167,6 +167,19 @@ struct TriggerParams {
   // tick. These defaults sit inside (<= tau, <= D_r; validate() checks).
   double obstacle_distance_m = 0.7;  // [m]
   double peer_distance_m = 1.0;      // [m]
+  // Beyond near_horizon_s from now, a plan the optimizer accepted closer
+  // than obstacle_distance_m (the soft collision cost's optimum in a dense
+  // forest) triggers only once its clearance there falls clearance_drop_m
+  // below its clearance at acceptance, i.e. once the map has changed, or
+  // below check.min_obstacle_distance_m: replanning on the closeness it was
+  // accepted with asks the same question again, and the periodic replan
+  // revisits that part anyway. One ESDF voxel (0.1 m) of slack absorbs the
+  // map's refinement as voxels are seen. Within near_horizon_s (about the
+  // time to brake from the speed limit, 3 m/s at 2.5 m/s^2) every sample
+  // keeps obstacle_distance_m, so a close pass is replanned from the state
+  // actually flown on every tick.
+  double clearance_drop_m = 0.1;  // [m]
+  double near_horizon_s = 1.2;    // [s]
   void load(const ConfigNode& node);
 };
 

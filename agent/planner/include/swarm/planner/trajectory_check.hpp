@@ -48,11 +48,21 @@ const char* to_string(ReplanTrigger trigger);
 
 // Whether the trajectory being executed needs an immediate replan: some
 // sample of [now_s, end] comes within trigger.obstacle_distance_m of an
-// obstacle or within trigger.peer_distance_m of a non-dropped peer's
-// predicted position at the same time. Cheap: call it every control tick.
-ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, double now_s,
-                                   const DistanceField* field,
-                                   std::span<const PeerTrajectory> peers,
-                                   const PlannerParams& params);
+// obstacle (beyond now_s + trigger.near_horizon_s: within
+// obstacle_trigger_distance()) or within trigger.peer_distance_m of a
+// non-dropped peer's predicted position at the same time. `accepted_clearance_m` is the plan's
+// obstacle clearance when it was accepted (check_trajectory's
+// min_obstacle_distance_m; infinity when unknown, e.g. a brake fallback).
+// Cheap: call it every control tick.
+ReplanTrigger check_replan_trigger(
+    const bspline::UniformBSpline& current, double now_s, const DistanceField* field,
+    std::span<const PeerTrajectory> peers, const PlannerParams& params,
+    double accepted_clearance_m = std::numeric_limits<double>::infinity());
+
+// The obstacle distance below which a plan accepted with
+// `accepted_clearance_m` triggers: trigger.obstacle_distance_m, lowered to
+// accepted_clearance_m - trigger.clearance_drop_m for a plan accepted closer,
+// never below check.min_obstacle_distance_m.
+double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params);
 
 }  // namespace swarm::planner
