@@ -134,7 +134,12 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams 
       local_map_(params_.local_map),
       esdf_field_(local_map_.esdf()),
       explored_(params_.explored_map),
+      explored_inserter_(explored_),
       explored_map_file_(std::move(files.explored_map)) {
+  if (!explored_inserter_.idle_priority()) {
+    spdlog::info("agent {}: the explored-map worker runs at normal priority (SCHED_IDLE refused)",
+                 id_);
+  }
   if (id_ < 1 || id_ > scenario.swarm().count) {
     throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
                       scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
@@ -370,9 +375,9 @@ void AgentNode::integrate_depth(const Tick& tick,
   if (u.ok) {
     ++depth_frames_;
     if (explored_.scan_due(img.stamp_s)) {
-      explored_.insert_scan(
-          img.stamp_s, img.camera_position,
-          perception::backproject_to_world(img, params_.explored_map.pixel_stride));
+      explored_.mark_scanned(img.stamp_s);
+      explored_inserter_.submit(img.camera_position, perception::backproject_to_world(
+                                                         img, params_.explored_map.pixel_stride));
     }
   } else if (++depth_rejected_ <= 5) {
     spdlog::warn("agent {}: tick {}: depth frame rejected: {}", id_, tick.tick, u.error);
@@ -659,6 +664,7 @@ int AgentNode::run() {
   spdlog::info("agent {}: {} in state {}; {} depth frames mapped, {} rejected", id_,
                sim_ended_ ? "simulation ended" : "stopping", to_string(fsm_.state()), depth_frames_,
                depth_rejected_);
+  explored_inserter_.finish();
   if (!explored_map_file_.empty()) {
     std::string error;
     if (explored_.write_binary(explored_map_file_, &error)) {

@@ -27,6 +27,7 @@
 #include "swarm/common/stage_clock.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/dds/status_listener.hpp"
+#include "swarm/exploredmap/background_inserter.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
@@ -268,6 +269,7 @@ class AgentNode {
   perception::LocalMap local_map_;
   planner::EsdfDistanceField esdf_field_;
   exploredmap::ExploredMap explored_;
+  exploredmap::BackgroundInserter explored_inserter_;  // after explored_: stops before it goes
   std::string explored_map_file_;
   uint64_t depth_frames_ = 0;
   uint64_t depth_rejected_ = 0;

@@ -2,8 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
+#include <sstream>
 #include <vector>
 
+#include "swarm/exploredmap/background_inserter.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/exploredmap/merge.hpp"
 
@@ -93,7 +96,8 @@ TEST(ExploredMap, ScansAreInsertedAtTheScanPeriod) {
     if (!map.scan_due(stamp)) continue;
     inserted.push_back(k);
     // Each inserted scan sees its own leaf, one 0.4 m leaf further along x per frame.
-    map.insert_scan(stamp, {0.2, 0.2, 1.0}, {Eigen::Vector3d(0.2 + 0.4 * k, 5.0, 1.0)});
+    map.mark_scanned(stamp);
+    map.insert_scan({0.2, 0.2, 1.0}, {Eigen::Vector3d(0.2 + 0.4 * k, 5.0, 1.0)});
   }
   EXPECT_EQ(inserted, (std::vector<int>{0, 3, 6, 9, 12, 15, 18, 21, 24, 27, 30}));
   EXPECT_EQ(map.occupied({0.2 + 0.4 * 3, 5.0, 1.0}), std::optional<bool>(true));
@@ -107,10 +111,55 @@ TEST(ExploredMap, ScansAreInsertedAtTheScanPeriod) {
     const double stamp = frame_stamp(k);
     if (all.scan_due(stamp)) {
       ++due;
-      all.insert_scan(stamp, {0.2, 0.2, 1.0}, {});
+      all.mark_scanned(stamp);
     }
   }
   EXPECT_EQ(due, 31);
+}
+
+std::string tree_bytes(const ExploredMap& map) {
+  std::ostringstream out;
+  map.tree().writeBinaryConst(out);
+  return out.str();
+}
+
+// Seeded random scans: rays from a moving origin, some beyond max range.
+std::vector<std::pair<Eigen::Vector3d, std::vector<Eigen::Vector3d>>> random_scans(int count) {
+  std::mt19937 rng(20251217);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<std::pair<Eigen::Vector3d, std::vector<Eigen::Vector3d>>> scans;
+  for (int k = 0; k < count; ++k) {
+    const Eigen::Vector3d origin(0.5 * k, 0.3 * unit(rng), 2.0 + 0.5 * unit(rng));
+    std::vector<Eigen::Vector3d> endpoints;
+    for (int i = 0; i < 200; ++i) {
+      const Eigen::Vector3d direction(1.0, unit(rng), 0.4 * unit(rng));
+      endpoints.push_back(origin + (2.0 + 4.0 * (unit(rng) + 1.0)) * direction.normalized());
+    }
+    scans.emplace_back(origin, std::move(endpoints));
+  }
+  return scans;
+}
+
+// The background inserter gives the map of inserting the same scans in
+// order on the caller's thread, to the byte of the .bt encoding.
+TEST(BackgroundInserter, SameMapAsInsertingInOrder) {
+  const auto scans = random_scans(12);
+  ExploredMap direct(ExploredMapParams{});
+  for (const auto& [origin, endpoints] : scans) direct.insert_scan(origin, endpoints);
+  ExploredMap background(ExploredMapParams{});
+  {
+    BackgroundInserter inserter(background);
+    for (const auto& [origin, endpoints] : scans) inserter.submit(origin, endpoints);
+    inserter.finish();
+    EXPECT_EQ(tree_bytes(background), tree_bytes(direct));
+    // More scans after finish(); the destructor inserts the last one.
+    for (const auto& [origin, endpoints] : random_scans(3)) {
+      direct.insert_scan(origin, endpoints);
+      inserter.submit(origin, endpoints);
+    }
+  }
+  EXPECT_EQ(tree_bytes(background), tree_bytes(direct));
+  EXPECT_GT(background.tree().size(), 1000u);
 }
 
 TEST(ExploredMap, WriteFailureIsReported) {

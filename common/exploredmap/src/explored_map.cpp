@@ -66,12 +66,6 @@ bool ExploredMap::scan_due(double stamp_s) const {
          stamp_s - *last_scan_stamp_s_ >= params_.scan_period_s - kStampTolerance_s;
 }
 
-void ExploredMap::insert_scan(double stamp_s, const Eigen::Vector3d& sensor_origin,
-                              const std::vector<Eigen::Vector3d>& endpoints) {
-  insert_scan(sensor_origin, endpoints);
-  last_scan_stamp_s_ = stamp_s;
-}
-
 void ExploredMap::insert_scan(const Eigen::Vector3d& sensor_origin,
                               const std::vector<Eigen::Vector3d>& endpoints) {
   octomap::Pointcloud cloud;

@@ -50,10 +50,10 @@ class ExploredMap {
   // always, later ones once scan_period_s after the last inserted one.
   bool scan_due(double stamp_s) const;
 
-  // Integrates one scan taken at `stamp_s` (simulated time, s), due or not;
-  // the next scan is due scan_period_s after it.
-  void insert_scan(double stamp_s, const Eigen::Vector3d& sensor_origin,
-                   const std::vector<Eigen::Vector3d>& endpoints);
+  // Starts the next scan period at `stamp_s` (simulated time, s): call it
+  // for each scan that is inserted, or queued for insertion
+  // (BackgroundInserter), because it was due.
+  void mark_scanned(double stamp_s) { last_scan_stamp_s_ = stamp_s; }
 
   // Integrates one scan: free space along each ray from `sensor_origin` to its
   // endpoint (world frame, metres), a hit at the endpoint if within max range.
