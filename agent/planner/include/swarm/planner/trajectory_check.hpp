@@ -50,10 +50,10 @@ const char* to_string(ReplanTrigger trigger);
 // sample of [now_s, end] comes within trigger.obstacle_distance_m of an
 // obstacle (beyond now_s + trigger.near_horizon_s: within
 // obstacle_trigger_distance()) or within trigger.peer_distance_m of a
-// non-dropped peer's predicted position at the same time. `accepted_clearance_m` is the plan's
-// obstacle clearance when it was accepted (check_trajectory's
-// min_obstacle_distance_m; infinity when unknown, e.g. a brake fallback).
-// Cheap: call it every control tick.
+// non-dropped peer's predicted position at the same time.
+// `accepted_clearance_m` is the plan's obstacle clearance when it was
+// accepted (check_trajectory's min_obstacle_distance_m; infinity when
+// unknown, e.g. a brake fallback). Cheap: call it every control tick.
 ReplanTrigger check_replan_trigger(
     const bspline::UniformBSpline& current, double now_s, const DistanceField* field,
     std::span<const PeerTrajectory> peers, const PlannerParams& params,
