@@ -9,6 +9,7 @@ add_library(simworld_core STATIC
   src/seeded_random.cpp
   src/simulation.cpp
   src/simulation_params.cpp
+  src/tick_walls.cpp
   src/truth_records.cpp
   src/world_spec.cpp
 )

@@ -236,7 +236,8 @@ void SimworldNode::publish_events(const std::vector<SimEvent>& events) {
   }
 }
 
-void SimworldNode::publish_tick_outputs() {
+int SimworldNode::publish_tick_outputs() {
+  int frames = 0;
   // Depth first, so that a state announcing depth_seq n is never seen before
   // frame n could have been sent.
   for (std::size_t i = 0; i < ids_.size(); ++i) {
@@ -264,6 +265,7 @@ void SimworldNode::publish_tick_outputs() {
     if (const dds_return_t rc = depth_writers_[i].write(m); rc < 0) {
       spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
     }
+    ++frames;
   }
   publish_states();
   uint32_t n = 0;
@@ -279,6 +281,7 @@ void SimworldNode::publish_tick_outputs() {
   c.live._maximum = n;
   c.live._release = false;
   publish_clock();
+  return frames;
 }
 
 void SimworldNode::publish_clock() {
@@ -427,9 +430,11 @@ SimworldRunSummary SimworldNode::run() {
       stages_.enter(kStagePace);
       pace_lockstep();
       stages_.enter(kStagePublish);
-      publish_tick_outputs();
+      const double tick_began = wall_now();
+      const int frames = publish_tick_outputs();
       stages_.enter(kStageWait);
       collect_answers_lockstep();
+      tick_walls_.add(frames > 0, wall_now() - tick_began);
     } else {
       // Real time: the tick is due at wall_start + sim_time / factor.
       const double due = wall_start + sim_.time() / params_.real_time_factor;
@@ -470,6 +475,9 @@ SimworldRunSummary SimworldNode::run() {
                   all_landed_ended_ ? "every UAV landed" : "max_duration_s reached");
   }
   if (truth_log_) truth_log_->flush();
+  if (params_.mode == ClockMode::kLockstep) {
+    spdlog::info("simworld: lockstep tick wall times: {}", tick_walls_.describe());
+  }
   SimworldRunSummary summary;
   summary.ticks = tick_;
   summary.sim_time_s = sim_.time();

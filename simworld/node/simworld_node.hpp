@@ -19,6 +19,7 @@
 #include "swarm/dds/status_listener.hpp"
 #include "swarm/simworld/lockstep.hpp"
 #include "swarm/simworld/simulation.hpp"
+#include "swarm/simworld/tick_walls.hpp"
 #include "swarm/simworld/writer_liveliness.hpp"
 
 namespace swarm::truthlog {
@@ -85,7 +86,8 @@ class SimworldNode {
 
  private:
   void wait_for_agents();
-  void publish_tick_outputs();
+  // Returns the number of depth frames rendered and written.
+  int publish_tick_outputs();
   void publish_states();
   // Lockstep with lockstep.max_real_time_factor: waits until the next tick
   // is due (heartbeats are drained meanwhile).
@@ -153,6 +155,7 @@ class SimworldNode {
     kStageTruthLog
   };
   StageClock stages_{{"other", "pace", "publish", "render", "wait", "physics", "truth_log"}};
+  TickWalls tick_walls_;  // lockstep: each tick's publish-to-last-answer wall time
   uint64_t tick_ = 0;
   uint64_t collisions_ = 0;
   bool any_flew_ = false;

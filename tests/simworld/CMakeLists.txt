@@ -20,3 +20,6 @@ swarm_add_test(NAME test_simworld_depth SOURCES test_depth.cpp
 
 swarm_add_test(NAME test_simworld_collisions SOURCES test_collisions.cpp
   LIBS simworld_core LABELS unit)
+
+swarm_add_test(NAME test_simworld_tick_walls SOURCES test_tick_walls.cpp
+  LIBS simworld_core LABELS unit)
