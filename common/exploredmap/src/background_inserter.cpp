@@ -16,7 +16,7 @@ BackgroundInserter::BackgroundInserter(ExploredMap& map) : map_(map), worker_([t
 BackgroundInserter::~BackgroundInserter() {
   {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return !queued_ && !busy_; });
+    changed_.wait(lock, [this] { return idle(); });
     stop_ = true;
   }
   changed_.notify_all();
@@ -27,7 +27,7 @@ void BackgroundInserter::submit(const Eigen::Vector3d& sensor_origin,
                                 std::vector<Eigen::Vector3d> endpoints) {
   {
     std::unique_lock lock(mutex_);
-    changed_.wait(lock, [this] { return !queued_ && !busy_; });
+    changed_.wait(lock, [this] { return idle(); });
     queued_ = Scan{sensor_origin, std::move(endpoints)};
   }
   changed_.notify_all();
@@ -35,7 +35,7 @@ void BackgroundInserter::submit(const Eigen::Vector3d& sensor_origin,
 
 void BackgroundInserter::finish() {
   std::unique_lock lock(mutex_);
-  changed_.wait(lock, [this] { return !queued_ && !busy_; });
+  changed_.wait(lock, [this] { return idle(); });
 }
 
 void BackgroundInserter::work() {

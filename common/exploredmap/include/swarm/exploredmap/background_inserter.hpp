@@ -46,6 +46,8 @@ class BackgroundInserter {
     std::vector<Eigen::Vector3d> endpoints;
   };
   void work();
+  // Nothing queued or being inserted; call with mutex_ held.
+  bool idle() const { return !queued_ && !busy_; }
 
   ExploredMap& map_;
   std::mutex mutex_;
