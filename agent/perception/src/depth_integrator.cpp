@@ -237,6 +237,10 @@ void DepthIntegrator::integrate_free_space(const DepthImage& image,
       const double u0 = image.fx * line_start.x() + u_offset * line_start.z();
       const double v0 = image.fy * line_start.y() + v_offset * line_start.z();
       for (int lz = z_lo; lz <= z_hi; ++lz) {
+        const std::size_t index = line_base + geometry.ring(2, lz);
+        // Most of a frustum was free at the clamp before this frame: those
+        // voxels need no projection.
+        if (grid.at_miss_floor(index)) continue;
         const double z = line_start.z() + lz * step_z.z();
         if (z < near || z > far) continue;
         const double inv_z = 1.0 / z;
@@ -245,7 +249,6 @@ void DepthIntegrator::integrate_free_space(const DepthImage& image,
         const int u = std::clamp(static_cast<int>((u0 + lz * du_dz) * inv_z), 0, width - 1);
         const int v = std::clamp(static_cast<int>((v0 + lz * dv_dz) * inv_z), 0, height - 1);
         if (!(z < free_depth_[static_cast<std::size_t>(v) * width + u])) continue;
-        const std::size_t index = line_base + geometry.ring(2, lz);
         if (grid.marked(index)) continue;
         ++stats.miss_voxels;
         if (grid.observe_miss(index)) changed.push_back(static_cast<std::uint32_t>(index));

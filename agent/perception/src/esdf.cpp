@@ -227,41 +227,55 @@ void Esdf::run_y_pass(EsdfUpdateStats& stats) {
   const Eigen::Vector3i& size = geometry_.size();
   const int ny = size.y();
   const std::size_t nz = size.z();
+  // Local pointers: the byte stores below may alias any object, so member
+  // vectors would be reloaded on every voxel.
+  std::uint8_t* const cell = cell_.data();
+  const std::int32_t* const x_pass = x_pass_.data();
+  std::int32_t* const x_seen = x_seen_by_y_.data();
+  std::int32_t* const y_pass = y_pass_.data();
+  std::uint8_t* const dirty_z = dirty_z_.data();
+  std::size_t* const line_index = line_index_.data();
+  std::uint8_t* const line_occupied = line_occupied_.data();
+  std::int32_t* const line_values = line_values_.data();
+  std::int32_t* const line_previous = line_previous_.data();
+  std::int32_t* const line_result = line_result_.data();
+  const int ring_start = geometry_.ring(1, 0);
   for (int rx = 0; rx < size.x(); ++rx) {
     for (int rz = 0; rz < size.z(); ++rz) {
       std::uint8_t& dirty = dirty_y_[rx * nz + rz];
       if (!full_y_ && !dirty) continue;
       dirty = 0;
       ++stats.y_lines;
-      bool forced = full_y_;
+      std::uint8_t forced = full_y_ ? kForcedBit : 0;
       // Storage index of (rx, ring(1, ly), rz), stepped along the ring.
-      int ry = geometry_.ring(1, 0);
+      int ry = ring_start;
       std::size_t index = geometry_.linear(rx, ry, rz);
       for (int ly = 0; ly < ny; ++ly) {
-        line_index_[ly] = index;
-        line_occupied_[ly] = cell_[index] & kOccupiedBit;
-        line_values_[ly] = x_pass_[index];
-        line_previous_[ly] = x_seen_by_y_[index];
-        line_result_[ly] = y_pass_[index];
-        forced = forced || (cell_[index] & kForcedBit) != 0;
+        const std::uint8_t c = cell[index];
+        line_index[ly] = index;
+        line_occupied[ly] = c & kOccupiedBit;
+        line_values[ly] = x_pass[index];
+        line_previous[ly] = x_seen[index];
+        line_result[ly] = y_pass[index];
+        forced |= c;
         index += nz;
         if (++ry == ny) {
           ry = 0;
           index -= ny * nz;
         }
       }
-      if (forced || !patch_line(ny, kMaxPatchedYChanges, PatchedPass::kY)) {
+      if ((forced & kForcedBit) || !patch_line(ny, kMaxPatchedYChanges, PatchedPass::kY)) {
         signed_envelope(ny);
         saturate(ny);
         for (int ly = 0; ly < ny; ++ly) {
-          const std::size_t index = line_index_[ly];
-          if (line_result_[ly] != y_pass_[index] || (cell_[index] & kForcedBit)) {
-            y_pass_[index] = line_result_[ly];
-            dirty_z_[static_cast<std::size_t>(rx) * ny + geometry_.ring(1, ly)] = 1;
+          const std::size_t i = line_index[ly];
+          if (line_result[ly] != y_pass[i] || (cell[i] & kForcedBit)) {
+            y_pass[i] = line_result[ly];
+            dirty_z[i / nz] = 1;
           }
         }
       }
-      for (int ly = 0; ly < ny; ++ly) x_seen_by_y_[line_index_[ly]] = line_values_[ly];
+      for (int ly = 0; ly < ny; ++ly) x_seen[line_index[ly]] = line_values[ly];
     }
   }
 }
@@ -269,6 +283,17 @@ void Esdf::run_y_pass(EsdfUpdateStats& stats) {
 void Esdf::run_z_pass(EsdfUpdateStats& stats) {
   const Eigen::Vector3i& size = geometry_.size();
   const int nz = size.z();
+  // Local pointers, as in run_y_pass.
+  const std::uint8_t* const cell = cell_.data();
+  const std::int32_t* const y_pass = y_pass_.data();
+  std::int32_t* const y_seen = y_seen_by_z_.data();
+  const std::int32_t* const z_pass = z_pass_.data();
+  std::size_t* const line_index = line_index_.data();
+  std::uint8_t* const line_occupied = line_occupied_.data();
+  std::int32_t* const line_values = line_values_.data();
+  std::int32_t* const line_previous = line_previous_.data();
+  std::int32_t* const line_result = line_result_.data();
+  const int ring_start = geometry_.ring(2, 0);
   for (int rx = 0; rx < size.x(); ++rx) {
     for (int ry = 0; ry < size.y(); ++ry) {
       std::uint8_t& dirty = dirty_z_[static_cast<std::size_t>(rx) * size.y() + ry];
@@ -276,22 +301,25 @@ void Esdf::run_z_pass(EsdfUpdateStats& stats) {
       dirty = 0;
       ++stats.z_lines;
       const std::size_t base = geometry_.linear(rx, ry, 0);
-      bool forced = full_z_;
+      std::uint8_t forced = full_z_ ? kForcedBit : 0;
+      int rz = ring_start;
       for (int lz = 0; lz < nz; ++lz) {
-        const std::size_t index = base + geometry_.ring(2, lz);
-        line_index_[lz] = index;
-        line_occupied_[lz] = cell_[index] & kOccupiedBit;
-        line_values_[lz] = y_pass_[index];
-        line_previous_[lz] = y_seen_by_z_[index];
-        line_result_[lz] = z_pass_[index];
-        forced = forced || (cell_[index] & kForcedBit) != 0;
+        const std::size_t index = base + rz;
+        const std::uint8_t c = cell[index];
+        line_index[lz] = index;
+        line_occupied[lz] = c & kOccupiedBit;
+        line_values[lz] = y_pass[index];
+        line_previous[lz] = y_seen[index];
+        line_result[lz] = z_pass[index];
+        forced |= c;
+        if (++rz == nz) rz = 0;
       }
-      if (forced || !patch_line(nz, kMaxPatchedChanges, PatchedPass::kZ)) {
+      if ((forced & kForcedBit) || !patch_line(nz, kMaxPatchedChanges, PatchedPass::kZ)) {
         signed_envelope(nz);
         saturate(nz);
         for (int lz = 0; lz < nz; ++lz) store_z_result(lz);
       }
-      std::copy(y_pass_.begin() + base, y_pass_.begin() + base + nz, y_seen_by_z_.begin() + base);
+      std::copy(y_pass + base, y_pass + base + nz, y_seen + base);
     }
   }
 }

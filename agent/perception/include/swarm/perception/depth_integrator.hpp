@@ -31,6 +31,8 @@ struct IntegrationStats {
   bool ok = true;
   std::string error;  // why the frame was rejected when !ok
   std::size_t hit_voxels = 0;
+  // Voxels a miss was applied to; voxels already free at the lower clamp
+  // are skipped before their projection (a miss would not change them).
   std::size_t miss_voxels = 0;
   std::size_t changed_voxels = 0;  // voxels whose class changed
   std::size_t padded_voxels = 0;   // unknown voxels behind a surface marked occupied

@@ -49,6 +49,9 @@ class OccupancyGrid {
   // One hit / miss observation. Returns true when the voxel's class changed.
   bool observe_hit(std::size_t index) { return observe(index, model_.hit); }
   bool observe_miss(std::size_t index) { return observe(index, model_.miss); }
+  // True when a miss would change nothing: the voxel is free at the lower
+  // clamp (it was observed, so it is not kUnknown, and clamping keeps it).
+  bool at_miss_floor(std::size_t index) const { return log_odds_[index] <= model_.min; }
 
   // Per-frame mark so that a voxel hit in a frame is not also cleared by it.
   bool marked(std::size_t index) const { return (flags_[index] & kMarkBit) != 0; }
