@@ -8,6 +8,7 @@ add_library(swarm_metrics STATIC
   src/mission_events.cpp
   src/mission_metrics.cpp
   src/poi_arrivals.cpp
+  src/polyline_distance.cpp
   src/replan_log.cpp
   src/statistics.cpp
 )

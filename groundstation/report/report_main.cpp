@@ -2,11 +2,10 @@
 // Table I; trajectory deviation, Table II; path length; collisions), from the
 // run directory the launcher wrote.
 #include <CLI/CLI.hpp>
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <regex>
 
 #include "swarm/common/scenario.hpp"
@@ -30,6 +29,10 @@ nlohmann::json to_json(const swarm::metrics::MissionMetrics& m) {
                            {"formation_dev_max_m", u.formation_dev_max_m},
                            {"traj_dev_mean_m", u.traj_dev_mean_m},
                            {"traj_dev_max_m", u.traj_dev_max_m},
+                           {"plan_dev_mean_m", u.plan_dev_mean_m},
+                           {"plan_dev_max_m", u.plan_dev_max_m},
+                           {"cross_track_mean_m", u.cross_track_mean_m},
+                           {"cross_track_max_m", u.cross_track_max_m},
                            {"path_length_m", u.path_length_m},
                            {"route_samples", u.route_samples}});
   }
@@ -47,7 +50,8 @@ void print_tables(const swarm::metrics::MissionMetrics& m) {
     std::snprintf(b, sizeof(b), "%.*f", digits, v);
     return std::string(b);
   };
-  std::printf("Formation deviation (paper Table I), route t=%.1f..%.1f s\n", m.route_start_s, m.route_end_s);
+  std::printf("Formation deviation (paper Table I), route t=%.1f..%.1f s\n", m.route_start_s,
+              m.route_end_s);
   row("UAV", [](const auto& u) { return "UAV " + std::to_string(u.uav_id); });
   row("Mean (m)", [&](const auto& u) { return fmt(u.formation_dev_mean_m, 3); });
   row("Mean (%)", [&](const auto& u) { return fmt(u.formation_dev_mean_pct, 1); });
@@ -56,7 +60,15 @@ void print_tables(const swarm::metrics::MissionMetrics& m) {
   row("UAV", [](const auto& u) { return "UAV " + std::to_string(u.uav_id); });
   row("Mean (m)", [&](const auto& u) { return fmt(u.traj_dev_mean_m, 3); });
   row("Max (m)", [&](const auto& u) { return fmt(u.traj_dev_max_m, 3); });
+  row("Plan mean", [&](const auto& u) { return fmt(u.plan_dev_mean_m, 3); });
+  row("Plan max", [&](const auto& u) { return fmt(u.plan_dev_max_m, 3); });
+  row("Cross mean", [&](const auto& u) { return fmt(u.cross_track_mean_m, 3); });
+  row("Cross max", [&](const auto& u) { return fmt(u.cross_track_max_m, 3); });
   row("Path (m)", [&](const auto& u) { return fmt(u.path_length_m, 1); });
+  std::printf(
+      "Mean/Max: flown position vs initial global reference at the same time (DESIGN.md).\n"
+      "Plan: executed local plan vs initial global reference (the paper's reading of Eq. 8).\n"
+      "Cross: flown position vs nearest point of the initial global path (no time index).\n");
   std::printf("\nCollisions: %d\n", m.collisions);
 }
 
@@ -84,7 +96,8 @@ int main(int argc, char** argv) {
       std::smatch m;
       const std::string file = entry.path().filename().string();
       if (std::regex_match(file, m, name)) {
-        refs[static_cast<uint16_t>(std::stoi(m[1]))] = swarm::metrics::read_reference_log(entry.path().string());
+        refs[static_cast<uint16_t>(std::stoi(m[1]))] =
+            swarm::metrics::read_reference_log(entry.path().string());
       }
     }
     if (refs.empty()) throw std::runtime_error(run_dir + ": no reference-<id>.csv files");

@@ -92,9 +92,9 @@ SyntheticRun write_synthetic_run(const std::string& dir, const std::string& sour
          "|\n|---|---|---|---|---|---|---|\n"
          "| 1 |  | 0 | 0-1e+06 | 10 | 9.1 | yes |\n\n- POIs visited in their window: 1 of 1\n";
   std::ofstream(fs::path(dir) / "planner-1.csv") << "time,solve_ms,status,iterations,trigger\n"
-                                                    "1.0,2.0,converged,10,period\n"
-                                                    "2.0,4.0,converged,12,period\n"
-                                                    "3.0,6.0,converged,14,period\n";
+                                                    "1.0,2.0,optimized,10,periodic\n"
+                                                    "2.0,4.0,fallback brake,60,obstacle\n"
+                                                    "4.5,6.0,optimized,14,periodic\n";
   return run;
 }
 

@@ -75,6 +75,8 @@ TEST_F(EvalCoreTest, PerfectFlightMetrics) {
   ASSERT_EQ(r.uavs.size(), 5u);
   for (const UavResult& u : r.uavs) {
     EXPECT_NEAR(u.deviation.traj_dev_max_m, 0.0, 1e-3) << u.deviation.uav_id;
+    EXPECT_NEAR(u.deviation.plan_dev_max_m, 0.0, 1e-3) << u.deviation.uav_id;
+    EXPECT_NEAR(u.deviation.cross_track_max_m, 0.0, 1e-3) << u.deviation.uav_id;
     EXPECT_NEAR(u.deviation.formation_dev_max_m, 0.0, 1e-3) << u.deviation.uav_id;
     if (!u.deviation.central) {
       EXPECT_NEAR(u.deviation.desired_distance_m, 2.0 * std::sqrt(2.0), 1e-3);
@@ -82,6 +84,9 @@ TEST_F(EvalCoreTest, PerfectFlightMetrics) {
   }
   // The central UAV flies 10 m out and 10 m back.
   EXPECT_NEAR(r.uavs[0].deviation.path_length_m, 20.0, 1e-6);
+  // Only UAV 1 has a replan log: a fallback at 2.0 s, optimized again at 4.5 s.
+  EXPECT_DOUBLE_EQ(r.uavs[0].longest_without_optimized_s, 2.5);
+  EXPECT_TRUE(std::isnan(r.uavs[1].longest_without_optimized_s));
 }
 
 TEST_F(EvalCoreTest, ShiftedFlightLosesCoverageAndHitsTheObstacle) {
@@ -112,6 +117,17 @@ TEST_F(EvalCoreTest, ShiftedFlightLosesCoverageAndHitsTheObstacle) {
   for (const UavResult& u : r.uavs) {
     EXPECT_NEAR(u.deviation.traj_dev_mean_m, 3.0, 1e-3);
     EXPECT_NEAR(u.deviation.formation_dev_max_m, 0.0, 1e-3);
+    EXPECT_NEAR(u.deviation.plan_dev_max_m, 0.0, 1e-3);  // the plans were not moved
+    // Cross-track has no time index: the central UAV's path is the x axis
+    // both ways, 3 m from every shifted sample; a member's slot turns with
+    // the formation, so its way back runs on the other side of the axis and
+    // parts of the shifted flight lie nearer to its outbound leg.
+    if (u.deviation.central) {
+      EXPECT_NEAR(u.deviation.cross_track_mean_m, 3.0, 1e-3);
+    } else {
+      EXPECT_GT(u.deviation.cross_track_mean_m, 1.0);
+      EXPECT_LT(u.deviation.cross_track_mean_m, 3.0);
+    }
   }
   // Reference band: y in [-4, 4] (corners at +-2 plus the 2 m footprint)
   // with round ends; the flown band [-1, 7] keeps 5/8 of the straight part.
@@ -162,7 +178,8 @@ TEST_F(EvalCoreTest, ResultsFilesHoldTheRequiredKeys) {
   for (const auto& u : r0["uavs"]) {
     for (const char* key :
          {"id", "formation_dev_mean_m", "formation_dev_mean_pct", "formation_dev_max_m",
-          "traj_dev_mean_m", "traj_dev_max_m", "path_length_m"}) {
+          "traj_dev_mean_m", "traj_dev_max_m", "plan_dev_mean_m", "plan_dev_max_m",
+          "cross_track_mean_m", "cross_track_max_m", "path_length_m"}) {
       EXPECT_TRUE(u[key].is_number()) << key;
     }
   }
@@ -179,6 +196,8 @@ TEST_F(EvalCoreTest, ResultsFilesHoldTheRequiredKeys) {
   EXPECT_NE(report.str().find("Table I"), std::string::npos);
   EXPECT_NE(report.str().find("Paper mean (m)"),
             std::string::npos);  // 5 UAVs: the paper's values beside
+  EXPECT_NE(report.str().find("Cross-track, mean (m)"), std::string::npos);
+  EXPECT_NE(report.str().find("Longest without an optimized plan (s)"), std::string::npos);
 }
 
 TEST_F(EvalCoreTest, FiguresShowThePaths) {
@@ -378,10 +397,10 @@ TEST(Summary, ProcessLoadsPerSimulatedSecondAndPerTick) {
   RunResult r = summary_run(true, 0, 0.2, 0.5);
   r.ticks_per_sim_s = 100.0;
   // cpu, samples in, samples out, bytes in, bytes out per simulated s
-  r.processes = {{"simworld", 0.10, 600.0, 1100.0, 6.0e4, 1.2e6},
-                 {"groundstation", 0.05, 700.0, 0.0, 7.0e4, 0.0},
-                 {"agent-1", 0.30, 300.0, 200.0, 2.0e5, 2.0e4},
-                 {"agent-2", 0.50, 500.0, 200.0, 4.0e5, 2.0e4}};
+  r.processes = {{"simworld", 0.10, 600.0, 1100.0, 6.0e4, 1.2e6, {}},
+                 {"groundstation", 0.05, 700.0, 0.0, 7.0e4, 0.0, {}},
+                 {"agent-1", 0.30, 300.0, 200.0, 2.0e5, 2.0e4, {}},
+                 {"agent-2", 0.50, 500.0, 200.0, 4.0e5, 2.0e4, {}}};
   // Wall s per simulated s: at 100 ticks per s, 0.2 -> 2 ms per tick.
   r.processes[0].stages = {{"wait", 0.2}, {"render", 0.1}};
   r.processes[2].stages = {{"wait", 0.1}, {"perception", 0.3}};

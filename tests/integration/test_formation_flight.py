@@ -47,6 +47,12 @@ def main():
         assert u["route_samples"] > 1000, u
         assert u["traj_dev_mean_m"] <= LIMIT_M, u
         assert u["formation_dev_mean_m"] <= LIMIT_M, u
+        # Each sample's time-matched global reference is a vertex of the
+        # initial path, so the cross-track distance never exceeds the strict
+        # deviation; the executed plan is tracked within the same limit.
+        assert u["cross_track_mean_m"] <= u["traj_dev_mean_m"] + 1e-9, u
+        assert u["cross_track_max_m"] <= u["traj_dev_max_m"] + 1e-9, u
+        assert u["plan_dev_mean_m"] <= LIMIT_M, u
         if not u["central"]:
             assert abs(u["desired_distance_m"] - 2.83) < 0.01, u
 

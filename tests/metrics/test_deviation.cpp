@@ -2,7 +2,10 @@
 // synthetic run whose answers are computed by hand below.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "swarm/metrics/deviation_series.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
@@ -134,6 +137,38 @@ TEST(DeviationSeries, MatchesTheMeansAndSkipsMissingTruth) {
   }
   EXPECT_NEAR(sum, 49 * 0.5, 1e-9);
   for (std::size_t i = 1; i < s2.size(); ++i) EXPECT_LT(s2[i - 1].time, s2[i].time);
+}
+
+// Beside the strict Eq. 8: the executed plan against the initial global
+// reference, and the cross-track distance to the initial path. UAV 1's
+// global reference runs along +x at 0.5 m/s; it flies 0.2 s late on the
+// path for the first half (on the path: cross-track 0), then 0.3 m to the
+// side of it (cross-track 0.3 m: the path runs on past the foot); its
+// executed plan is 0.4 m to the side of the global reference throughout.
+TEST(TrajectoryDeviation, ExecutedPlanAndCrossTrackReadings) {
+  truthlog::TruthLog truth;
+  std::map<uint16_t, std::vector<ReferenceSample>> refs;
+  auto global = [](double t) { return Eigen::Vector3d(0.5 * t, 0.0, 2.0); };
+  constexpr double kLag_s = 0.2;
+  for (int k = 0; k < kTicks; ++k) {
+    const double t = k * kTick_s;
+    const Eigen::Vector3d side =
+        k >= kTicks / 2 ? Eigen::Vector3d(0, 0.3, 0) : Eigen::Vector3d::Zero();
+    truth.states.push_back(state(t, 1, global(std::max(t - kLag_s, 0.0)) + side));
+    ReferenceSample r = reference(t, 1, true, global(t));
+    r.reference = global(t) + Eigen::Vector3d(0, 0.4, 0);
+    refs[1].push_back(r);
+  }
+  const MissionMetrics m = compute_metrics(truth, refs, 1);
+  ASSERT_EQ(m.uavs.size(), 1u);
+  const UavMetrics& u = m.uavs[0];
+  EXPECT_NEAR(u.plan_dev_mean_m, 0.4, 1e-9);
+  EXPECT_NEAR(u.plan_dev_max_m, 0.4, 1e-9);
+  EXPECT_NEAR(u.cross_track_mean_m, 0.15, 1e-9);
+  EXPECT_NEAR(u.cross_track_max_m, 0.3, 1e-9);
+  // The strict reading counts the lag too: 0.1 m behind on the path, and
+  // sqrt(0.1^2 + 0.3^2) beside it.
+  EXPECT_NEAR(u.traj_dev_max_m, std::hypot(0.1, 0.3), 1e-9);
 }
 
 }  // namespace

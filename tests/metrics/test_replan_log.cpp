@@ -75,5 +75,23 @@ TEST_F(ReplanLogTest, StatisticsPoolEveryUav) {
   EXPECT_EQ(st.by_status.at("fail"), 50u);
 }
 
+// Stretches without an optimized plan: 2.0 -> 4.5 s (two fallbacks, then
+// optimized), and 7.0 s to the end of the run at 9.0 s.
+TEST_F(ReplanLogTest, LongestTimeWithoutAnOptimizedPlan) {
+  const ReplanLog log = *read_replan_log(write("planner-1.csv",
+                                               "time,solve_ms,status,iterations,trigger\n"
+                                               "1.0,1,optimized,5,periodic\n"
+                                               "2.0,1,fallback brake,60,obstacle\n"
+                                               "3.0,1,fallback brake,60,obstacle\n"
+                                               "4.5,1,optimized,9,periodic\n"
+                                               "7.0,1,emergency,0,obstacle\n"));
+  EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(log, 9.0), 2.5);
+  EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(log, 12.0), 5.0);
+  ReplanLog all_optimized;
+  all_optimized.samples = {{1.0, 1.0, kOptimizedStatus, 1, "periodic"}};
+  EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(all_optimized, 100.0), 0.0);
+  EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(ReplanLog{}, 100.0), 0.0);
+}
+
 }  // namespace
 }  // namespace swarm::metrics

@@ -87,11 +87,15 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
     u.central = id == central_id;
     u.path_length_m = path_length[id];
     u.desired_distance_m = series.desired_distance_m;
-    double form_sum = 0.0, traj_sum = 0.0;
+    double form_sum = 0.0, traj_sum = 0.0, plan_sum = 0.0, cross_sum = 0.0;
     std::size_t form_n = 0;
     for (const DeviationSample& s : series.samples) {
       traj_sum += s.trajectory_m;
       u.traj_dev_max_m = std::max(u.traj_dev_max_m, s.trajectory_m);
+      plan_sum += s.plan_m;
+      u.plan_dev_max_m = std::max(u.plan_dev_max_m, s.plan_m);
+      cross_sum += s.cross_track_m;
+      u.cross_track_max_m = std::max(u.cross_track_max_m, s.cross_track_m);
       if (!s.has_formation) continue;
       form_sum += s.formation_m;
       u.formation_dev_max_m = std::max(u.formation_dev_max_m, s.formation_m);
@@ -100,6 +104,8 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
     const std::size_t traj_n = series.samples.size();
     u.route_samples = traj_n;
     u.traj_dev_mean_m = traj_n ? traj_sum / static_cast<double>(traj_n) : 0.0;
+    u.plan_dev_mean_m = traj_n ? plan_sum / static_cast<double>(traj_n) : 0.0;
+    u.cross_track_mean_m = traj_n ? cross_sum / static_cast<double>(traj_n) : 0.0;
     u.formation_dev_mean_m = form_n ? form_sum / static_cast<double>(form_n) : 0.0;
     u.formation_dev_mean_pct =
         u.desired_distance_m > 0 ? 100.0 * u.formation_dev_mean_m / u.desired_distance_m : 0.0;

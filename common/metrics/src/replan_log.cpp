@@ -80,4 +80,22 @@ ReplanStats replan_stats(const std::vector<ReplanLog>& logs) {
   return st;
 }
 
+double longest_without_optimized_plan_s(const ReplanLog& log, double end_s) {
+  double longest = 0.0;
+  bool stuck = false;
+  double stuck_since = 0.0;
+  for (const ReplanSample& s : log.samples) {
+    const bool optimized = s.status == kOptimizedStatus;
+    if (optimized && stuck) {
+      longest = std::max(longest, s.time - stuck_since);
+      stuck = false;
+    } else if (!optimized && !stuck) {
+      stuck = true;
+      stuck_since = s.time;
+    }
+  }
+  if (stuck) longest = std::max(longest, end_s - stuck_since);
+  return longest;
+}
+
 }  // namespace swarm::metrics

@@ -109,17 +109,23 @@ nlohmann::json run_to_json(const RunResult& r) {
   j["uavs"] = nlohmann::json::array();
   for (const UavResult& u : r.uavs) {
     const metrics::UavMetrics& d = u.deviation;
-    j["uavs"].push_back({{"id", d.uav_id},
-                         {"central", d.central},
-                         {"desired_distance_m", d.desired_distance_m},
-                         {"formation_dev_mean_m", d.formation_dev_mean_m},
-                         {"formation_dev_mean_pct", d.formation_dev_mean_pct},
-                         {"formation_dev_max_m", d.formation_dev_max_m},
-                         {"traj_dev_mean_m", d.traj_dev_mean_m},
-                         {"traj_dev_max_m", d.traj_dev_max_m},
-                         {"path_length_m", d.path_length_m},
-                         {"min_clearance_m", number_or_null(u.min_clearance_m)},
-                         {"route_samples", d.route_samples}});
+    j["uavs"].push_back(
+        {{"id", d.uav_id},
+         {"central", d.central},
+         {"desired_distance_m", d.desired_distance_m},
+         {"formation_dev_mean_m", d.formation_dev_mean_m},
+         {"formation_dev_mean_pct", d.formation_dev_mean_pct},
+         {"formation_dev_max_m", d.formation_dev_max_m},
+         {"traj_dev_mean_m", d.traj_dev_mean_m},
+         {"traj_dev_max_m", d.traj_dev_max_m},
+         {"plan_dev_mean_m", d.plan_dev_mean_m},
+         {"plan_dev_max_m", d.plan_dev_max_m},
+         {"cross_track_mean_m", d.cross_track_mean_m},
+         {"cross_track_max_m", d.cross_track_max_m},
+         {"longest_without_optimized_s", number_or_null(u.longest_without_optimized_s)},
+         {"path_length_m", d.path_length_m},
+         {"min_clearance_m", number_or_null(u.min_clearance_m)},
+         {"route_samples", d.route_samples}});
   }
   return j;
 }
@@ -159,14 +165,20 @@ nlohmann::json summary_to_json(const EvaluationSummary& s) {
                             {"agent_mean", stage_ms(s.agent_stage_ms)}};
   j["uavs"] = nlohmann::json::array();
   for (const UavSummary& u : s.uavs) {
-    j["uavs"].push_back({{"id", u.id},
-                         {"central", u.central},
-                         {"formation_dev_mean_m", mean_std_json(u.formation_dev_mean_m)},
-                         {"formation_dev_mean_pct", mean_std_json(u.formation_dev_mean_pct)},
-                         {"formation_dev_max_m", mean_std_json(u.formation_dev_max_m)},
-                         {"traj_dev_mean_m", mean_std_json(u.traj_dev_mean_m)},
-                         {"traj_dev_max_m", mean_std_json(u.traj_dev_max_m)},
-                         {"path_length_m", mean_std_json(u.path_length_m)}});
+    j["uavs"].push_back(
+        {{"id", u.id},
+         {"central", u.central},
+         {"formation_dev_mean_m", mean_std_json(u.formation_dev_mean_m)},
+         {"formation_dev_mean_pct", mean_std_json(u.formation_dev_mean_pct)},
+         {"formation_dev_max_m", mean_std_json(u.formation_dev_max_m)},
+         {"traj_dev_mean_m", mean_std_json(u.traj_dev_mean_m)},
+         {"traj_dev_max_m", mean_std_json(u.traj_dev_max_m)},
+         {"plan_dev_mean_m", mean_std_json(u.plan_dev_mean_m)},
+         {"plan_dev_max_m", mean_std_json(u.plan_dev_max_m)},
+         {"cross_track_mean_m", mean_std_json(u.cross_track_mean_m)},
+         {"cross_track_max_m", mean_std_json(u.cross_track_max_m)},
+         {"longest_without_optimized_s", mean_std_json(u.longest_without_optimized_s)},
+         {"path_length_m", mean_std_json(u.path_length_m)}});
   }
   return j;
 }
@@ -191,7 +203,8 @@ std::string results_csv(const std::vector<RunResult>& runs) {
          "s,"
          "uav_id,central,formation_dev_mean_m,formation_dev_mean_pct,formation_dev_max_m,traj_dev_"
          "mean_m,"
-         "traj_dev_max_m,path_length_m,uav_min_clearance_m\n";
+         "traj_dev_max_m,path_length_m,uav_min_clearance_m,plan_dev_mean_m,plan_dev_max_m,"
+         "cross_track_mean_m,cross_track_max_m,longest_without_optimized_s\n";
   for (const RunResult& r : runs) {
     std::ostringstream head;
     head << r.index << "," << r.seed << "," << (r.completed ? 1 : 0) << ",";
@@ -206,7 +219,7 @@ std::string results_csv(const std::vector<RunResult>& runs) {
       head << ",,,,,,,,,,";
     }
     if (r.uavs.empty()) {
-      out << head.str() << ",,,,,,,,\n";
+      out << head.str() << ",,,,,,,,,,,,,\n";
       continue;
     }
     for (const UavResult& u : r.uavs) {
@@ -215,7 +228,10 @@ std::string results_csv(const std::vector<RunResult>& runs) {
           << csv_number(d.formation_dev_mean_m) << "," << csv_number(d.formation_dev_mean_pct)
           << "," << csv_number(d.formation_dev_max_m) << "," << csv_number(d.traj_dev_mean_m) << ","
           << csv_number(d.traj_dev_max_m) << "," << csv_number(d.path_length_m) << ","
-          << csv_number(u.min_clearance_m) << "\n";
+          << csv_number(u.min_clearance_m) << "," << csv_number(d.plan_dev_mean_m) << ","
+          << csv_number(d.plan_dev_max_m) << "," << csv_number(d.cross_track_mean_m) << ","
+          << csv_number(d.cross_track_max_m) << "," << csv_number(u.longest_without_optimized_s)
+          << "\n";
     }
   }
   return out.str();

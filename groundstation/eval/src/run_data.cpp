@@ -86,7 +86,7 @@ RunData load_run(const std::string& run_dir, const std::string& scenario_file) {
             metrics::read_reference_log(entry.path().string());
       } else if (std::regex_match(file, m, planner_name)) {
         if (auto log = metrics::read_replan_log(entry.path().string()))
-          d.replan_logs.push_back(*log);
+          d.replan_logs[static_cast<uint16_t>(std::stoi(m[1]))] = std::move(*log);
       } else if (std::regex_match(file, usage_name)) {
         usage.emplace(file, read_process_usage(entry.path().string()));
       }

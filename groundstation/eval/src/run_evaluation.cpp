@@ -101,7 +101,9 @@ RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
     r.completion_time_s = events.completion_time_s;
     r.route_start_s = deviation.route_start_s;
     r.route_end_s = deviation.route_end_s;
-    r.replan = metrics::replan_stats(run.replan_logs);
+    std::vector<metrics::ReplanLog> replan_logs;
+    for (const auto& [id, log] : run.replan_logs) replan_logs.push_back(log);
+    r.replan = metrics::replan_stats(replan_logs);
     r.processes = process_loads(run.usage, events.sim_end_s, &r.ticks_per_sim_s);
     if (run.report) {
       r.mission_outcome = run.report->outcome;
@@ -116,6 +118,11 @@ RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
       auto it = clearance.per_uav_min_m.find(u.uav_id);
       ur.min_clearance_m =
           it != clearance.per_uav_min_m.end() ? it->second : metrics::ClearanceResult::kNone;
+      auto log = run.replan_logs.find(u.uav_id);
+      if (log != run.replan_logs.end()) {
+        ur.longest_without_optimized_s =
+            metrics::longest_without_optimized_plan_s(log->second, events.sim_end_s);
+      }
       r.uavs.push_back(ur);
     }
     r.evaluated = !deviation.uavs.empty();

@@ -120,7 +120,7 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
       cpu_agent_max, cpu_total, agent_in, agent_kb_in, out_per_tick, in_per_tick;
   struct PerUav {
     bool central = false;
-    std::vector<double> fm, fp, fx, tm, tx, pl, mc;
+    std::vector<double> fm, fp, fx, tm, tx, pl, mc, pm, px, cm, cx, lw;
   };
   std::map<uint16_t, PerUav> per_uav;
   std::vector<std::pair<std::string, std::vector<double>>> sim_stages, agent_stages;
@@ -163,6 +163,12 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
       p.tx.push_back(u.deviation.traj_dev_max_m);
       p.pl.push_back(u.deviation.path_length_m);
       if (std::isfinite(u.min_clearance_m)) p.mc.push_back(u.min_clearance_m);
+      p.pm.push_back(u.deviation.plan_dev_mean_m);
+      p.px.push_back(u.deviation.plan_dev_max_m);
+      p.cm.push_back(u.deviation.cross_track_mean_m);
+      p.cx.push_back(u.deviation.cross_track_max_m);
+      if (std::isfinite(u.longest_without_optimized_s))
+        p.lw.push_back(u.longest_without_optimized_s);
     }
   }
   s.min_clearance_m = mean_std(clearance);
@@ -200,6 +206,11 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
     u.traj_dev_max_m = mean_std(p.tx);
     u.path_length_m = mean_std(p.pl);
     u.min_clearance_m = mean_std(p.mc);
+    u.plan_dev_mean_m = mean_std(p.pm);
+    u.plan_dev_max_m = mean_std(p.px);
+    u.cross_track_mean_m = mean_std(p.cm);
+    u.cross_track_max_m = mean_std(p.cx);
+    u.longest_without_optimized_s = mean_std(p.lw);
     s.uavs.push_back(u);
   }
   return s;
@@ -275,12 +286,26 @@ std::string render_report(const std::string& scenario_name, const EvaluationSumm
       "Max (m)", [](const UavSummary& u) { return u.traj_dev_max_m; }, 3);
   paper_row("Paper mean (m)", kPaperTrajectoryMean_m, 3);
   paper_row("Paper max (m)", kPaperTrajectoryMax_m, 3);
+  // The headline above is the strict definition (flown truth vs initial
+  // global reference, DESIGN.md); these read Eq. 8 as the paper may have.
+  row(
+      "Executed plan vs global, mean (m)", [](const UavSummary& u) { return u.plan_dev_mean_m; },
+      3);
+  row(
+      "Executed plan vs global, max (m)", [](const UavSummary& u) { return u.plan_dev_max_m; }, 3);
+  row(
+      "Cross-track, mean (m)", [](const UavSummary& u) { return u.cross_track_mean_m; }, 3);
+  row(
+      "Cross-track, max (m)", [](const UavSummary& u) { return u.cross_track_max_m; }, 3);
   out << "\n## Per UAV\n\n";
   header();
   row(
       "Path length (m)", [](const UavSummary& u) { return u.path_length_m; }, 1);
   row(
       "Min clearance (m)", [](const UavSummary& u) { return u.min_clearance_m; }, 3);
+  row(
+      "Longest without an optimized plan (s)",
+      [](const UavSummary& u) { return u.longest_without_optimized_s; }, 1);
   out << "\n## Mission\n\n| metric | mean ± std |\n|---|---|\n";
   out << "| collisions (total over runs) | " << s.collisions_total << " (in "
       << s.runs_with_collisions << " runs) |\n";

@@ -14,8 +14,14 @@
 namespace swarm::metrics {
 
 struct DeviationSample {
-  double time = 0.0;           // s, simulation time
-  double trajectory_m = 0.0;   // ||p_ref,i(t) - p_i(t)||
+  double time = 0.0;          // s, simulation time
+  double trajectory_m = 0.0;  // ||p_ref,i(t) - p_i(t)||
+  // The paper's own reading of Eq. 8: the executed local plan's reference
+  // against the initial global reference at the same time.
+  double plan_m = 0.0;  // ||p_exec,i(t) - p_ref,i(t)||
+  // The cross-track part: from the flown position to the nearest point of
+  // UAV i's initial global path, with no time index.
+  double cross_track_m = 0.0;
   bool has_formation = false;  // the central UAV is on the route too
   double formation_m = 0.0;    // | ||p_i - p_c|| - d0_i |
 };
@@ -26,7 +32,9 @@ struct DeviationSeries {
 };
 
 // One entry per UAV of `references`. Samples are instants on UAV i's route
-// (global_valid) for which the truth log holds p_i.
+// (global_valid) for which the truth log holds p_i; the initial global path
+// of the cross-track deviation is the polyline of those route instants'
+// global references.
 std::map<uint16_t, DeviationSeries> deviation_series(
     const truthlog::TruthLog& truth,
     const std::map<uint16_t, std::vector<ReferenceSample>>& references, uint16_t central_id);

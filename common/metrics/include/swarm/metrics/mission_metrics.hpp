@@ -5,7 +5,10 @@
 //   c the central UAV, d0_i the desired distance, i.e. the distance between
 //   the two UAVs' global references (a rotated slot offset keeps its length);
 // - trajectory deviation of UAV i (paper Eq. 8, Table II):
-//     ||p_ref,i(t) - p_i(t)||   against the initial global reference;
+//     ||p_ref,i(t) - p_i(t)||   against the initial global reference
+//   (the headline), and beside it the paper's own reading (the executed
+//   local plan's reference against the initial global reference) and the
+//   cross-track part (distance to the nearest point of the initial path);
 // - path length per UAV and collisions.
 //
 // p comes from simworld's ground-truth log, the references from each agent's
@@ -45,6 +48,10 @@ struct UavMetrics {
   double formation_dev_max_m = 0.0;
   double traj_dev_mean_m = 0.0;
   double traj_dev_max_m = 0.0;
+  double plan_dev_mean_m = 0.0;  // executed plan vs initial global reference
+  double plan_dev_max_m = 0.0;
+  double cross_track_mean_m = 0.0;  // flown position vs nearest point of the initial path
+  double cross_track_max_m = 0.0;
   double path_length_m = 0.0;
   std::size_t route_samples = 0;  // samples that entered the deviations
 };

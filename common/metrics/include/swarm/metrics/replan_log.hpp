@@ -45,4 +45,14 @@ struct ReplanStats {
 // Statistics of all the logs' solve times together.
 ReplanStats replan_stats(const std::vector<ReplanLog>& logs);
 
+// The status of a replan whose optimized plan was accepted (the others are
+// fallbacks: a brake, an emergency stop, invalid input).
+inline constexpr const char* kOptimizedStatus = "optimized";
+
+// Longest stretch of simulation time [s] in which one UAV's replans gave no
+// optimized plan: from a replan that did not end "optimized" to the next
+// one that did, or to end_s when none followed. 0 when every replan was
+// optimized. Rows in log order (ascending time).
+double longest_without_optimized_plan_s(const ReplanLog& log, double end_s);
+
 }  // namespace swarm::metrics

@@ -43,7 +43,7 @@ struct RunData {
   simworld::WorldSpec world;
   truthlog::TruthLog truth;
   std::map<uint16_t, std::vector<metrics::ReferenceSample>> references;
-  std::vector<metrics::ReplanLog> replan_logs;  // the planner-<id>.csv files that exist
+  std::map<uint16_t, metrics::ReplanLog> replan_logs;  // by UAV id: the planner-<id>.csv that exist
   std::vector<ProcessUsage> usage;  // the usage-<name>.yaml files that exist, by file name
   std::optional<MissionReport> report;
   // The tour: the report's POI order with positions from the POI file (or

@@ -2,6 +2,7 @@
 // per run, and how a run that could not be flown or evaluated is recorded.
 #pragma once
 
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,6 +26,10 @@ struct LaunchOutcome {
 struct UavResult {
   metrics::UavMetrics deviation;  // Table I / II, path length
   double min_clearance_m = 0.0;   // smallest obstacle or UAV clearance of this UAV
+  // Longest time [s] without an accepted optimized plan
+  // (metrics::longest_without_optimized_plan_s, to the end of the run);
+  // NaN without a replan log.
+  double longest_without_optimized_s = std::numeric_limits<double>::quiet_NaN();
 };
 
 // One process's use of the machine over a run, per simulated second (its

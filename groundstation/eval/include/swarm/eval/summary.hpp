@@ -27,6 +27,10 @@ struct UavSummary {
   bool central = false;
   MeanStd formation_dev_mean_m, formation_dev_mean_pct, formation_dev_max_m;
   MeanStd traj_dev_mean_m, traj_dev_max_m, path_length_m, min_clearance_m;
+  // Beside Table II: the paper's reading of Eq. 8 (executed plan vs initial
+  // global reference) and the cross-track part (metrics::UavMetrics).
+  MeanStd plan_dev_mean_m, plan_dev_max_m, cross_track_mean_m, cross_track_max_m;
+  MeanStd longest_without_optimized_s;
 };
 
 // Counts over all runs; collisions and the worst clearance over the
