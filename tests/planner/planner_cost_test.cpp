@@ -62,6 +62,7 @@ PlannerParams test_params() {
   p.visibility.free_speed_mps = 0.0;
   p.limits.exponent_cap = 2.0;
   p.altitude.hold_weight = 3.0;  // on whatever the shipped default, so the FD test covers it
+  p.tracking.weight = 2.0;       // likewise
   return p;
 }
 
@@ -99,6 +100,12 @@ void fill_problem(PlanningCost& cost, formation::LaplacianSimilarity& metric,
     setup.altitude_low.push_back(k % 2 == 0 ? 1.7 : 0.5);
     setup.altitude_high.push_back(k % 2 == 0 ? 2.5 : 1.3);
     setup.altitude_target.push_back(k % 2 == 0 ? 2.1 : 0.9);
+  }
+  // A tracked reference away from the random control points.
+  setup.track_target.resize(3, cost.sample_count());
+  for (int k = 0; k < cost.sample_count(); ++k) {
+    setup.track_target.col(k) = random_point() + Eigen::Vector3d(0.3, 0.0, 0.0) * k;
+    setup.track_scale.push_back(k % 3 == 0 ? 0.0 : 0.25 * (k % 5));
   }
   // Camera heading drawn at random: the random velocities leave its cone.
   std::uniform_real_distribution<double> angle(-3.14159, 3.14159);
@@ -150,7 +157,7 @@ void check_gradient(PlanningCost& cost, const Eigen::VectorXd& x, const TermCase
 class CostGradientTest : public ::testing::TestWithParam<int> {};
 
 TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
-  static_assert(kAllTerms == 0xff);
+  static_assert(kAllTerms == 0x1ff);
   const EsdfScene scene;
   const EsdfDistanceField field(scene.esdf());
   const PlannerParams params = test_params();
@@ -159,15 +166,11 @@ TEST_P(CostGradientTest, EveryTermMatchesCentralDifferencesWithEsdf) {
   std::mt19937_64 rng(1000 + GetParam());
   Eigen::VectorXd x;
   fill_problem(cost, metric, &field, rng, x);
-  const TermCase terms[] = {{kCollisionTerm, "collision"},
-                            {kEndpointTerm, "endpoint"},
-                            {kLimitTerm, "limits"},
-                            {kFormationTerm, "formation"},
-                            {kAvoidanceTerm, "avoidance"},
-                            {kSmoothnessTerm, "smoothness"},
-                            {kAltitudeTerm, "altitude"},
-                            {kVisibilityTerm, "visibility"},
-                            {kAllTerms, "all"}};
+  const TermCase terms[] = {{kCollisionTerm, "collision"}, {kEndpointTerm, "endpoint"},
+                            {kLimitTerm, "limits"},        {kFormationTerm, "formation"},
+                            {kAvoidanceTerm, "avoidance"}, {kSmoothnessTerm, "smoothness"},
+                            {kAltitudeTerm, "altitude"},   {kVisibilityTerm, "visibility"},
+                            {kTrackingTerm, "tracking"},   {kAllTerms, "all"}};
   for (const auto& term : terms) {
     double value = 0.0;
     check_gradient(cost, x, term, &value);
@@ -207,6 +210,33 @@ TEST(CostBreakdown, TermsAddUpToTotal) {
   }
   EXPECT_NEAR(total, parts.total(), 1e-12 * std::abs(total));
   EXPECT_NEAR(total, sum_single, 1e-9 * std::abs(total));
+}
+
+TEST(TrackingTerm, MatchesTheClosedFormForAConstantOffset) {
+  // Every control point at (1, 2, 3), the reference at (1, 2.4, 2.7) over the
+  // whole horizon: L_tr = lambda_tr * horizon * (0.4^2 + 0.3^2).
+  PlannerParams params = test_params();
+  PlanningCost cost(params);
+  ProblemSetup setup;
+  setup.start_time_s = 4.0;
+  setup.fixed_points = Eigen::Vector3d(1.0, 2.0, 3.0).replicate(1, cost.degree());
+  setup.track_target = Eigen::Vector3d(1.0, 2.4, 2.7).replicate(1, cost.sample_count());
+  cost.set_problem(std::move(setup));
+  const Eigen::VectorXd x = Eigen::Vector3d(1.0, 2.0, 3.0).replicate(cost.free_point_count(), 1);
+  cost.set_terms(kTrackingTerm);
+  Eigen::VectorXd g;
+  CostBreakdown parts;
+  cost.evaluate_terms(x, g, parts);
+  const double horizon = params.spline.segment_count * params.spline.knot_interval_s;
+  EXPECT_NEAR(parts.tracking, params.tracking.weight * horizon * 0.25, 1e-9);
+  // A scale of 0.5 at every sample halves it.
+  cost.mutable_problem().track_scale.assign(cost.sample_count(), 0.5);
+  cost.evaluate_terms(x, g, parts);
+  EXPECT_NEAR(parts.tracking, 0.5 * params.tracking.weight * horizon * 0.25, 1e-9);
+  // Without a target (or with the weight 0) the term is off.
+  cost.mutable_problem().track_target.resize(3, 0);
+  cost.evaluate_terms(x, g, parts);
+  EXPECT_EQ(parts.tracking, 0.0);
 }
 
 TEST(AltitudeTerm, HoldMatchesTheClosedFormInsideTheBand) {

@@ -42,6 +42,9 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.visibility.yaw_rate_radps, compiled.visibility.yaw_rate_radps);
   EXPECT_EQ(file.visibility.free_speed_mps, compiled.visibility.free_speed_mps);
   EXPECT_EQ(file.guide.min_progress_m, compiled.guide.min_progress_m);
+  EXPECT_EQ(file.tracking.weight, compiled.tracking.weight);
+  EXPECT_EQ(file.tracking.clear_ramp_m, compiled.tracking.clear_ramp_m);
+  EXPECT_EQ(file.altitude.hold_weight, compiled.altitude.hold_weight);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
 
@@ -142,6 +145,64 @@ TEST_F(PlannerTest, OptimizerDecreasesCostMonotonically) {
     previous = c;
   }
   EXPECT_LT(r.cost, 0.2 * r.initial_cost);  // the collision dominated the initial cost
+}
+
+// A UAV 1 m beside its reference, in open space: with the tracking pull the
+// plan closes the gap along the whole horizon, not only by its end.
+TEST_F(PlannerTest, TrackingPullsTheHorizonTowardTheReference) {
+  auto mean_gap = [&](double weight) {
+    PlannerParams params = params_;
+    params.tracking.weight = weight;
+    LocalPlanner planner(params, FormationSpec{});
+    PlannerInputs in;
+    in.now_s = 2.0;
+    in.state.position = reference_.sample(2.0).position + Eigen::Vector3d(0, 1.0, 0);
+    in.state.velocity = reference_.sample(2.0).velocity;
+    in.reference = &reference_;
+    const PlanResult r = planner.replan(in);
+    EXPECT_EQ(r.status, PlanStatus::kOptimized);
+    double sum = 0.0;
+    constexpr int kSamples = 32;
+    for (int k = 1; k <= kSamples; ++k) {
+      const double t = in.now_s + params.horizon_s() * k / kSamples;
+      sum += (r.trajectory.evaluate(t) - reference_.sample(t).position).norm();
+    }
+    return sum / kSamples;
+  };
+  const double free = mean_gap(0.0);
+  const double tracked = mean_gap(4.0);
+  EXPECT_LT(tracked, 0.8 * free) << "free " << free << " tracked " << tracked;
+}
+
+// The pull is off at the samples whose reference point lies within tau of
+// the cylinder the reference runs through, and full well away from it.
+TEST_F(PlannerTest, TrackingIsOffWhereTheReferencePassesAnObstacle) {
+  PlannerParams params = params_;
+  params.tracking.weight = 4.0;
+  LocalPlanner planner(params, FormationSpec{});
+  PlannerInputs in;
+  in.now_s = 1.5;
+  in.state.position = reference_.sample(1.5).position;
+  in.state.velocity = reference_.sample(1.5).velocity;
+  in.reference = &reference_;
+  in.field = &field_;
+  planner.replan(in);
+  const ProblemSetup& problem = planner.cost().problem();
+  ASSERT_EQ(static_cast<int>(problem.track_scale.size()), planner.cost().sample_count());
+  int off = 0, full = 0;
+  for (int k = 0; k < planner.cost().sample_count(); ++k) {
+    const double d = field_.query(problem.track_target.col(k)).distance;
+    const double scale = problem.track_scale[static_cast<std::size_t>(k)];
+    if (d < params.collision.clearance_m) {
+      EXPECT_EQ(scale, 0.0) << "sample " << k;
+      ++off;
+    } else if (d > params.collision.clearance_m + params.tracking.clear_ramp_m) {
+      EXPECT_EQ(scale, 1.0) << "sample " << k;
+      ++full;
+    }
+  }
+  EXPECT_GT(off, 0);
+  EXPECT_GT(full, 0);
 }
 
 TEST_F(PlannerTest, ReplanContinuesCurrentTrajectoryC2) {

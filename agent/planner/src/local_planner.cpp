@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <set>
 #include <string>
@@ -222,6 +223,20 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
+    }
+    if (params_.tracking.weight > 0.0) {
+      const TrackingParams& tr = params_.tracking;
+      problem.track_target.resize(3, cost_.sample_count());
+      problem.track_scale.resize(cost_.sample_count());
+      for (int k = 0; k < cost_.sample_count(); ++k) {
+        const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
+        problem.track_target.col(k) = target;
+        // Off where the reference passes within tau of an obstacle.
+        const double clearance = inputs.field ? inputs.field->query(target).distance
+                                              : std::numeric_limits<double>::infinity();
+        problem.track_scale[k] =
+            std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
+      }
     }
     if (std::isfinite(inputs.camera_yaw_rad)) {
       problem.camera_heading =

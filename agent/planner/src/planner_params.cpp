@@ -74,6 +74,12 @@ void AltitudeParams::load(const ConfigNode& node) {
   node.reject_unknown_keys();
 }
 
+void TrackingParams::load(const ConfigNode& node) {
+  node.read("weight", weight, kNonNegative);
+  node.read("clear_ramp_m", clear_ramp_m, kPositiveLength);
+  node.reject_unknown_keys();
+}
+
 void VisibilityParams::load(const ConfigNode& node) {
   node.read("weight", weight, kNonNegative);
   node.read("half_fov_rad", half_fov_rad, Bounds<double>{0.01, 3.1416});
@@ -135,6 +141,7 @@ void PlannerParams::load(const ConfigNode& node) {
   load_child(node, "avoidance", avoidance);
   load_child(node, "smoothness", smoothness);
   load_child(node, "altitude", altitude);
+  load_child(node, "tracking", tracking);
   load_child(node, "visibility", visibility);
   load_child(node, "optimizer", optimizer);
   load_child(node, "guide", guide);

@@ -58,6 +58,8 @@ void PlanningCost::set_problem(ProblemSetup setup) {
          static_cast<int>(setup.altitude_low.size()) == sample_count());
   assert(setup.altitude_target.empty() ||
          static_cast<int>(setup.altitude_target.size()) == sample_count());
+  assert(setup.track_target.cols() == 0 || setup.track_target.cols() == sample_count());
+  assert(setup.track_scale.empty() || static_cast<int>(setup.track_scale.size()) == sample_count());
   if (setup.formation_metric) {
     assert(static_cast<int>(setup.formation_positions.size()) == segments_ + 1);
     formation_gradient_.setZero(3, setup.formation_metric->size());
@@ -113,7 +115,10 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
                     params_.altitude.hold_weight > 0.0;
   const bool visibility = (terms_ & kVisibilityTerm) && params_.visibility.weight > 0.0 &&
                           setup_.camera_heading.squaredNorm() > 0.0;
-  if (!collision && !limits && !avoidance && !smoothness && !altitude && !hold && !visibility) {
+  const bool tracking =
+      (terms_ & kTrackingTerm) && setup_.track_target.cols() > 0 && params_.tracking.weight > 0.0;
+  if (!collision && !limits && !avoidance && !smoothness && !altitude && !hold && !visibility &&
+      !tracking) {
     return;
   }
 
@@ -132,6 +137,7 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
   const double lambda_j = params_.smoothness.jerk_weight;
   const double lambda_alt = params_.altitude.weight;
   const double lambda_hold = params_.altitude.hold_weight;
+  const double lambda_tr = params_.tracking.weight;
   const VisibilityParams& vis = params_.visibility;
   const Eigen::Vector2d heading = setup_.camera_heading;
 
@@ -172,6 +178,15 @@ void PlanningCost::add_sample_costs(CostBreakdown& c) {
         c.altitude += lambda_hold * h * dz * dz;
         derivative_gradient[0].z() += 2.0 * lambda_hold * h * dz;
         touched = true;
+      }
+      if (tracking) {
+        const double scale = setup_.track_scale.empty() ? 1.0 : setup_.track_scale[k];
+        if (scale > 0.0) {
+          const Eigen::Vector3d offset = position - setup_.track_target.col(k);
+          c.tracking += lambda_tr * scale * h * offset.squaredNorm();
+          derivative_gradient[0] += 2.0 * lambda_tr * scale * h * offset;
+          touched = true;
+        }
       }
       if (avoidance) {
         for (const auto& peer : setup_.peer_positions) {

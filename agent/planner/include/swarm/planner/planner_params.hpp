@@ -93,6 +93,25 @@ struct AltitudeParams {
   void load(const ConfigNode& node);
 };
 
+// Reference tracking (not in the paper's Eq. 1): L_ep pulls only the plan's
+// end toward the global reference, so between t0 and t_f nothing but
+// smoothness holds the plan to it: after a trunk the plan returns late and
+// wide, and a plan behind its reference in time is not pulled to catch up
+// before t_f. The pull along the horizon,
+//   L_tr = lambda_tr sum_k h |p_k - p_glob(t_k)|^2,
+// lets the collision term move the plan off the reference only where an
+// obstacle is near. The global reference is planned without the obstacles
+// and runs through trunks: where its point at t_k lies within
+// collision.clearance_m of an obstacle the pull is off (the plan must find
+// its own way around), and it grows linearly to full strength over
+// clear_ramp_m beyond; otherwise a strong pull holds plans against the
+// trunk it should pass and the check rejects them. 0 turns it off.
+struct TrackingParams {
+  double weight = 0.0;        // lambda_tr [1/(m^2 s)]
+  double clear_ramp_m = 0.5;  // reference clearance beyond tau over which the pull grows [m]
+  void load(const ConfigNode& node);
+};
+
 // Visibility (not in Eq. 1): the depth camera looks along the UAV's yaw,
 // and the yaw turns toward the direction of flight at a bounded rate
 // (flight.yaml yaw.max_rate_radps). Flying fast where the camera has not
@@ -204,6 +223,7 @@ struct PlannerParams {
   AvoidanceParams avoidance;
   SmoothnessParams smoothness;
   AltitudeParams altitude;
+  TrackingParams tracking;
   VisibilityParams visibility;
   OptimizerParams optimizer;
   GuideParams guide;  // A* initial guess around obstacles (guide_path.hpp)

@@ -7,6 +7,7 @@
 //   L_fs = lambda_fs sum_{j=0}^{K} f(p(t0 + jT), peers(t0 + jT))              (Eq. 5)
 //   L_fa = lambda_fa (1/m) sum_k sum_peers max(D_r^2 - |p_k - p_peer,k|^2, 0)^3 (Eq. 6)
 //   L_j  = lambda_j sum_k h |jerk_k|^2        (smoothness; Fast-Planner family)
+//   L_tr = lambda_tr sum_k h s_k |p_k - p_glob(t_k)|^2  (s_k in [0, 1])
 //   L_alt, L_vis: altitude band and camera visibility (planner_params.hpp)
 // The integrals use the midpoint rule: m samples per segment at
 // s = (q + 1/2) / m, weight h = T / m. L_fa uses the same samples, scaled by
@@ -48,7 +49,8 @@ enum CostTerm : unsigned {
   kSmoothnessTerm = 1u << 5,
   kAltitudeTerm = 1u << 6,
   kVisibilityTerm = 1u << 7,
-  kAllTerms = (1u << 8) - 1,
+  kTrackingTerm = 1u << 8,
+  kAllTerms = (1u << 9) - 1,
 };
 
 struct CostBreakdown {
@@ -60,9 +62,10 @@ struct CostBreakdown {
   double smoothness = 0.0;
   double altitude = 0.0;
   double visibility = 0.0;
+  double tracking = 0.0;
   double total() const {
     return collision + endpoint + limits + formation + avoidance + smoothness + altitude +
-           visibility;
+           visibility + tracking;
   }
 };
 
@@ -89,6 +92,10 @@ struct ProblemSetup {
   std::vector<double> altitude_high;
   // Per sample time, the altitude the hold pulls to (empty: no hold).
   std::vector<double> altitude_target;
+  // L_tr: the global reference at the sample times (3 x K m; empty: off)
+  // and the pull's scale s_k there (K m values in [0, 1]; empty: all 1).
+  Eigen::Matrix3Xd track_target;
+  std::vector<double> track_scale;
   // Visibility: unit horizontal direction the camera looks along at t0
   // (zero: unknown, no visibility term).
   Eigen::Vector2d camera_heading = Eigen::Vector2d::Zero();
