@@ -36,6 +36,8 @@ altitude:                    # lambda_alt * integral of the squared excess outsi
 tracking:                    # L_tr = lambda_tr * integral of s |p - p_glob(t)|^2 over the horizon (not in Eq. 1)
   weight: 0.0                # lambda_tr [1/(m^2 s)]; 0 = off
   clear_ramp_m: 0.5          # s = 0 where p_glob(t) is within tau of an obstacle, 1 beyond tau + this [m]
+  engage_gap_m: 1.0          # full pull while the UAV is this close to its reference at t0 [m]
+  release_gap_m: 2.0         # no pull from this far [m]
 visibility:                  # lambda_vis * integral of max(e - free_speed, 0)^2 (not in Eq. 1), e = speed outside
   weight: 20.0               #   the cone the camera can have swept: half_fov + yaw_rate * (t - t0) [s/m^2]
   half_fov_rad: 0.785398     # half the camera's horizontal FOV [rad] (simworld camera: 90 deg)

@@ -44,6 +44,8 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.guide.min_progress_m, compiled.guide.min_progress_m);
   EXPECT_EQ(file.tracking.weight, compiled.tracking.weight);
   EXPECT_EQ(file.tracking.clear_ramp_m, compiled.tracking.clear_ramp_m);
+  EXPECT_EQ(file.tracking.engage_gap_m, compiled.tracking.engage_gap_m);
+  EXPECT_EQ(file.tracking.release_gap_m, compiled.tracking.release_gap_m);
   EXPECT_EQ(file.altitude.hold_weight, compiled.altitude.hold_weight);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
@@ -203,6 +205,26 @@ TEST_F(PlannerTest, TrackingIsOffWhereTheReferencePassesAnObstacle) {
   }
   EXPECT_GT(off, 0);
   EXPECT_GT(full, 0);
+}
+
+// The pull keeps a UAV on its track but does not drag back one far from it:
+// full within engage_gap_m of the reference at t0, off beyond release_gap_m.
+TEST_F(PlannerTest, TrackingFadesWithTheDistanceFromTheReference) {
+  PlannerParams params = params_;
+  params.tracking.weight = 4.0;
+  auto scales = [&](double gap) {
+    LocalPlanner planner(params, FormationSpec{});
+    PlannerInputs in;
+    in.now_s = 2.0;
+    in.state.position = reference_.sample(2.0).position + Eigen::Vector3d(0, gap, 0);
+    in.reference = &reference_;  // open space: only the gap scales the pull
+    planner.replan(in);
+    return planner.cost().problem().track_scale;
+  };
+  const double engage = params.tracking.engage_gap_m, release = params.tracking.release_gap_m;
+  for (const double s : scales(0.5 * engage)) EXPECT_EQ(s, 1.0);
+  for (const double s : scales(0.5 * (engage + release))) EXPECT_NEAR(s, 0.5, 1e-9);
+  for (const double s : scales(release + 0.5)) EXPECT_EQ(s, 0.0);
 }
 
 TEST_F(PlannerTest, ReplanContinuesCurrentTrajectoryC2) {

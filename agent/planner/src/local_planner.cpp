@@ -228,6 +228,10 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       const TrackingParams& tr = params_.tracking;
       problem.track_target.resize(3, cost_.sample_count());
       problem.track_scale.resize(cost_.sample_count());
+      // Fades with the UAV's distance from its reference now.
+      const double gap = (state[0] - inputs.reference->sample(t0).position).norm();
+      const double engaged =
+          std::clamp((tr.release_gap_m - gap) / (tr.release_gap_m - tr.engage_gap_m), 0.0, 1.0);
       for (int k = 0; k < cost_.sample_count(); ++k) {
         const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
         problem.track_target.col(k) = target;
@@ -235,6 +239,7 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
         const double clearance = inputs.field ? inputs.field->query(target).distance
                                               : std::numeric_limits<double>::infinity();
         problem.track_scale[k] =
+            engaged *
             std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
       }
     }

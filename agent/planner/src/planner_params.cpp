@@ -77,6 +77,8 @@ void AltitudeParams::load(const ConfigNode& node) {
 void TrackingParams::load(const ConfigNode& node) {
   node.read("weight", weight, kNonNegative);
   node.read("clear_ramp_m", clear_ramp_m, kPositiveLength);
+  node.read("engage_gap_m", engage_gap_m, kPositiveLength);
+  node.read("release_gap_m", release_gap_m, kPositiveLength);
   node.reject_unknown_keys();
 }
 
@@ -154,6 +156,9 @@ void PlannerParams::load(const ConfigNode& node) {
 
 void PlannerParams::validate() const {
   auto fail = [](const std::string& what) { throw ConfigError("planner parameters: " + what); };
+  if (!(tracking.release_gap_m > tracking.engage_gap_m)) {
+    fail("tracking.release_gap_m must exceed tracking.engage_gap_m");
+  }
   if (spline.segment_count + spline.degree > bspline::kMaxControlPoints) {
     fail("spline.segment_count + spline.degree must be <= 64 (swarm/trajectory bound)");
   }

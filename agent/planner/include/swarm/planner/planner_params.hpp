@@ -105,10 +105,17 @@ struct AltitudeParams {
 // collision.clearance_m of an obstacle the pull is off (the plan must find
 // its own way around), and it grows linearly to full strength over
 // clear_ramp_m beyond; otherwise a strong pull holds plans against the
-// trunk it should pass and the check rejects them. 0 turns it off.
+// trunk it should pass and the check rejects them. The pull keeps a UAV on
+// its track; it does not bring back one that fell far behind or aside
+// (its reference then lies metres ahead, and pulling there asks for more
+// than the limits allow, so every plan fails the check): at a distance
+// from the reference at t0 beyond engage_gap_m it fades, and beyond
+// release_gap_m it is off, leaving L_ep to lead the way back. 0 turns it off.
 struct TrackingParams {
-  double weight = 0.0;        // lambda_tr [1/(m^2 s)]
-  double clear_ramp_m = 0.5;  // reference clearance beyond tau over which the pull grows [m]
+  double weight = 0.0;         // lambda_tr [1/(m^2 s)]
+  double clear_ramp_m = 0.5;   // reference clearance beyond tau over which the pull grows [m]
+  double engage_gap_m = 1.0;   // full pull while the UAV is this close to its reference [m]
+  double release_gap_m = 2.0;  // no pull from this far (> engage_gap_m) [m]
   void load(const ConfigNode& node);
 };
 
