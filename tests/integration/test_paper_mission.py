@@ -4,9 +4,13 @@ station plans the POI tour (PC-TSP-TW, CBC), 5 agents fly it in formation
 through the 110-cylinder forest with local replanning, every UAV lands, and
 the swarm's merged explored-area map (issue 5, "collective perception")
 loads with OctoMap and is occupied at the cylinders the UAVs passed.
+Flown through swarm-eval (seed 20250101, lockstep: the same flight on any
+machine), whose figures are a regression guard: a change that flies worse
+than the figures reached below (beyond a small margin) fails.
 Prints the paper's tables for the run."""
 import argparse
 import csv
+import json
 import math
 import os
 import re
@@ -15,7 +19,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from swarm_testlib import REPO, launch_mission, read_file
+from swarm_testlib import REPO, read_file
 
 SCENARIO = os.path.join(REPO, "config", "scenarios", "paper.yaml")
 WORLD = os.path.join(REPO, "config", "worlds", "paper_forest.yaml")
@@ -23,10 +27,53 @@ PASS_DISTANCE_M = 2.5   # a cylinder counts as passed when a UAV flew this close
 MIN_OCCUPIED_FRACTION = 0.8
 PROBES = 9  # query points per cylinder
 
+# Figures of seed 20250101 reached at 4692c80 (swarm-eval --scenario paper
+# --runs 1): per UAV (formation mean, formation max, trajectory mean,
+# trajectory max) in metres. Lower them when a change flies better.
+REACHED = {
+    1: (0.000, 0.000, 0.513, 4.497),
+    2: (0.397, 6.444, 0.616, 5.153),
+    3: (0.372, 3.247, 0.708, 4.851),
+    4: (0.397, 3.750, 0.655, 4.586),
+    5: (0.410, 4.047, 0.659, 4.419),
+}
+REACHED_COVERAGE = 0.979
+REACHED_COMPLETION_S = 198.6
+MEAN_MARGIN = (1.05, 0.01)  # a mean may grow to reached * 1.05 + 0.01 m
+MAX_MARGIN = (1.10, 0.10)   # a maximum to reached * 1.10 + 0.10 m
+MIN_CLEARANCE_M = 0.10      # issue 18's floor (reached: 0.104)
+COVERAGE_MARGIN = 0.005
+COMPLETION_MARGIN_S = 2.0
+POIS = 6
 
-def cylinders():
+
+def check_reached(run):
+    """The regression guard on swarm-eval's run record."""
+    failures = []
+    if run["collisions"] != 0:
+        failures.append(f"{run['collisions']} collisions")
+    if run["min_clearance_m"] < MIN_CLEARANCE_M:
+        failures.append(f"min clearance {run['min_clearance_m']:.3f} m < {MIN_CLEARANCE_M}")
+    if run["coverage_efficiency"] < REACHED_COVERAGE - COVERAGE_MARGIN:
+        failures.append(f"coverage {run['coverage_efficiency']:.3f} < {REACHED_COVERAGE} - margin")
+    if run["pois_in_window"] != POIS:
+        failures.append(f"{run['pois_in_window']} of {POIS} POIs in their window")
+    if run["completion_time_s"] is None or \
+            run["completion_time_s"] > REACHED_COMPLETION_S + COMPLETION_MARGIN_S:
+        failures.append(f"completion {run['completion_time_s']} s > {REACHED_COMPLETION_S} s + margin")
+    keys = ("formation_dev_mean_m", "formation_dev_max_m", "traj_dev_mean_m", "traj_dev_max_m")
+    for u in run["uavs"]:
+        for key, reached in zip(keys, REACHED[u["id"]]):
+            scale, offset = MAX_MARGIN if key.endswith("max_m") else MEAN_MARGIN
+            limit = reached * scale + offset
+            if u[key] > limit:
+                failures.append(f"UAV {u['id']} {key} {u[key]:.3f} > {limit:.3f} (reached {reached})")
+    assert not failures, "flies worse than reached: " + "; ".join(failures)
+
+
+def cylinders(world):
     out = []
-    for m in re.finditer(r"\{x: ([-\d.e]+), y: ([-\d.e]+), radius: ([-\d.e]+)", read_file(WORLD)):
+    for m in re.finditer(r"\{x: ([-\d.e]+), y: ([-\d.e]+), radius: ([-\d.e]+)", read_file(world)):
         out.append(tuple(float(v) for v in m.groups()))
     return out
 
@@ -36,10 +83,19 @@ def main():
     ap.add_argument("--bin-dir", required=True)
     ap.add_argument("--domain-id", type=int, default=155)
     args = ap.parse_args()
-    run_dir = tempfile.mkdtemp(prefix="swarm-paper-")
-    out = launch_mission(args.bin_dir, SCENARIO, run_dir, args.domain_id, timeout_s=1200)
-    print(out.stdout[-2000:])
-    assert out.returncode == 0, f"launcher exit code {out.returncode}"
+    out_dir = tempfile.mkdtemp(prefix="swarm-paper-")
+    out = subprocess.run(
+        [os.path.join(args.bin_dir, "swarm-eval"), "--scenario", SCENARIO, "--runs", "1",
+         "--out", out_dir, "--figures", "none", "--domain-id", str(args.domain_id),
+         "--bin-dir", args.bin_dir, "--repo", REPO],
+        capture_output=True, text=True, timeout=1200)
+    print(out.stdout[-4000:], out.stderr[-2000:])
+    with open(os.path.join(out_dir, "results.json")) as f:
+        run = json.load(f)["runs"][0]
+    assert out.returncode == 0 and run["completed"], f"swarm-eval exit {out.returncode}: {run['failure']}"
+    assert run["seed"] == 20250101, run["seed"]
+    check_reached(run)
+    run_dir = run["run_dir"]
     report = read_file(os.path.join(run_dir, "report.md"))
     assert "outcome: completed" in report, report
     tables = subprocess.run([os.path.join(args.bin_dir, "swarm-report"), run_dir, "--config", SCENARIO],
@@ -58,7 +114,8 @@ def main():
             if i % 20 == 0 and float(row["pz"]) > 1.5:
                 flown.append((float(row["px"]), float(row["py"])))
     points = []
-    for cx, cy, r in cylinders():
+    # The world the run flew (swarm-eval regenerates the seed's forest).
+    for cx, cy, r in cylinders(run["world_file"] or WORLD):
         best = min(flown, key=lambda p: math.hypot(p[0] - cx, p[1] - cy))
         d = math.hypot(best[0] - cx, best[1] - cy)
         if d - r > PASS_DISTANCE_M:

@@ -34,6 +34,7 @@ MISSION_ID = 7                 # tests/integration/data/long_hover.yaml
 # survivors' input timeout (see the file).
 SCENARIO = os.path.join(HERE, "data", "monitor_hover.yaml")
 DESIRED_DISTANCE_M = 2.83      # DESIGN.md: 4 m square with a centre
+HEARTBEAT_RATE_HZ = (2.0, 8.0)  # heartbeats every 0.2 s: 5 Hz, with room for the window's edges
 POSITION_TOLERANCE_M = 0.15    # odometry carries the estimate; no noise in this scenario
 DEVIATION_TOLERANCE_M = 0.15
 HEARTBEAT_LOST_S = 1.0         # the monitor's default heartbeat_lost_s
@@ -117,7 +118,8 @@ def check_snapshot_basics(snap, pids, states):
         assert a["mission_id"] == MISSION_ID, a
         assert a["position"] is not None and a["odom_stamp"] is not None, a
         # Agents send heartbeats every 0.2 s (5 Hz).
-        assert 2.0 <= a["heartbeat_rate_hz"] <= 8.0, (i, a["heartbeat_rate_hz"])
+        assert HEARTBEAT_RATE_HZ[0] <= a["heartbeat_rate_hz"] <= HEARTBEAT_RATE_HZ[1], \
+            (i, a["heartbeat_rate_hz"])
         assert a["odom_rate_hz"] > 2.0, (i, a["odom_rate_hz"])
         assert a["heartbeat_age_s"] < HEARTBEAT_LOST_S, a
         assert a["flight_time_left_s"] is not None and a["flight_time_left_s"] > 0, a
@@ -186,8 +188,14 @@ def main():
             def check():
                 snap = once(args.bin_dir, args.domain_id)
                 agents = by_id(snap)
-                ok = len(agents) == AGENTS and all(a["status"] == "live" and a["state"] in states
-                                                   for a in agents.values())
+                # Heartbeats are sent every 0.2 s of wall time from the agent's
+                # loop; on a machine starved by other tests a one-shot window
+                # can see fewer for a while, so a snapshot counts once the rate
+                # is back (a rate that stays off still fails after the wait).
+                ok = len(agents) == AGENTS and all(
+                    a["status"] == "live" and a["state"] in states and
+                    HEARTBEAT_RATE_HZ[0] <= a["heartbeat_rate_hz"] <= HEARTBEAT_RATE_HZ[1]
+                    for a in agents.values())
                 return snap if ok else None
             return check
         flying = ("TAKEOFF", "EXECUTING")
