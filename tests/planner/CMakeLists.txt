@@ -10,6 +10,10 @@ swarm_add_test(NAME planner_unit_test SOURCES planner_unit_test.cpp trajectory_c
   LIBS agent_planner LABELS unit)
 target_compile_definitions(planner_unit_test PRIVATE
   SWARM_PLANNER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/planner")
+swarm_add_test(NAME planner_tracking_test SOURCES planner_tracking_test.cpp
+  LIBS agent_planner LABELS unit)
+target_compile_definitions(planner_tracking_test PRIVATE
+  SWARM_PLANNER_CONFIG_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/planner")
 swarm_add_test(NAME planner_physics_test SOURCES planner_physics_test.cpp
   LIBS agent_planner agent_core simworld_core LABELS unit)
 target_compile_definitions(planner_physics_test PRIVATE
