@@ -215,33 +215,34 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       }
     }
     const AltitudeParams& alt = params_.altitude;
+    const TrackingParams& tr = params_.tracking;
+    const bool tracking = tr.weight > 0.0;
     problem.altitude_low.resize(cost_.sample_count());
     problem.altitude_high.resize(cost_.sample_count());
     problem.altitude_target.resize(cost_.sample_count());
+    double engaged =
+        0.0;  // the tracking pull's fade with the UAV's distance from its reference now
+    if (tracking) {
+      problem.track_target.resize(3, cost_.sample_count());
+      problem.track_scale.resize(cost_.sample_count());
+      const double gap = (state[0] - inputs.reference->sample(t0).position).norm();
+      engaged =
+          std::clamp((tr.release_gap_m - gap) / (tr.release_gap_m - tr.engage_gap_m), 0.0, 1.0);
+    }
     for (int k = 0; k < cost_.sample_count(); ++k) {
-      const double z = inputs.reference->sample(cost_.sample_time(k)).position.z();
+      const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
+      const double z = target.z();
       problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
       problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
-    }
-    if (params_.tracking.weight > 0.0) {
-      const TrackingParams& tr = params_.tracking;
-      problem.track_target.resize(3, cost_.sample_count());
-      problem.track_scale.resize(cost_.sample_count());
-      // Fades with the UAV's distance from its reference now.
-      const double gap = (state[0] - inputs.reference->sample(t0).position).norm();
-      const double engaged =
-          std::clamp((tr.release_gap_m - gap) / (tr.release_gap_m - tr.engage_gap_m), 0.0, 1.0);
-      for (int k = 0; k < cost_.sample_count(); ++k) {
-        const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
-        problem.track_target.col(k) = target;
-        // Off where the reference passes within tau of an obstacle.
-        const double clearance = inputs.field ? inputs.field->query(target).distance
-                                              : std::numeric_limits<double>::infinity();
-        problem.track_scale[k] =
-            engaged *
-            std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
-      }
+      if (!tracking) continue;
+      problem.track_target.col(k) = target;
+      // Off where the reference passes within tau of an obstacle.
+      const double clearance = inputs.field ? inputs.field->query(target).distance
+                                            : std::numeric_limits<double>::infinity();
+      problem.track_scale[k] =
+          engaged *
+          std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
     }
     if (std::isfinite(inputs.camera_yaw_rad)) {
       problem.camera_heading =

@@ -32,9 +32,8 @@ PolylineDistance::PolylineDistance(std::vector<Eigen::Vector3d> vertices, double
                                   " is not finite or beyond the grid's range");
     }
   }
-  const std::size_t segments = vertices_.size() == 1 ? 1 : vertices_.size() - 1;
   lo_ = hi_ = cell_of(vertices_[0]);
-  for (std::size_t s = 0; s < segments; ++s) {
+  for (std::size_t s = 0; s < segment_count(); ++s) {
     const Eigen::Vector3d& a = vertices_[s];
     const Eigen::Vector3d& b = vertices_[std::min(s + 1, vertices_.size() - 1)];
     const Cell from = cell_of(a.cwiseMin(b));
@@ -74,11 +73,10 @@ double PolylineDistance::segment_distance(std::size_t segment, const Eigen::Vect
 }
 
 double PolylineDistance::distance(const Eigen::Vector3d& p) const {
-  const std::size_t segments = vertices_.size() == 1 ? 1 : vertices_.size() - 1;
   double best = std::numeric_limits<double>::infinity();
   if (!((p / cell_m_).cwiseAbs().maxCoeff() <= kMaxCellCoordinate)) {
     // Beyond the grid's range (or not finite): every segment.
-    for (std::size_t s = 0; s < segments; ++s) best = std::min(best, segment_distance(s, p));
+    for (std::size_t s = 0; s < segment_count(); ++s) best = std::min(best, segment_distance(s, p));
     return best;
   }
   const Cell c = cell_of(p);

@@ -34,6 +34,8 @@ class PolylineDistance {
   using Cell = Eigen::Vector3i;
   Cell cell_of(const Eigen::Vector3d& p) const;
   static std::int64_t key(const Cell& c);
+  // Segment i joins vertices i and i + 1; a single vertex is one segment.
+  std::size_t segment_count() const { return vertices_.size() == 1 ? 1 : vertices_.size() - 1; }
   double segment_distance(std::size_t segment, const Eigen::Vector3d& p) const;
 
   std::vector<Eigen::Vector3d> vertices_;
