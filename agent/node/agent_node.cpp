@@ -69,34 +69,15 @@ MissionPlan plan_from_msg(const swarm_msgs_Mission& m) {
 static_assert(static_cast<int>(MissionState::kAborted) == swarm_msgs_AGENT_ABORTED);
 static_assert(static_cast<int>(MissionState::kReady) == swarm_msgs_AGENT_READY);
 
-void AgentNodeParams::load(const ConfigNode& node) {
-  node.read("heartbeat_period_s", heartbeat_period_s, Bounds<double>{0.01, 0.9});
-  node.read("input_timeout_s", input_timeout_s, Bounds<double>{0.5, 600.0});
-  node.read("peer_sync_timeout_s", peer_sync_timeout_s, Bounds<double>{0.0, 60.0});
-  node.read("odometry_period_s", odometry_period_s, Bounds<double>{0.0, 1.0});
-  node.read("endurance_s", endurance_s, Bounds<double>{1.0, 1.0e5});
-  node.read("peer_mask_radius_m", peer_mask_radius_m, Bounds<double>{0.0, 10.0});
-  node.read_enum("estimation", estimation,
-                 {{"direct", Estimation::kDirect}, {"ekf", Estimation::kEkf}});
-  if (auto c = node.optional_child("flight")) flight.load(*c);
-  if (auto c = node.optional_child("flight_manager")) flight_manager.load(*c);
-  if (auto c = node.optional_child("local_map")) local_map.load(*c);
-  if (auto c = node.optional_child("planner")) planner.load(*c);
-  if (auto c = node.optional_child("explored_map")) explored_map.load(*c);
-  if (auto c = node.optional_child("membership")) membership.load(*c);
-  node.reject_unknown_keys();
-}
-
-AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params,
-                     bool lockstep, uint32_t domain_id, ShutdownSignal& shutdown,
-                     AgentOutputFiles files)
+AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentParams params, bool lockstep,
+                     uint32_t domain_id, ShutdownSignal& shutdown, AgentOutputFiles files)
     : id_(uav_id),
       params_(params),
       lockstep_(lockstep),
       shutdown_(shutdown),
       vehicle_(vehicle::VehicleParams::load_file(scenario.vehicle_file())),
       flight_(uav_id, vehicle_, params_.flight, params_.flight_manager, params_.planner),
-      ekf_(params_.flight.estimator),
+      estimator_(make_state_estimator(params_.estimation, params_.flight.estimator)),
       membership_(uav_id, params_.membership),
       participant_(domain_id),
       clock_topic_(participant_),
@@ -187,7 +168,7 @@ void AgentNode::take_inputs() {
     own_.velocity = from_msg(s.velocity);
     own_.orientation_wxyz = {s.orientation.w, s.orientation.x, s.orientation.y, s.orientation.z};
     own_.angular_velocity = from_msg(s.angular_velocity);
-    own_.flags = s.flags;
+    own_.landed = (s.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
     own_.depth_seq = s.depth_seq;
     own_.specific_force = from_msg(s.specific_force);
     if (!have_state_) note_first_state(s.tick);
@@ -443,36 +424,6 @@ void AgentNode::handle_mission_preparation() {
   offered_mission_.reset();
 }
 
-ControllerState AgentNode::estimate(double dt) {
-  ControllerState c;
-  const Eigen::Quaterniond q(own_.orientation_wxyz[0], own_.orientation_wxyz[1],
-                             own_.orientation_wxyz[2], own_.orientation_wxyz[3]);
-  if (params_.estimation == AgentNodeParams::Estimation::kDirect) {
-    c.position = own_.position;
-    c.velocity = own_.velocity;
-    c.orientation = q;
-    c.angular_velocity_body = own_.angular_velocity;
-    return c;
-  }
-  if (!ekf_.initialized()) {
-    ekf_.initialize(own_.position, own_.velocity, q);
-  } else {
-    // Predict with the IMU reading of the previous tick, then correct with
-    // this tick's GPS-like position, velocity and attitude.
-    ekf_.predict(last_specific_force_, last_gyro_, dt);
-    ekf_.update_position(own_.position);
-    ekf_.update_velocity(own_.velocity);
-    ekf_.update_attitude(q);
-  }
-  last_specific_force_ = own_.specific_force;
-  last_gyro_ = own_.angular_velocity;
-  c.position = ekf_.position();
-  c.velocity = ekf_.velocity();
-  c.orientation = ekf_.orientation();
-  c.angular_velocity_body = own_.angular_velocity;
-  return c;
-}
-
 void AgentNode::apply_due_commands(double now) {
   // In lockstep an agent that simworld does not list (dropped, or restarted
   // and not readmitted yet) keeps EXECUTE until it is listed again: it must
@@ -514,8 +465,8 @@ void AgentNode::run_tick(const Tick& tick) {
   // (A dropped agent stands by in MISSION_RECEIVED, on_self_dropped; this
   // only acts if it was still airborne.)
   progress.inputs_lost = membership_.self_out();
-  progress.landed = (own_.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
-  const ControllerState est = estimate(tick.dt);
+  progress.landed = own_.landed;
+  const ControllerState est = estimator_->estimate(own_, tick.dt);
   const std::vector<planner::PeerTrajectory> peers = peers_for_tick(tick);
   if (spdlog::should_log(spdlog::level::debug)) {
     for (const planner::PeerTrajectory& p : peers) {

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <future>
 #include <map>
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -18,7 +19,6 @@
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
-#include "swarm/agent/navigation_ekf.hpp"
 #include "swarm/agent/swarm_membership.hpp"
 #include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/common/clock.hpp"
@@ -32,47 +32,12 @@
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
 #include "swarm/planner/planner_params.hpp"
+#include "swarm/runtime/agent_params.hpp"
+#include "swarm/runtime/own_state.hpp"
+#include "swarm/runtime/state_estimator.hpp"
 #include "swarm/vehicle/vehicle_params.hpp"
 
 namespace swarm::agent {
-
-struct AgentNodeParams {
-  // s (wall): heartbeat period; well inside the 1 s liveliness lease.
-  double heartbeat_period_s = 0.2;
-  // s (wall): no clock or own state for this long while flying -> FAILSAFE.
-  // simworld republishes the current tick at least every 0.25 s while a
-  // lockstep tick waits for a slow or failed agent
-  // (simworld.lockstep.keepalive_period_s), so this measures simworld's
-  // silence, not a lockstep wait; hence the lower bound of 0.5 s.
-  double input_timeout_s = 2.0;
-  // s (wall): how long to wait for the peers' trajectories that a lockstep
-  // tick announces before planning without them (and logging it).
-  double peer_sync_timeout_s = 0.5;
-  // s (simulated): swarm/odometry period. Only observers read it (the
-  // ground station judges POI arrivals on the central UAV's, the monitor
-  // shows it); the peers use each other's trajectories. 0.05 s = 20 Hz
-  // places an arrival within 0.1 m at the paper's 2 m/s cruise, at a fifth
-  // of the control rate's messages. 0 publishes every tick.
-  double odometry_period_s = 0.05;
-  // s: flight-time estimate at start (the fleet database refines it later).
-  double endurance_s = 1200.0;
-  // m: depth pixels this close to a peer's planned position are dropped
-  // (peers are avoided through their trajectories, not mapped): body radius
-  // 0.3 m plus tracking error and stereo noise.
-  double peer_mask_radius_m = 0.6;
-  // Where the state estimate comes from: "direct" uses sim/state as it is
-  // (ground truth when simworld's noise is off), "ekf" fuses its GPS-like
-  // position/velocity/attitude and IMU-like readings (issue 4).
-  enum class Estimation { kDirect, kEkf } estimation = Estimation::kDirect;
-  AgentFlightParams flight;  // controller, time allocation, formation frame, EKF
-  FlightManagerParams flight_manager;
-  perception::LocalMapParams local_map;         // ESDF window for the planner (issue 5)
-  planner::PlannerParams planner;               // local replanning (issue 6)
-  exploredmap::ExploredMapParams explored_map;  // coarse map of the whole mission
-  MembershipParams membership;                  // failure detection, central election (issue 9)
-
-  void load(const ConfigNode& node);
-};
 
 // Files the agent writes for evaluation (docs/logs.md); empty: not written.
 struct AgentOutputFiles {
@@ -83,7 +48,7 @@ struct AgentOutputFiles {
 
 class AgentNode {
  public:
-  AgentNode(uint16_t uav_id, const Scenario& scenario, AgentNodeParams params, bool lockstep,
+  AgentNode(uint16_t uav_id, const Scenario& scenario, AgentParams params, bool lockstep,
             uint32_t domain_id, ShutdownSignal& shutdown, AgentOutputFiles files);
   // Runs until shutdown or the simulation ends; returns the process exit code.
   int run();
@@ -93,18 +58,6 @@ class AgentNode {
   std::vector<StageUsage> stage_times() const { return stages_.totals(); }
 
  private:
-  struct OwnState {
-    uint64_t tick = 0;
-    double stamp = 0.0;
-    Eigen::Vector3d position = Eigen::Vector3d::Zero();
-    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
-    Eigen::Vector4d orientation_wxyz{1, 0, 0, 0};
-    Eigen::Vector3d angular_velocity = Eigen::Vector3d::Zero();
-    uint8_t flags = 0;
-    uint32_t depth_seq = 0;
-    Eigen::Vector3d specific_force = Eigen::Vector3d::Zero();
-  };
-
   // One sim/clock sample, copied out of the DDS loan.
   struct Tick {
     uint64_t tick = 0;
@@ -119,7 +72,6 @@ class AgentNode {
   void run_tick(const Tick& tick);
   void apply_due_commands(double now);
   void handle_mission_preparation();
-  ControllerState estimate(double dt);
   void publish_heartbeat();
   // Failure detection (issue 9): the heartbeat readers' samples and DDS
   // status into membership_, then this tick's view.
@@ -146,7 +98,7 @@ class AgentNode {
   double wall_now() const;
 
   uint16_t id_;
-  AgentNodeParams params_;
+  AgentParams params_;
   bool lockstep_;
   ShutdownSignal& shutdown_;
   vehicle::VehicleParams vehicle_;
@@ -158,9 +110,7 @@ class AgentNode {
   uint32_t preparing_id_ = 0;
   uint32_t rejected_mission_id_ = 0;
   FlightManager flight_;
-  NavigationEkf ekf_;
-  Eigen::Vector3d last_specific_force_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d last_gyro_ = Eigen::Vector3d::Zero();
+  std::unique_ptr<StateEstimator> estimator_;
   SimClock clock_;
   SwarmMembership membership_;
 

@@ -20,7 +20,7 @@ void AgentNode::drop_stale_state() {
   // obstacles it holds do not move. Peers' plans are taken per tick by the
   // seq the clock announces, so older ones are never used.
   pending_depth_.reset();
-  ekf_ = NavigationEkf(params_.flight.estimator);
+  estimator_->reset();
   peer_wait_began_wall_ = -1.0;
   own_plan_.reset();
 }

@@ -60,7 +60,7 @@ int main(int argc, char** argv) {
   try {
     swarm::setup_logging(log);
     const swarm::Scenario scenario = swarm::Scenario::load(config, agents);
-    swarm::agent::AgentNodeParams params;
+    swarm::agent::AgentParams params;
     params.load(scenario.section("agent"));
     int code = 0;
     {
