@@ -5,6 +5,11 @@
 add_library(agent_runtime STATIC
   src/agent_params.cpp
   src/state_estimator.cpp
+  src/tick_rules.cpp
+  src/agent_core.cpp
+  src/core_tick.cpp
+  src/core_membership.cpp
+  src/core_rejoin.cpp
 )
 target_include_directories(agent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(agent_runtime PUBLIC agent_flight agent_mission agent_membership agent_core

@@ -508,7 +508,7 @@ int run_agent(const TrafficConfig& config, const RunLimits& limits, uint32_t dom
     if (rc < 0) return error("take sim/clock: " + dds::retcode_text(rc));
     if (!pending) continue;
 
-    // tick_ready, as the agent node: own state of this tick, the depth frame
+    // tick_ready, as the agent core: own state of this tick, the depth frame
     // it announces, every live peer's trajectory as of the previous tick.
     const uint64_t k = pending->tick;
     if (state_tick < k || newest_depth_seq < state_depth_seq) continue;

@@ -7,7 +7,7 @@
 //   swarm/trajectory seq), then waits for every sim/actuators answer;
 // - an agent stand-in waits for its clock, its own state (and the depth
 //   frame that state announces) and, with peer exchange, for every peer's
-//   trajectory the clock announces (as AgentNode::tick_ready does), then
+//   trajectory the clock announces (as AgentCore::tick_ready does), then
 //   publishes its trajectory when due, its odometry, and answers.
 #pragma once
 

@@ -1,19 +1,17 @@
-// The node's rejoin wiring (docs/resilience.md, "Rejoin"): what the agent
+// AgentCore's rejoin wiring (docs/resilience.md, "Rejoin"): what the agent
 // does when simworld drops it, when simworld readmits it, when a peer
 // rejoins, and how rejoined members (itself included) are taken back into
-// the formation term. Split from agent_membership.cpp, which turns the
-// membership's verdicts into the log and the lost bodies; the rules live in
-// agent/membership (SwarmMembership), agent/mission (on_dropped) and
-// agent/flight (late_takeoff.hpp).
+// the formation term. The rules live in agent/membership (SwarmMembership),
+// agent/mission (on_dropped) and agent/flight (late_takeoff.hpp).
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 
-#include "agent_node.hpp"
+#include "swarm/runtime/agent_core.hpp"
 
 namespace swarm::agent {
 
-void AgentNode::drop_stale_state() {
+void AgentCore::drop_stale_state() {
   // Nothing from before the drop may steer the UAV: the last depth frame
   // (taken where the UAV was), the estimator's state, a peer wait begun
   // before the stop, and its own last plan. The local map is kept: the
@@ -25,7 +23,7 @@ void AgentNode::drop_stale_state() {
   own_plan_.reset();
 }
 
-void AgentNode::note_first_state(uint64_t tick) {
+void AgentCore::note_first_state(uint64_t tick) {
   // simworld starts the clock only after EXECUTE, so a first state of a
   // later tick comes to a process that was not there at the start.
   if (!lockstep_ || tick == 0) return;
@@ -37,7 +35,7 @@ void AgentNode::note_first_state(uint64_t tick) {
       id_, tick);
 }
 
-void AgentNode::excuse_own_stop(double wall) {
+void AgentCore::excuse_own_stop(double wall) {
   // The input timeout measures simworld's silence while this process runs.
   // Two checks further apart than the timeout mean the process itself did
   // not run (stopped, e.g. SIGSTOP, or stalled in one tick): it judges its
@@ -51,7 +49,7 @@ void AgentNode::excuse_own_stop(double wall) {
   last_timeout_check_wall_ = wall;
 }
 
-void AgentNode::on_self_dropped(const Tick& tick) {
+void AgentCore::on_self_dropped(const ClockTick& tick) {
   // simworld's failsafe owns the body now (it lands it); the agent stands
   // by on the ground state with its mission and asks to rejoin through its
   // heartbeat's MISSION_RECEIVED state.
@@ -66,7 +64,7 @@ void AgentNode::on_self_dropped(const Tick& tick) {
   if (stood_by) transition_log("dropped");
 }
 
-void AgentNode::on_self_readmitted(const Tick& tick) {
+void AgentCore::on_self_readmitted(const ClockTick& tick) {
   // Continue the trajectory seq above what simworld announced for this UAV,
   // also as a new process: the peers keep the newest plans by seq.
   for (const auto& [id, seq] : tick.live) {
@@ -79,7 +77,7 @@ void AgentNode::on_self_readmitted(const Tick& tick) {
       id_, tick.sim_time, tick.tick, own_.position.x(), own_.position.y(), own_.position.z());
 }
 
-void AgentNode::on_peer_rejoined(const Tick& tick, uint16_t id) {
+void AgentCore::on_peer_rejoined(const ClockTick& tick, uint16_t id) {
   if (tick.lockstep) {
     // Its body stays avoided until the clock announces a plan of its own
     // newer than the one listed now (its climb), the same tick everywhere.
@@ -96,7 +94,7 @@ void AgentNode::on_peer_rejoined(const Tick& tick, uint16_t id) {
       id_, tick.sim_time, tick.tick, id);
 }
 
-void AgentNode::update_catch_up(const Tick& tick) {
+void AgentCore::update_catch_up(const ClockTick& tick) {
   std::map<uint16_t, uint32_t> announced;
   for (const auto& [id, seq] : tick.live) announced[id] = seq;
   for (auto it = rejoin_seq_.begin(); it != rejoin_seq_.end();) {
@@ -122,10 +120,8 @@ void AgentNode::update_catch_up(const Tick& tick) {
     } else if (!lost_bodies_.count(id)) {
       auto h = peer_history_.find(id);
       auto a = announced.find(id);
-      if (h != peer_history_.end() && a != announced.end()) {
-        auto p = h->second.upper_bound(a->second);
-        if (p != h->second.begin()) plan = &std::prev(p)->second;
-      }
+      if (h != peer_history_.end() && a != announced.end())
+        plan = plan_at_or_below(h->second, a->second);
     }
     const auto slot = mission_->slot_of(id);
     if (!plan || !slot) continue;

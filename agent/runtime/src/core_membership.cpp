@@ -1,54 +1,20 @@
-// The node's swarm-membership wiring: heartbeats and DDS status reports in,
-// the membership's verdicts (lost, rejoined, new central) out to the flight
-// manager, the planner's peers and the log. Split from agent_node.cpp, which
-// keeps the tick loop; the rules themselves live in agent/membership.
+// AgentCore's membership wiring: this tick's view (lockstep: the clock's
+// live list; real time: heartbeat ages and DDS status) into lost bodies,
+// rejoins and central changes for the flight manager, the planner's peers
+// and the log. The rules themselves live in agent/membership.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 
-#include "agent_node.hpp"
-#include "swarm/dds/convert.hpp"
+#include "swarm/runtime/agent_core.hpp"
 
 namespace swarm::agent {
 
-void AgentNode::take_heartbeats() {
-  const double wall = wall_now();
-  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
-    if (hb.uav_id == id_) return;
-    heartbeat_writer_uav_[info.publication_handle] = hb.uav_id;
-    heartbeat_instance_uav_[info.instance_handle] = hb.uav_id;
-    membership_.on_heartbeat(hb.uav_id, wall);
-  });
-  std::vector<dds::LivelinessReport> liveliness;
-  std::vector<dds::DeadlineReport> deadlines;
-  heartbeat_status_.drain(liveliness, deadlines);
-  for (const dds::LivelinessReport& r : liveliness) {
-    // A merged report (several writers) names only one: its direction is
-    // unknown, and the heartbeat age rule finds the losses it hides.
-    const std::optional<bool> alive = r.alive();
-    auto it = heartbeat_writer_uav_.find(r.writer);
-    if (alive && it != heartbeat_writer_uav_.end())
-      membership_.on_liveliness(it->second, *alive, wall);
-  }
-  for (const dds::DeadlineReport& d : deadlines) {
-    auto it = heartbeat_instance_uav_.find(d.instance);
-    if (it != heartbeat_instance_uav_.end()) membership_.on_deadline_missed(it->second, wall);
-  }
+void AgentCore::install_membership(const MissionPlan& plan) {
+  membership_.set_mission(mission_members(plan), plan.central_uav_id);
 }
 
-void AgentNode::install_membership(const MissionPlan& plan) {
-  // Capability to be central: closeness of the slot to the formation's
-  // centre (the reference every slot is offset from), in mm; ties go to the
-  // lowest id (docs/resilience.md). Only mission data: the same on every
-  // agent.
-  std::vector<Member> members;
-  for (const MissionSlot& s : plan.slots) {
-    members.push_back({s.uav_id, -static_cast<int64_t>(std::llround(s.offset.norm() * 1000.0))});
-  }
-  membership_.set_mission(std::move(members), plan.central_uav_id);
-}
-
-void AgentNode::update_landing_obstacles() {
+void AgentCore::update_landing_obstacles() {
   // Where each lost body comes to rest: nobody lands on it.
   constexpr double kLongAfterS = 1.0e3;  // s, the prediction's limit
   const double ground_z = mission_ ? mission_->waypoints.front().position.z() : 0.0;
@@ -60,14 +26,14 @@ void AgentNode::update_landing_obstacles() {
   flight_.set_landing_obstacles(std::move(spots), params_.membership.body_landing_clearance_m);
 }
 
-void AgentNode::update_membership(const Tick& tick) {
+void AgentCore::update_membership(const ClockTick& tick, double wall) {
   std::vector<MembershipChange> changes;
   if (tick.lockstep) {
     std::vector<uint16_t> live;
     for (const auto& [id, seq] : tick.live) live.push_back(id);
     changes = membership_.on_lockstep_view(live);
   } else {
-    changes = membership_.update_real_time(wall_now());
+    changes = membership_.update_real_time(wall);
   }
   for (const MembershipChange& c : changes) {
     switch (c.kind) {
@@ -124,7 +90,7 @@ void AgentNode::update_membership(const Tick& tick) {
     }
   }
   update_catch_up(tick);
-  if (!changes.empty()) publish_heartbeat();
+  if (!changes.empty()) queue_heartbeat(wall);
   for (const auto& [id, seq] : tick.live) last_announced_seq_[id] = seq;
 }
 

@@ -1,0 +1,291 @@
+// The agent's tick without DDS: one per UAV. The node converts each sample
+// into the accept_*() inputs, asks tick_ready() whether the pending clock
+// tick can run, runs it with step() and writes the TickOutputs. Wall time
+// (s since the node started) is always passed in, never read here, so that
+// every rule can be replayed.
+//
+// A tick (step):
+//   membership view of the tick (lost peers become bodies, rejoins, central)
+//   -> commands due at the tick's time -> state estimate -> the peers' plans
+//   the tick announces -> the pending depth frame into the local map (peers
+//   masked) -> flight manager (controller, local planner) -> state machine
+//   -> outputs: rotor speeds, new plan, odometry on its grid, heartbeats,
+//   log rows.
+#pragma once
+
+#include <cstdint>
+#include <future>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <variant>
+#include <vector>
+
+#include "swarm/agent/flight_manager.hpp"
+#include "swarm/agent/mission_plan.hpp"
+#include "swarm/agent/mission_state.hpp"
+#include "swarm/agent/swarm_membership.hpp"
+#include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/common/clock.hpp"
+#include "swarm/exploredmap/background_inserter.hpp"
+#include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/perception/depth_image.hpp"
+#include "swarm/perception/local_map.hpp"
+#include "swarm/planner/esdf_distance_field.hpp"
+#include "swarm/runtime/agent_params.hpp"
+#include "swarm/runtime/own_state.hpp"
+#include "swarm/runtime/state_estimator.hpp"
+#include "swarm/runtime/tick_rules.hpp"
+#include "swarm/vehicle/vehicle_params.hpp"
+
+namespace swarm::agent {
+
+// One sim/clock sample.
+struct ClockTick {
+  uint64_t tick = 0;
+  double sim_time = 0.0;  // s
+  double dt = 0.0;        // s since the previous tick
+  bool lockstep = true;
+  // The UAVs simworld runs at this tick, each with the trajectory seq it
+  // answered the previous tick with.
+  std::vector<std::pair<uint16_t, uint32_t>> live;
+};
+
+// One gs/command sample.
+struct CommandSample {
+  uint32_t mission_id = 0;
+  MissionCommand command = MissionCommand::kExecute;
+  double effective_time = 0.0;  // s, simulation time
+  uint32_t seq = 0;
+};
+
+enum class SimEventKind { kSimEnd, kFailed, kOther };
+
+// swarm/heartbeat content.
+struct Heartbeat {
+  uint32_t seq = 0;
+  double stamp = 0.0;  // s, simulation time (0 before the first clock)
+  MissionState state = MissionState::kBoot;
+  bool is_central = false;
+  uint32_t mission_id = 0;
+  double flight_time_left = 0.0;  // s
+  uint64_t last_tick = 0;         // the newest tick answered
+};
+
+// swarm/odometry content: the estimate the controller used.
+struct Odometry {
+  double stamp = 0.0;  // s, of the own state
+  ControllerState estimate;
+};
+
+// A new local plan for swarm/trajectory.
+struct PlanBroadcast {
+  uint32_t seq = 0;
+  bspline::UniformBSpline spline;
+};
+
+// One row of the reference log (docs/logs.md).
+struct ReferenceRow {
+  double time = 0.0;  // s
+  MissionState state = MissionState::kBoot;
+  Eigen::Vector3d reference = Eigen::Vector3d::Zero();  // the estimate while the motors are off
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
+  std::optional<Eigen::Vector3d> global;  // the initial global reference, while the route runs
+};
+
+// One row of the planner log (docs/logs.md).
+struct ReplanRow {
+  double time = 0.0;  // s
+  ReplanRecord record;
+};
+
+struct TickOutputs {
+  uint64_t tick = 0;
+  // Whether to write sim/actuators: not while simworld does not list this
+  // agent in lockstep.
+  bool answer = false;
+  uint32_t trajectory_seq = 0;            // the newest plan broadcast, with this answer
+  std::vector<double> rotor_speeds;       // rad/s, vehicle rotor order
+  std::optional<PlanBroadcast> new_plan;  // broadcast before the answer
+  std::optional<Odometry> odometry;       // due on the odometry grid
+  std::vector<Heartbeat> heartbeats;      // in the order they were decided
+  ReferenceRow reference;
+  std::optional<ReplanRow> replan;
+};
+
+// Where a tick's wall time goes, for the node's usage report: step() marks
+// the beginning of each stage; the listener measures.
+enum class TickStage { kPerception, kPlanning, kFlight, kOutput };
+class TickStageListener {
+ public:
+  virtual ~TickStageListener() = default;
+  virtual void enter(TickStage stage) = 0;
+  // Moves `seconds` measured inside the running stage to `stage`.
+  virtual void attribute(TickStage stage, double seconds) = 0;
+};
+
+struct CoreCounters {
+  uint64_t depth_frames = 0;    // integrated into the local map
+  uint64_t depth_rejected = 0;  // refused by the local map
+  uint64_t plan_fallbacks = 0;  // replans that did not end optimized
+};
+
+class AgentCore {
+ public:
+  // lockstep: the clock mode the node runs in (simworld's).
+  AgentCore(uint16_t uav_id, const vehicle::VehicleParams& vehicle, AgentParams params,
+            bool lockstep);
+  AgentCore(const AgentCore&) = delete;
+  AgentCore& operator=(const AgentCore&) = delete;
+
+  // --- inputs (wall: s since the node started) ---------------------------
+  // The own state; older ticks than the newest are dropped.
+  void accept_state(const OwnState& state, double wall);
+  // The newest own depth frame: mapped at the next tick.
+  void accept_depth(perception::DepthImage image, uint32_t seq);
+  // A peer's plan (the own id is ignored).
+  void accept_peer_trajectory(uint16_t uav_id, uint32_t seq, bspline::UniformBSpline spline);
+  void accept_sim_event(SimEventKind kind, uint16_t uav_id, const std::string& detail);
+  // Kept until the state machine can take it; missions without this UAV
+  // are ignored.
+  void accept_mission(MissionPlan plan);
+  // Queued until its effective time (only seqs above the newest count).
+  void accept_command(const CommandSample& command);
+  // The newest clock tick not yet answered becomes the pending tick.
+  void accept_clock(ClockTick tick, double wall);
+  // Real time failure detection: peers' heartbeats and DDS status.
+  void accept_peer_heartbeat(uint16_t uav_id, double wall);
+  void accept_peer_liveliness(uint16_t uav_id, bool alive, double wall);
+  void accept_peer_deadline_missed(uint16_t uav_id, double wall);
+
+  // --- the loop ------------------------------------------------------------
+  // Mission preparation (Ipopt) runs on its own thread: takes the offered
+  // mission, or installs the finished one (then returns the heartbeat that
+  // announces it).
+  std::optional<Heartbeat> poll_mission_preparation(double wall);
+  bool mission_preparation_running() const { return preparing_.valid(); }
+  // Whether the pending tick may run (lockstep: its own state and depth,
+  // every live peer's announced plan, or the peer-sync timeout).
+  bool tick_ready(double wall);
+  // Runs the pending tick (call only when tick_ready()).
+  TickOutputs step(double wall, TickStageListener* stages = nullptr);
+  // The heartbeat to send now (start-up).
+  Heartbeat heartbeat(double wall);
+  // Between ticks: the periodic heartbeat if due, and FAILSAFE when the
+  // inputs stay silent while flying.
+  std::optional<Heartbeat> supervise(double wall);
+
+  // --- views ---------------------------------------------------------------
+  uint16_t id() const { return id_; }
+  // The peers the local planner sees at `tick`: each peer's plan the tick
+  // announces (lockstep) or its newest (real time), and lost peers' bodies
+  // as constant splines where they are predicted to be.
+  std::vector<planner::PeerTrajectory> peers_for_tick(const ClockTick& tick) const;
+  const std::optional<ClockTick>& pending_tick() const { return pending_tick_; }
+  uint64_t answered_tick() const { return answered_tick_; }
+  MissionState state() const { return fsm_.state(); }
+  const SwarmMembership& membership() const { return membership_; }
+  const StateEstimator& estimator() const { return *estimator_; }
+  CoreCounters counters() const { return counters_; }
+  bool sim_ended() const { return sim_ended_; }
+  // Lets the explored-map worker finish and returns the map (end of run).
+  const exploredmap::ExploredMap& finish_explored_map();
+
+ private:
+  // Lost peers' bodies: position and velocity of their last announced plan
+  // at the tick of the loss; avoided from then on where predict_lost_body()
+  // puts them (they brake and land under the failsafe and send nothing).
+  struct LostBody {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+    double lost_at = 0.0;  // s, simulation time
+  };
+
+  void apply_due_commands(double now);
+  void integrate_depth(const ClockTick& tick, const std::vector<planner::PeerTrajectory>& peers);
+  void queue_heartbeat(double wall);
+  void transition_log(const char* cause) const;
+  // Failure detection: this tick's view into lost bodies, rejoins and the
+  // central role (core_membership.cpp).
+  void update_membership(const ClockTick& tick, double wall);
+  void install_membership(const MissionPlan& plan);
+  void update_landing_obstacles();
+  // Rejoin (docs/resilience.md, core_rejoin.cpp): dropped by simworld, this
+  // agent stands by on the ground without its stale state; readmitted, it
+  // takes off late; rejoined members (itself included) catch up until back
+  // near their slots.
+  void on_self_dropped(const ClockTick& tick);
+  void on_self_readmitted(const ClockTick& tick);
+  void on_peer_rejoined(const ClockTick& tick, uint16_t id);
+  void update_catch_up(const ClockTick& tick);
+  void drop_stale_state();
+  // The first own state: one of tick > 0 means the clock already runs,
+  // so this process joins late (restarted) and stays out until readmitted.
+  void note_first_state(uint64_t tick);
+  // Before the input-timeout check: a gap since the previous check longer
+  // than the timeout means this process itself did not run (SIGSTOP).
+  void excuse_own_stop(double wall);
+
+  uint16_t id_;
+  AgentParams params_;
+  bool lockstep_;
+  MissionStateMachine fsm_;
+  std::optional<MissionPlan> mission_;
+  std::optional<MissionPlan> offered_mission_;  // received, not yet taken
+  std::future<std::variant<PreparedMission, std::string>> preparing_;
+  uint32_t preparing_id_ = 0;
+  uint32_t rejected_mission_id_ = 0;
+  FlightManager flight_;
+  std::unique_ptr<StateEstimator> estimator_;
+  SimClock clock_;
+  SwarmMembership membership_;
+
+  std::optional<ClockTick> pending_tick_;  // newest tick not yet answered
+  uint64_t answered_tick_ = 0;
+  OdometryGrid odometry_grid_;
+  OwnState own_;
+  bool have_state_ = false;
+  bool late_joiner_ = false;  // first state showed the clock running (lockstep)
+  uint32_t newest_depth_seq_ = 0;
+  std::map<uint16_t, uint32_t> peer_trajectory_seq_;
+  // The last few plans of every peer, by seq: in lockstep tick k uses
+  // exactly the one the clock announces, even if a faster peer has already
+  // sent its next plan.
+  std::map<uint16_t, PlanHistory> peer_history_;
+  // The trajectory seq each peer had when the previous tick was announced:
+  // the plan a lost peer is frozen on (the same one on every agent).
+  std::map<uint16_t, uint32_t> last_announced_seq_;
+  std::map<uint16_t, LostBody> lost_bodies_;
+  // Rejoined peers whose body is still avoided: the trajectory seq the clock
+  // listed at the rejoin. The body gives way to the peer's own plans once
+  // the clock announces a newer one (the same tick on every agent).
+  std::map<uint16_t, uint32_t> rejoin_seq_;
+  // The newest plan this agent broadcast (what the next clock announces).
+  std::optional<bspline::UniformBSpline> own_plan_;
+  // The EXECUTE this agent flew: queued again when simworld drops it, so
+  // that it takes off again once readmitted.
+  std::optional<CommandSample> executed_;
+  std::vector<CommandSample> pending_commands_;
+  uint32_t last_command_seq_ = 0;
+  uint32_t trajectory_seq_ = 0;
+  uint32_t heartbeat_seq_ = 0;
+  std::vector<Heartbeat> heartbeats_out_;  // decided, not yet handed to the node
+  double last_heartbeat_wall_ = -1e9;
+  double last_input_wall_ = 0.0;
+  double last_timeout_check_wall_ = 0.0;  // supervise(): the previous input-timeout check
+  double peer_wait_began_wall_ = -1.0;
+  bool sim_ended_ = false;
+  double airborne_time_s_ = 0.0;  // s of simulated flight so far
+  CoreCounters counters_;
+  perception::LocalMap local_map_;
+  planner::EsdfDistanceField esdf_field_;
+  exploredmap::ExploredMap explored_;
+  exploredmap::BackgroundInserter explored_inserter_;  // after explored_: stops before it goes
+  // The newest own depth frame, integrated at the next tick (with the peers
+  // that tick announces masked out, so the map is the same in every run).
+  std::optional<perception::DepthImage> pending_depth_;
+};
+
+}  // namespace swarm::agent

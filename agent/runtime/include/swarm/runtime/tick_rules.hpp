@@ -1,0 +1,60 @@
+// Rules of the agent's tick that need no state beyond their arguments:
+// when depth is mapped and which pixels are peers, the odometry grid, the central-capability score,
+// which of a peer's plans a tick uses.
+#pragma once
+
+#include <cstdint>
+#include <map>
+#include <span>
+#include <vector>
+
+#include "swarm/agent/mission_plan.hpp"
+#include "swarm/agent/mission_state.hpp"
+#include "swarm/agent/swarm_membership.hpp"
+#include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/perception/depth_image.hpp"
+#include "swarm/planner/peer_prediction.hpp"
+
+namespace swarm::agent {
+
+// A peer's last few plans by trajectory seq.
+using PlanHistory = std::map<uint32_t, bspline::UniformBSpline>;
+
+// The newest plan at or below `seq` (the one a lockstep clock announces
+// even when a faster peer has already sent its next); null when none is.
+const bspline::UniformBSpline* plan_at_or_below(const PlanHistory& history, uint32_t seq);
+
+// Whether depth frames enter the local map in `state`: from EXECUTING on.
+// Before the route the peers have no broadcast plans to mask them with, and
+// the area around home is kept free of obstacles; once landed, the map is
+// no longer needed.
+bool maps_depth_in(MissionState state);
+
+// Drops the pixels within radius_m of where each peer's plan puts it at the
+// frame's capture time: peers are avoided through their plans, not mapped.
+// Returns the number of pixels dropped.
+int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTrajectory> peers,
+               double radius_m);
+
+// The central-capability score of each mission member: closeness of its
+// slot to the formation's centre (the reference every slot is offset from),
+// in mm, so that ties are exact; ties go to the lowest id
+// (docs/resilience.md). Only mission data: the same on every agent.
+std::vector<Member> mission_members(const MissionPlan& plan);
+
+// swarm/odometry on the grid k * period of simulated time, so that every
+// run publishes the same samples whatever the tick times' rounding.
+class OdometryGrid {
+ public:
+  // period_s <= 0: every tick is due.
+  explicit OdometryGrid(double period_s) : period_s_(period_s) {}
+  // Whether a sample is due at `sim_time`; if so, the next grid point after
+  // it is the next one due.
+  bool due(double sim_time);
+
+ private:
+  double period_s_;
+  double next_s_ = -1.0;  // s (simulated): the next grid point due
+};
+
+}  // namespace swarm::agent

@@ -1,0 +1,189 @@
+// AgentCore's inputs, mission preparation, heartbeats and supervision
+// between ticks; the tick itself is in core_tick.cpp.
+#include "swarm/runtime/agent_core.hpp"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+namespace swarm::agent {
+namespace {
+
+// Plans kept per peer: a lockstep tick needs at most the previous one.
+constexpr std::size_t kPeerHistory = 4;
+
+}  // namespace
+
+AgentCore::AgentCore(uint16_t uav_id, const vehicle::VehicleParams& vehicle, AgentParams params,
+                     bool lockstep)
+    : id_(uav_id),
+      params_(std::move(params)),
+      lockstep_(lockstep),
+      flight_(uav_id, vehicle, params_.flight, params_.flight_manager, params_.planner),
+      estimator_(make_state_estimator(params_.estimation, params_.flight.estimator)),
+      membership_(uav_id, params_.membership),
+      odometry_grid_(params_.odometry_period_s),
+      local_map_(params_.local_map),
+      esdf_field_(local_map_.esdf()),
+      explored_(params_.explored_map),
+      explored_inserter_(explored_) {
+  if (!explored_inserter_.idle_priority()) {
+    spdlog::info("agent {}: the explored-map worker runs at normal priority (SCHED_IDLE refused)",
+                 id_);
+  }
+}
+
+void AgentCore::accept_state(const OwnState& state, double wall) {
+  if (have_state_ && state.tick < own_.tick) return;
+  own_ = state;
+  if (!have_state_) note_first_state(state.tick);
+  have_state_ = true;
+  last_input_wall_ = wall;
+  if (fsm_.state() == MissionState::kBoot) {
+    FlightProgress p;
+    p.have_state = true;
+    if (fsm_.on_tick(p)) transition_log("state");
+  }
+}
+
+void AgentCore::accept_depth(perception::DepthImage image, uint32_t seq) {
+  pending_depth_ = std::move(image);
+  newest_depth_seq_ = std::max(newest_depth_seq_, seq);
+}
+
+void AgentCore::accept_peer_trajectory(uint16_t uav_id, uint32_t seq,
+                                       bspline::UniformBSpline spline) {
+  if (uav_id == id_) return;
+  PlanHistory& history = peer_history_[uav_id];
+  history.insert_or_assign(seq, std::move(spline));
+  while (history.size() > kPeerHistory) history.erase(history.begin());
+  uint32_t& newest = peer_trajectory_seq_[uav_id];
+  newest = std::max(newest, seq);
+}
+
+void AgentCore::accept_sim_event(SimEventKind kind, uint16_t uav_id, const std::string& detail) {
+  if (kind == SimEventKind::kSimEnd) sim_ended_ = true;
+  if (kind == SimEventKind::kFailed && uav_id == id_) {
+    spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, detail);
+  }
+}
+
+void AgentCore::accept_mission(MissionPlan plan) {
+  if (!plan.slot_of(id_)) {
+    spdlog::info("agent {}: mission {} does not include this UAV; ignored", id_, plan.mission_id);
+    return;
+  }
+  // Kept until the state machine can take it (it may arrive in BOOT, as a
+  // transient-local sample, before the first state).
+  offered_mission_ = std::move(plan);
+}
+
+void AgentCore::accept_command(const CommandSample& command) {
+  if (command.seq <= last_command_seq_) return;
+  last_command_seq_ = command.seq;
+  pending_commands_.push_back(command);
+}
+
+void AgentCore::accept_clock(ClockTick tick, double wall) {
+  // Any clock sample, also the current tick republished while simworld
+  // waits for a slow or failed agent, shows that simworld is there.
+  last_input_wall_ = wall;
+  if (tick.tick <= answered_tick_ || (pending_tick_ && tick.tick <= pending_tick_->tick)) return;
+  pending_tick_ = std::move(tick);
+}
+
+void AgentCore::accept_peer_heartbeat(uint16_t uav_id, double wall) {
+  membership_.on_heartbeat(uav_id, wall);
+}
+
+void AgentCore::accept_peer_liveliness(uint16_t uav_id, bool alive, double wall) {
+  membership_.on_liveliness(uav_id, alive, wall);
+}
+
+void AgentCore::accept_peer_deadline_missed(uint16_t uav_id, double wall) {
+  membership_.on_deadline_missed(uav_id, wall);
+}
+
+std::optional<Heartbeat> AgentCore::poll_mission_preparation(double wall) {
+  if (preparing_.valid()) {
+    if (preparing_.wait_for(std::chrono::seconds(0)) != std::future_status::ready)
+      return std::nullopt;
+    auto result = preparing_.get();
+    if (auto* prepared = std::get_if<PreparedMission>(&result)) {
+      const uint32_t id = prepared->plan.mission_id;
+      if (fsm_.on_mission(id)) {
+        spdlog::info(
+            "agent {}: mission {} ready: {} waypoints, route ends at t={:.1f} s (mission time)",
+            id_, id, prepared->plan.waypoints.size(), prepared->central.trajectory.end_time());
+        mission_ = prepared->plan;
+        install_membership(*mission_);
+        flight_.set_mission(std::move(*prepared));
+        transition_log("mission");
+        return heartbeat(wall);
+      }
+    } else {
+      rejected_mission_id_ = preparing_id_;
+      spdlog::error("agent {}: mission {} cannot be flown: {}", id_, preparing_id_,
+                    std::get<std::string>(result));
+    }
+    return std::nullopt;
+  }
+  if (!offered_mission_ || !have_state_) return std::nullopt;
+  const bool can_take =
+      fsm_.state() == MissionState::kReady || fsm_.state() == MissionState::kMissionReceived;
+  const uint32_t id = offered_mission_->mission_id;
+  if (!can_take || id == fsm_.mission_id() || id == rejected_mission_id_) {
+    offered_mission_.reset();
+    return std::nullopt;
+  }
+  preparing_id_ = id;
+  spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id,
+               offered_mission_->waypoints.size());
+  // A late joiner (note_first_state) takes off late from where its body
+  // lies, so the normal take-off need not fit.
+  preparing_ = std::async(std::launch::async, prepare_mission, *offered_mission_, id_,
+                          own_.position, params_.flight, params_.flight_manager, !late_joiner_);
+  offered_mission_.reset();
+  return std::nullopt;
+}
+
+Heartbeat AgentCore::heartbeat(double wall) {
+  Heartbeat hb;
+  hb.seq = ++heartbeat_seq_;
+  hb.stamp = clock_.valid() ? clock_.now() : 0.0;
+  hb.state = fsm_.state();
+  hb.is_central = membership_.has_mission() ? membership_.is_central()
+                                            : mission_ && mission_->central_uav_id == id_;
+  hb.mission_id = fsm_.mission_id();
+  hb.flight_time_left = params_.endurance_s - airborne_time_s_;
+  hb.last_tick = answered_tick_;
+  last_heartbeat_wall_ = wall;
+  return hb;
+}
+
+void AgentCore::queue_heartbeat(double wall) { heartbeats_out_.push_back(heartbeat(wall)); }
+
+std::optional<Heartbeat> AgentCore::supervise(double wall) {
+  excuse_own_stop(wall);
+  std::optional<Heartbeat> hb;
+  if (wall - last_heartbeat_wall_ >= params_.heartbeat_period_s) hb = heartbeat(wall);
+  if (fsm_.airborne_state() && wall - last_input_wall_ > params_.input_timeout_s) {
+    FlightProgress lost;
+    lost.have_state = have_state_;
+    lost.inputs_lost = true;
+    if (fsm_.on_tick(lost)) transition_log("input timeout");
+  }
+  return hb;
+}
+
+void AgentCore::transition_log(const char* cause) const {
+  spdlog::info("agent {}: -> {} ({}; {})", id_, to_string(fsm_.state()), fsm_.last_reason(), cause);
+}
+
+const exploredmap::ExploredMap& AgentCore::finish_explored_map() {
+  explored_inserter_.finish();
+  return explored_;
+}
+
+}  // namespace swarm::agent

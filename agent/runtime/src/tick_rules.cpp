@@ -1,0 +1,68 @@
+#include "swarm/runtime/tick_rules.hpp"
+
+#include <cmath>
+
+#include "swarm/perception/peer_mask.hpp"
+
+namespace swarm::agent {
+namespace {
+
+// Periods are counted on the grid k * period; a tick time within this
+// fraction of a period below a grid point counts as on it (tick times are
+// sums of dt and carry rounding).
+constexpr double kOdometryGridSlack = 1e-6;
+// mm per m: the capability score's resolution.
+constexpr double kCapabilityPerMetre = 1000.0;
+
+}  // namespace
+
+const bspline::UniformBSpline* plan_at_or_below(const PlanHistory& history, uint32_t seq) {
+  auto it = history.upper_bound(seq);
+  if (it == history.begin()) return nullptr;
+  return &std::prev(it)->second;
+}
+
+bool maps_depth_in(MissionState state) {
+  switch (state) {
+    case MissionState::kBoot:
+    case MissionState::kReady:
+    case MissionState::kMissionReceived:
+    case MissionState::kTakeoff:
+    case MissionState::kLanded:
+      return false;
+    case MissionState::kExecuting:
+    case MissionState::kReturnHome:
+    case MissionState::kLanding:
+    case MissionState::kFailsafe:
+    case MissionState::kAborted:
+      return true;
+  }
+  return false;
+}
+
+int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTrajectory> peers,
+               double radius_m) {
+  std::vector<Eigen::Vector3d> centres;
+  for (const planner::PeerTrajectory& p : peers)
+    centres.push_back(p.spline.evaluate(image.stamp_s, 0));
+  return perception::mask_spheres(image, centres, radius_m);
+}
+
+std::vector<Member> mission_members(const MissionPlan& plan) {
+  std::vector<Member> members;
+  for (const MissionSlot& s : plan.slots) {
+    members.push_back(
+        {s.uav_id, -static_cast<int64_t>(std::llround(s.offset.norm() * kCapabilityPerMetre))});
+  }
+  return members;
+}
+
+bool OdometryGrid::due(double sim_time) {
+  const bool due = period_s_ <= 0.0 || sim_time >= next_s_ - kOdometryGridSlack * period_s_;
+  if (!due) return false;
+  if (period_s_ > 0.0)
+    next_s_ = (std::floor(sim_time / period_s_ + kOdometryGridSlack) + 1.0) * period_s_;
+  return true;
+}
+
+}  // namespace swarm::agent
