@@ -1,0 +1,127 @@
+// What a tick does (AgentCore::step): commands wait for their effective
+// time and EXECUTE waits while the agent is out of the swarm in lockstep;
+// depth enters the map only from EXECUTING on; odometry on the k * period
+// grid; the estimator chosen by the parameters.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core_harness.hpp"
+
+namespace swarm::agent::test {
+namespace {
+
+constexpr uint32_t kMission = 9;  // two_uav_mission()
+
+TEST(CommandTiming, ACommandWaitsForItsEffectiveTime) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.05, 1});
+  for (uint64_t k = 1; k < 5; ++k) {
+    d.tick(k, {{1, 0}});
+    EXPECT_EQ(d.core.state(), MissionState::kMissionReceived) << "tick " << k;
+  }
+  d.tick(5, {{1, 0}});
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+}
+
+TEST(CommandTiming, OnlyNewerCommandSeqsCount) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 1.0, 4});
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 4});  // repeated seq
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 3});  // older seq
+  d.tick(1, {{1, 0}});
+  EXPECT_EQ(d.core.state(), MissionState::kMissionReceived);
+}
+
+TEST(CommandTiming, ExecuteIsHeldWhileOutOfTheSwarmInLockstep) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  d.tick(1, {{1, 0}, {2, 0}});
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 1});
+  d.tick(2, {{2, 0}});  // simworld dropped this agent
+  EXPECT_TRUE(d.core.membership().self_out());
+  d.tick(3, {{2, 0}});
+  EXPECT_EQ(d.core.state(), MissionState::kMissionReceived) << "no take-off while out";
+  d.tick(4, {{1, 0}, {2, 0}});  // readmitted
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+}
+
+TEST(CommandTiming, RealTimeDoesNotHoldExecute) {
+  CoreDriver d(1, core_params(), false);
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 1});
+  d.tick(1, {{2, 0}}, {0, 0, 0.08}, false);
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+}
+
+TEST(DepthGating, NoMappingBeforeExecutingThenEveryFrame) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  const double execute_at = 0.05;
+  d.core.accept_command({kMission, MissionCommand::kExecute, execute_at, 1});
+  uint64_t k = 1;
+  uint32_t seq = 0;
+  for (; d.core.state() != MissionState::kExecuting && k < 2000; ++k) {
+    d.core.accept_depth(frame_at(static_cast<double>(k) * kDt, {0, 0, 1}), ++seq);
+    d.tick(k, {{1, 0}});
+    if (d.core.state() != MissionState::kExecuting) {
+      EXPECT_EQ(d.core.counters().depth_frames, 0u) << to_string(d.core.state());
+    }
+  }
+  ASSERT_EQ(d.core.state(), MissionState::kExecuting);
+  EXPECT_NEAR(static_cast<double>(k) * kDt, execute_at + two_uav_mission().takeoff_duration,
+              2 * kDt);
+  EXPECT_EQ(d.core.counters().depth_frames, 0u)
+      << "the frame of the tick that entered EXECUTING was taken in TAKEOFF";
+  d.core.accept_depth(frame_at(static_cast<double>(k) * kDt, {0, 0, 1}), ++seq);
+  d.tick(k++, {{1, 0}});
+  EXPECT_EQ(d.core.counters().depth_frames, 1u);
+  d.tick(k++, {{1, 0}});
+  EXPECT_EQ(d.core.counters().depth_frames, 1u) << "a frame is mapped once";
+}
+
+TEST(Odometry, PublishedOnTheGridOfItsPeriod) {
+  AgentParams params = core_params();
+  params.odometry_period_s = 0.05;
+  CoreDriver d(1, params);
+  std::vector<uint64_t> published;
+  for (uint64_t k = 1; k <= 40; ++k) {
+    if (d.tick(k, {{1, 0}}).odometry) published.push_back(k);
+  }
+  EXPECT_EQ(published, (std::vector<uint64_t>{1, 5, 10, 15, 20, 25, 30, 35, 40}));
+}
+
+TEST(Odometry, ZeroPeriodPublishesEveryTick) {
+  AgentParams params = core_params();
+  params.odometry_period_s = 0.0;
+  CoreDriver d(1, params);
+  for (uint64_t k = 1; k <= 5; ++k) EXPECT_TRUE(d.tick(k, {{1, 0}}).odometry) << k;
+}
+
+TEST(Odometry, CarriesTheStampOfTheStateAndTheEstimate) {
+  CoreDriver d;
+  const TickOutputs out = d.tick(1, {{1, 0}}, {1.5, -2.0, 0.08});
+  ASSERT_TRUE(out.odometry);
+  EXPECT_EQ(out.odometry->stamp, state_at(1).stamp);
+  EXPECT_EQ(out.odometry->estimate.position, Eigen::Vector3d(1.5, -2.0, 0.08));
+}
+
+TEST(EstimatorSelection, TheParametersChooseTheEstimator) {
+  AgentParams direct = core_params();
+  direct.estimation = Estimation::kDirect;
+  AgentParams ekf = core_params();
+  ekf.estimation = Estimation::kEkf;
+  CoreDriver a(1, direct), b(1, ekf);
+  EXPECT_NE(dynamic_cast<const DirectEstimator*>(&a.core.estimator()), nullptr);
+  EXPECT_NE(dynamic_cast<const EkfEstimator*>(&b.core.estimator()), nullptr);
+  EXPECT_TRUE(dynamic_cast<const EkfEstimator&>(b.core.estimator()).filter().initialized() ==
+              false);
+  b.tick(1, {{1, 0}});
+  EXPECT_TRUE(dynamic_cast<const EkfEstimator&>(b.core.estimator()).filter().initialized())
+      << "the tick's estimate went through the EKF";
+}
+
+}  // namespace
+}  // namespace swarm::agent::test
