@@ -1,7 +1,8 @@
 // What a tick does (AgentCore::step): commands wait for their effective
 // time and EXECUTE waits while the agent is out of the swarm in lockstep;
 // depth enters the map only from EXECUTING on; odometry on the k * period
-// grid; the estimator chosen by the parameters.
+// grid; heartbeats and the input timeout between ticks; the estimator
+// chosen by the parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -106,6 +107,69 @@ TEST(Odometry, CarriesTheStampOfTheStateAndTheEstimate) {
   ASSERT_TRUE(out.odometry);
   EXPECT_EQ(out.odometry->stamp, state_at(1).stamp);
   EXPECT_EQ(out.odometry->estimate.position, Eigen::Vector3d(1.5, -2.0, 0.08));
+}
+
+TEST(Supervision, PeriodicHeartbeatOnThePassedWallTime) {
+  AgentParams params = core_params();
+  params.heartbeat_period_s = 0.2;
+  CoreDriver d(1, params);
+  const uint32_t first = d.core.heartbeat(0.5).seq;
+  EXPECT_FALSE(d.core.supervise(0.6));
+  const auto hb = d.core.supervise(0.75);
+  ASSERT_TRUE(hb);
+  EXPECT_EQ(hb->seq, first + 1);
+  EXPECT_EQ(hb->state, MissionState::kReady);
+  EXPECT_FALSE(d.core.supervise(0.85)) << "the period counts from the last heartbeat";
+}
+
+TEST(Supervision, HeartbeatsTellTheStateTheRoleAndTheFlightTimeLeft) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 1});
+  const TickOutputs out = d.tick(1, {{1, 0}, {2, 0}});
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+  const Heartbeat hb = d.core.heartbeat(d.wall);
+  EXPECT_EQ(hb.state, MissionState::kTakeoff);
+  EXPECT_TRUE(hb.is_central) << "the mission's central";
+  EXPECT_EQ(hb.mission_id, kMission);
+  EXPECT_EQ(hb.last_tick, 1u);
+  EXPECT_DOUBLE_EQ(hb.flight_time_left, AgentParams{}.endurance_s - kDt);
+  EXPECT_EQ(hb.stamp, kDt) << "simulation time of the last tick";
+  (void)out;
+}
+
+TEST(Supervision, SilentInputsWhileFlyingMeanFailsafe) {
+  AgentParams params = core_params();
+  params.input_timeout_s = 2.0;
+  CoreDriver d(1, params);
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 1});
+  d.tick(1, {{1, 0}});
+  ASSERT_EQ(d.core.state(), MissionState::kTakeoff);
+  const double last_input = d.wall;
+  for (double w = last_input; w < last_input + 2.0; w += 0.05) d.core.supervise(w);
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff) << "not beyond the timeout yet";
+  d.core.supervise(last_input + 2.05);
+  EXPECT_EQ(d.core.state(), MissionState::kFailsafe);
+}
+
+TEST(Supervision, AStoppedProcessJudgesItsInputsAfresh) {
+  AgentParams params = core_params();
+  params.input_timeout_s = 2.0;
+  CoreDriver d(1, params);
+  d.take_mission(two_uav_mission());
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 1});
+  d.tick(1, {{1, 0}});
+  d.core.supervise(d.wall);
+  // The loop itself did not run for 30 s (SIGSTOP): no verdict on the gap.
+  const double resumed = d.wall + 30.0;
+  d.core.supervise(resumed);
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+  // Running again, the loop checks every few tens of ms; the inputs stay silent.
+  for (double w = resumed; w < resumed + 1.9; w += 0.05) d.core.supervise(w);
+  EXPECT_EQ(d.core.state(), MissionState::kTakeoff);
+  for (double w = resumed + 1.9; w < resumed + 2.2; w += 0.05) d.core.supervise(w);
+  EXPECT_EQ(d.core.state(), MissionState::kFailsafe) << "silent after it ran again";
 }
 
 TEST(EstimatorSelection, TheParametersChooseTheEstimator) {
