@@ -1,7 +1,7 @@
 // simworld's view of whether each agent runs: its heartbeat writers' DDS
 // liveliness (part of the lockstep failure rule) and the readmission of a
-// failed agent that runs again (docs/resilience.md, "Rejoin"). Split from
-// simworld_node.cpp, which keeps the clock loop; the rules live in
+// failed agent that runs again (docs/resilience.md, "Rejoin").
+// simworld_node.cpp keeps the clock loop; the rules live in
 // simworld/lockstep.
 #include <spdlog/spdlog.h>
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Container test (issue 10), not part of ctest: builds the swarm image with
+# Container test, not part of ctest: builds the swarm image with
 # podman from a Debian 12 base made locally with debootstrap (no registry is
 # reachable: --pull=never), runs deploy/docker-compose.yml with podman-compose
 # (simworld, groundstation, 5 agents on one internal bridge network), and

@@ -2,7 +2,7 @@
 """swarm-eval end to end: two runs of the default scenario (5 UAVs, empty
 world, ~70 s simulated each) through deploy/launch_local.sh; checks that
 report.md, results.csv, results.json and the run-0 figures exist, and that
-results.json holds every key issue 8 lists with sane types and values."""
+results.json holds every key groundstation/eval/README.md lists with sane types and values."""
 import argparse
 import csv
 import json

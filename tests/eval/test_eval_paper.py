@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The paper's experiment end to end (issue 6's full-stack acceptance): one
+"""The paper's experiment end to end (the full-stack acceptance test): one
 lockstep run of the `paper` scenario (5 UAVs in the 4 m square with the
 central UAV in the middle, the 110-trunk forest, the TSP-planned POI tour)
 through swarm-eval; the mission must complete with zero collisions

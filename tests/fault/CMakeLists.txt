@@ -1,4 +1,4 @@
-# Fault injection (issue 9): real processes on loopback, one mission per
+# Fault injection: real processes on loopback, one mission per
 # test with a seeded fault during the route (test_fault.py says what each
 # case asserts). tests/fault owns DDS domains 190-199; each test has its own.
 # Label fault: ctest -L fault. Each mission takes well under a minute.

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Fault injection (issue 9): one mission of tests/fault/data/fault_short.yaml
+"""Fault injection: one mission of tests/fault/data/fault_short.yaml
 with a fault at a seeded random moment of the route, then checks from the
 run's logs and ground truth that the swarm has no single point of failure.
 

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Commands from the command line are honoured (issue 4's state machine):
+"""Commands from the command line are honoured (the mission state machine):
 the swarm hovers on a long mission; `groundstation command return-home`
 sends it home mid-mission; every agent goes RETURN_HOME -> LANDING -> LANDED,
 the mission ends and every process exits 0."""

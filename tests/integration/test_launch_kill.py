@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Acceptance test of the platform (issue 2): the launcher starts simworld,
+"""Acceptance test of the platform: the launcher starts simworld,
 groundstation and 5 agents on loopback; swarm-monitor sees 5 live agents;
 lockstep ticks advance; a SIGKILLed agent is declared failed by simworld while
 the 4 others keep ticking; Ctrl-C shuts everything down cleanly."""

@@ -2,7 +2,7 @@
 """The paper's scenario end to end (config/scenarios/paper.yaml): the ground
 station plans the POI tour (PC-TSP-TW, CBC), 5 agents fly it in formation
 through the 110-cylinder forest with local replanning, every UAV lands, and
-the swarm's merged explored-area map (issue 5, "collective perception")
+the swarm's merged explored-area map (the paper's "collective perception")
 loads with OctoMap and is occupied at the cylinders the UAVs passed.
 Flown through swarm-eval (seed 20250101, lockstep: the same flight on any
 machine), whose figures are a regression guard: a change that flies worse
@@ -41,7 +41,7 @@ REACHED_COVERAGE = 0.979
 REACHED_COMPLETION_S = 198.6
 MEAN_MARGIN = (1.05, 0.01)  # a mean may grow to reached * 1.05 + 0.01 m
 MAX_MARGIN = (1.10, 0.10)   # a maximum to reached * 1.10 + 0.10 m
-MIN_CLEARANCE_M = 0.10      # issue 18's floor (reached: 0.104)
+MIN_CLEARANCE_M = 0.10      # the flight-quality floor (reached: 0.104)
 COVERAGE_MARGIN = 0.005
 COMPLETION_MARGIN_S = 2.0
 POIS = 6

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""swarm-monitor during a mission (issue 9's monitor acceptance): the launcher
+"""swarm-monitor during a mission (the monitor's acceptance test): the launcher
 flies the long-hover scenario with 5 agents; `swarm-monitor --once --json`
 snapshots are checked against ground truth (ids, FSM states, the central's
 role, positions against simworld's truth/states.csv at the odometry stamp,

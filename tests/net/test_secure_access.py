@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""DDS Security access test (issue 10), on the loopback interface.
+"""DDS Security access test, on the loopback interface.
 
 With credentials from deploy/security/make_security.sh, four probes run at
 the same time on one domain:

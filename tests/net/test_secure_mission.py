@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Secure mission (issue 10): `deploy/launch_local.sh --secure` flies the
+"""Secure mission: `deploy/launch_local.sh --secure` flies the
 default mission with DDS Security (authentication, access control,
 encryption), while two rogues publish well-formed ABORT commands and
 missions for the real mission id (1) the whole time: one without

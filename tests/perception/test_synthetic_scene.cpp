@@ -1,6 +1,6 @@
 // End to end: depth frames ray-cast from an analytic cylinder world, integrated
 // from several poses; the ESDF at random observed free points matches the
-// analytic distance to the nearest surface within 1.5 x resolution (issue 5).
+// analytic distance to the nearest surface within 1.5 x resolution.
 // The same frames feed the explored-area map, written, reloaded and merged.
 #include <gtest/gtest.h>
 

@@ -434,7 +434,7 @@ TEST(GuidePath, LeadsOutWhenTheStartIsInsideTheClearance) {
 }
 
 TEST(GuidePath, AStartInsideTheClearanceDoesNotOpenANarrowGapAhead) {
-  // As in a 7-UAV paper run: the UAV stopped 0.455 m from trunk A, which
+  // The UAV is at rest 0.455 m from trunk A, which
   // blocks the straight way; beside A, 0.91 m of air separate it from trunk
   // B (0.455 m to each surface in the middle). The optimizer cannot pass
   // that gap at the check's 0.4 m margin, so the guide must go round.
@@ -515,11 +515,11 @@ TEST_F(PlannerTest, GuidedGuessGetsPastATrunkOnTheReference) {
 }
 
 TEST_F(PlannerTest, RescueHopLeavesAPocketOfTrunksWhenTheSlotIsFarAhead) {
-  // A 7-UAV paper run (seed 20250101, UAV 5, t = 49 s): at rest among three
-  // trunks (0.61, 1.14 and 1.61 m to their surfaces), its slot and the
-  // formation 20 m ahead past trunk B. The plans to the goal 6.7 m ahead
-  // all failed the obstacle check about 1 s out, and the UAV hovered there.
-  // The rescue hop flies 2 m along the guide and stops.
+  // At rest among three trunks (0.61, 1.14 and 1.61 m to their surfaces),
+  // its slot and the formation 20 m ahead past trunk B (a scene from the
+  // 7-UAV paper variant): the plans to the goal 6.7 m ahead fail the
+  // obstacle check about 1 s out. The rescue hop flies 2 m along the guide
+  // and stops.
   const Eigen::Vector3d start(19.18, 5.43, 2.74);
   const AnalyticDistanceField field({{Eigen::Vector2d(21.1375, 4.2867), 0.6602, 0.0, 8.0},
                                      {Eigen::Vector2d(20.7007, 6.5641), 0.7472, 0.0, 8.0},

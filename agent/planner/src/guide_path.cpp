@@ -18,10 +18,8 @@ constexpr double kStartTolerance = 0.02;
 // from the start's by this much per metre from the start [m/m], up to the
 // full clearance. Flying straight away from an obstacle gains 1 m per metre,
 // a slanted way out about half that. Searching the whole grid at the
-// start's clearance opened gaps the optimizer cannot pass: in a 7-UAV paper
-// run a UAV stopped 0.45 m from a trunk was guided into a 0.91 m gap
-// between two trunks, every plan failed the obstacle check, and it hovered
-// there for 46 s.
+// start's clearance would admit gaps narrower than the clearance far from
+// the start, which the optimizer cannot pass (docs/flight-quality.md).
 constexpr double kClearanceRamp = 0.5;
 
 struct Grid {

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Swarm-size sweep (issue 8): runs swarm-eval on each size variant of the
+"""Swarm-size sweep: runs swarm-eval on each size variant of the
 paper scenario (config/scenarios/paper-<N>.yaml; N = 5 is paper.yaml) and
 prints one row per size: completion, collisions, minimum clearance,
 formation deviation (mean over the non-central UAVs of their mean, and the

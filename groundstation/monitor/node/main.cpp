@@ -1,4 +1,4 @@
-// swarm-monitor: a passive DDS observer of the swarm (issue 9). It joins the
+// swarm-monitor: a passive DDS observer of the swarm. It joins the
 // domain with readers only and shows, per UAV, role, FSM state, position,
 // speed, heartbeat/odometry/trajectory rates and ages, formation error and
 // flight time left; for the swarm the mission, its progress and the formation

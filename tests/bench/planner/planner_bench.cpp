@@ -1,4 +1,4 @@
-// One replan of a 5-UAV formation scene with ESDF collision (issue 6 goal:
+// One replan of a 5-UAV formation scene with ESDF collision (goal:
 // <= 1 ms median, <= 5 ms p99 on this machine).
 //
 // Scene: the 4 m square + central UAV flying at 2 m/s through a seeded

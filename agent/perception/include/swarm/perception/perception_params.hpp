@@ -1,6 +1,6 @@
 // Typed parameters of the agent's local map: the rolling window, depth
 // integration (log-odds occupancy) and the ESDF. Defaults follow the paper's
-// setting (a 10 x 10 x 4 m local submap around the UAV, issue 5) and OctoMap's
+// setting (a 10 x 10 x 4 m local submap around the UAV) and OctoMap's
 // sensor model defaults (Hornung et al., Autonomous Robots 2013).
 #pragma once
 
@@ -45,8 +45,8 @@ struct IntegrationParams {
   // (along its ray) are marked occupied with one hit, until rays observe them
   // free [m]; 0 = off. A depth camera sees only the near side of an obstacle:
   // without this the ESDF puts a trunk seen from one side up to its diameter
-  // too far away for a UAV coming round it, which is how UAVs grazed trunks
-  // they turned back towards (issue 6). Observations in the same frame win.
+  // too far away for a UAV coming round it (or turning back towards it).
+  // Observations in the same frame win.
   double occlusion_padding_m = 0.5;
 
   void load(const ConfigNode& node);

@@ -40,8 +40,8 @@ struct GuideParams {
 // grid and budget, the polyline ends instead at the reachable cell nearest the
 // goal, if that brings the UAV params.min_progress_m nearer; otherwise there
 // is nothing. A goal behind a cluster of trunks, or inside an obstacle's
-// clearance, must still yield a way round: without it the UAV hovered
-// behind the cluster, braking on every replan. The start may lie inside the
+// clearance, must still yield a way round: without one every replan aims
+// at the blocked goal and brakes. The start may lie inside the
 // clearance (a UAV close to a trunk): cells at least as clear as the start
 // count as free, so the path leads out.
 std::optional<std::vector<Eigen::Vector3d>> find_guide_path(const DistanceField& field,

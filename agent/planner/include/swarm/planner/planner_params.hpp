@@ -80,11 +80,10 @@ struct SmoothnessParams {
 // never below min_altitude_m, with lambda_alt * integral of the squared
 // excess. Inside the band a weaker pull, lambda_hold * integral of
 // (z - z_ref)^2, brings it back to the reference altitude: the band alone
-// left the swarm free to fly tilted anywhere in it (in a 7-UAV paper run the
-// central spent 26 % of the route 0.5-1 m below its reference and missed a
-// POI's 1 m arrival sphere by 1.44 m, mostly in z). Off by default: on two
-// paper seeds, lambda_hold 2 and 8 helped one and hurt the other (formation
-// deviation and clearance), no better than the band alone.
+// leaves the swarm free to fly tilted anywhere in it, and a central UAV low
+// in the band can miss a POI's 1 m arrival sphere in z. Off by default: on
+// the paper seeds tried it was no better than the band alone (formation
+// deviation and clearance; docs/flight-quality.md).
 struct AltitudeParams {
   double weight = 50.0;          // lambda_alt [1/(m^2 s)]
   double max_deviation_m = 1.0;  // band half-width around the reference's z [m]
@@ -122,8 +121,8 @@ struct TrackingParams {
 // Visibility (not in Eq. 1): the depth camera looks along the UAV's yaw,
 // and the yaw turns toward the direction of flight at a bounded rate
 // (flight.yaml yaw.max_rate_radps). Flying fast where the camera has not
-// looked yet is flying blind: a UAV whose plan reversed its direction at
-// 3 m/s flew 1.5 s sideways into a trunk it never saw (issue 6). At sample
+// looked yet is flying blind (the local map treats unseen space as free,
+// so a reversing plan can run sideways into a trunk never observed). At sample
 // time t the camera can have turned at most yaw_rate * (t - t0) from its
 // heading at t0, so the horizontal velocity should stay within
 // half_fov + yaw_rate * (t - t0) of that heading; the speed outside that
@@ -158,10 +157,10 @@ struct OptimizerParams {
   // Rescue: when every guess fails and an A* guide exists, one more attempt
   // flies this far along the guide and stops there, without the formation
   // term [m] (0: off). A UAV behind trunks, its slot far ahead, otherwise
-  // asks every plan to reach a goal 6.7 m away in the slot's straight
-  // direction while the formation term drags it the same way: in a 7-UAV
-  // paper run every plan failed the obstacle check 1 s ahead and the UAV
-  // hovered from t = 49 s to the end of the route.
+  // asks every plan to reach a goal several metres away in the slot's
+  // straight direction while the formation term drags it the same way, and
+  // every such plan can fail the obstacle check: the short hop to rest
+  // along the guide gets it round the trunks first.
   double rescue_hop_m = 2.0;
   void load(const ConfigNode& node);
 };

@@ -18,7 +18,7 @@ struct MonitorParams {
   double discovery_wait_s = 3.0;
   // s wall without a heartbeat before a UAV is declared lost. Agents send one
   // every 0.2 s (config/scenarios/default.yaml, agent.heartbeat_period_s)
-  // inside a 1 s liveliness lease; issue 9 asks for detection within 1 s.
+  // inside a 1 s liveliness lease; a lost UAV is reported within 1 s.
   double heartbeat_lost_s = 1.0;
   // Hz, alert when a live UAV's rate over the window falls below these.
   // 0 disables the alert. Heartbeats come at 5 Hz (period 0.2 s); odometry
