@@ -6,6 +6,7 @@ add_library(swarm_common STATIC
   src/scenario.cpp
   src/process_usage.cpp
   src/stage_clock.cpp
+  src/sim_event.cpp
 )
 target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
@@ -17,11 +18,14 @@ add_subdirectory(formation)
 add_subdirectory(truthlog)
 
 # swarm_dds: RAII types over the Cyclone C API, QoS profiles, sample
-# validation. Links the generated message types.
+# validation, conversions between the generated message types and the C++
+# types (swarm/dds/convert/*.hpp). Links the generated message types.
 add_library(swarm_dds STATIC dds/src/entities.cpp dds/src/qos.cpp dds/src/traffic.cpp
-                             dds/src/validate.cpp)
+                             dds/src/validate.cpp dds/src/convert/mission.cpp
+                             dds/src/convert/trajectory.cpp dds/src/convert/depth.cpp
+                             dds/src/convert/command.cpp dds/src/convert/sim_event.cpp)
 target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
-target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common CycloneDDS::ddsc)
+target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common swarm_bspline CycloneDDS::ddsc)
 swarm_target_settings(swarm_dds)
 # Multirotor model (mass, inertia, rotor layout, allocation) for plant and controller.
 add_subdirectory(vehicle)

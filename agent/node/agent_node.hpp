@@ -16,7 +16,7 @@
 
 #include "swarm/agent/flight_manager.hpp"
 #include "swarm/agent/flight_params.hpp"
-#include "swarm/agent/mission_plan.hpp"
+#include "swarm/common/mission.hpp"
 #include "swarm/agent/mission_state.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
 #include "swarm/agent/swarm_membership.hpp"

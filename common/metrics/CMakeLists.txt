@@ -13,5 +13,5 @@ add_library(swarm_metrics STATIC
   src/statistics.cpp
 )
 target_include_directories(swarm_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_metrics PUBLIC swarm_truthlog Eigen3::Eigen)
+target_link_libraries(swarm_metrics PUBLIC swarm_truthlog swarm_common Eigen3::Eigen)
 swarm_target_settings(swarm_metrics)

@@ -8,6 +8,8 @@
 
 #include "swarm/agent/formation_shape.hpp"
 #include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/depth.hpp"
+#include "swarm/dds/convert/sim_event.hpp"
 #include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
 
@@ -20,31 +22,6 @@ using dds::to_msg;
 // Longest single wait on the waitset, so that deadlines and signals are
 // checked at least this often even when nothing arrives.
 constexpr std::chrono::milliseconds kMaxWaitSlice{50};
-
-swarm_msgs_SimEventKind event_kind_msg(SimEvent::Kind k) {
-  switch (k) {
-    case SimEvent::Kind::kCollisionObstacle:
-      return swarm_msgs_EVENT_COLLISION_OBSTACLE;
-    case SimEvent::Kind::kCollisionUav:
-      return swarm_msgs_EVENT_COLLISION_UAV;
-    case SimEvent::Kind::kCollisionGround:
-      return swarm_msgs_EVENT_COLLISION_GROUND;
-    case SimEvent::Kind::kSpawned:
-      return swarm_msgs_EVENT_SPAWNED;
-    case SimEvent::Kind::kLanded:
-      return swarm_msgs_EVENT_LANDED;
-    case SimEvent::Kind::kFailed:
-      return swarm_msgs_EVENT_FAILED;
-    case SimEvent::Kind::kCrashed:
-      return swarm_msgs_EVENT_CRASHED;
-  }
-  return swarm_msgs_EVENT_FAILED;
-}
-
-bool is_collision(SimEvent::Kind k) {
-  return k == SimEvent::Kind::kCollisionObstacle || k == SimEvent::Kind::kCollisionUav ||
-         k == SimEvent::Kind::kCollisionGround;
-}
 
 // Every UAV's formation slot by the mission's slot rule, for the spawn ring
 // to follow (ring_spawn_layout). The formation is the ground station's to
@@ -199,17 +176,14 @@ void SimworldNode::declare_failed(uint16_t id, const std::string& why) {
   spdlog::warn("simworld: agent {} declared failed at t={:.3f} s: {}", id, sim_.time(), why);
 }
 
-void SimworldNode::publish_event(swarm_msgs_SimEventKind kind, uint16_t id,
-                                 const std::string& detail) {
-  swarm_msgs_SimEvent e{};
-  e.tick = tick_;
-  e.stamp = sim_.time();
-  e.kind = kind;
-  e.uav_id = id;
-  e.obstacle_index = -1;
-  if (id != 0) e.position = to_msg(sim_.truth(id).position);
-  std::snprintf(e.detail, sizeof(e.detail), "%s", detail.c_str());
-  if (const dds_return_t rc = events_writer_.write(e); rc < 0) {
+void SimworldNode::publish_event(SimEventKind kind, uint16_t id, const std::string& detail) {
+  SimEvent ev;
+  ev.kind = kind;
+  ev.time = sim_.time();
+  ev.uav_id = id;
+  if (id != 0) ev.position = sim_.truth(id).position;
+  ev.detail = detail;
+  if (const dds_return_t rc = events_writer_.write(dds::to_msg(ev, tick_)); rc < 0) {
     spdlog::error("simworld: writing sim/events failed: {}", dds::retcode_text(rc));
   }
 }
@@ -217,21 +191,12 @@ void SimworldNode::publish_event(swarm_msgs_SimEventKind kind, uint16_t id,
 void SimworldNode::publish_events(const std::vector<SimEvent>& events) {
   for (const SimEvent& ev : events) {
     if (is_collision(ev.kind)) ++collisions_;
-    swarm_msgs_SimEvent e{};
-    e.tick = tick_;
-    e.stamp = ev.time;
-    e.kind = event_kind_msg(ev.kind);
-    e.uav_id = ev.uav_id;
-    e.other_uav_id = ev.other_uav_id;
-    e.obstacle_index = ev.obstacle_index;
-    e.position = to_msg(ev.position);
-    std::snprintf(e.detail, sizeof(e.detail), "%s", ev.detail.c_str());
-    if (const dds_return_t rc = events_writer_.write(e); rc < 0) {
+    if (const dds_return_t rc = events_writer_.write(dds::to_msg(ev, tick_)); rc < 0) {
       spdlog::error("simworld: writing sim/events failed: {}", dds::retcode_text(rc));
     }
     spdlog::log(is_collision(ev.kind) ? spdlog::level::warn : spdlog::level::info,
                 "simworld: t={:.3f} s {} uav {} other {} obstacle {} {}", ev.time,
-                kind_name(ev.kind), ev.uav_id, ev.other_uav_id, ev.obstacle_index, ev.detail);
+                event_name(ev.kind), ev.uav_id, ev.other_uav_id, ev.obstacle_index, ev.detail);
     if (truth_log_) truth_log_->write_event(to_event_record(ev));
   }
 }
@@ -244,24 +209,10 @@ int SimworldNode::publish_tick_outputs() {
     const uint16_t id = ids_[i];
     if (!sim_.depth_due(id) || !lockstep_.live().count(id)) continue;
     stages_.enter(kStageRender);
-    DepthFrame f = sim_.render_depth(id);
+    const DepthImage f = sim_.render_depth(id);
     stages_.enter(kStagePublish);
-    swarm_msgs_DepthImage m{};
-    m.uav_id = id;
-    m.seq = ++depth_seq_[i];
-    m.stamp = f.stamp;
-    m.width = static_cast<uint16_t>(f.width);
-    m.height = static_cast<uint16_t>(f.height);
-    m.fx = f.fx;
-    m.fy = f.fy;
-    m.cx = f.cx;
-    m.cy = f.cy;
-    m.camera_position = to_msg(f.camera_position);
-    m.camera_orientation = to_msg(f.camera_orientation);
-    m.depth_mm._buffer = f.depth_mm.data();
-    m.depth_mm._length = static_cast<uint32_t>(f.depth_mm.size());
-    m.depth_mm._maximum = m.depth_mm._length;
-    m.depth_mm._release = false;
+    // m borrows f's pixels (swarm/dds/convert/depth.hpp).
+    const swarm_msgs_DepthImage m = dds::to_msg(f, id, ++depth_seq_[i]);
     if (const dds_return_t rc = depth_writers_[i].write(m); rc < 0) {
       spdlog::error("simworld: writing sim/depth for {} failed: {}", id, dds::retcode_text(rc));
     }
@@ -471,7 +422,7 @@ SimworldRunSummary SimworldNode::run() {
     }
   }
   if (!shutdown_.requested()) {
-    publish_event(swarm_msgs_EVENT_SIM_END, 0,
+    publish_event(SimEventKind::kSimEnd, 0,
                   all_landed_ended_ ? "every UAV landed" : "max_duration_s reached");
   }
   if (truth_log_) truth_log_->flush();

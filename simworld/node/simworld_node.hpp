@@ -107,7 +107,7 @@ class SimworldNode {
   bool mission_over();
   void declare_failed(uint16_t id, const std::string& why);
   void publish_events(const std::vector<SimEvent>& events);
-  void publish_event(swarm_msgs_SimEventKind kind, uint16_t id, const std::string& detail);
+  void publish_event(SimEventKind kind, uint16_t id, const std::string& detail);
   double wall_now() const;
 
   SimworldNodeParams params_;

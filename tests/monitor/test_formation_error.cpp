@@ -10,7 +10,7 @@ namespace swarm::monitor {
 namespace {
 
 // The paper's square with a centre (DESIGN.md: 4 m edge, d0 = 2.83 m).
-std::vector<SlotInput> square_slots() {
+std::vector<MissionSlot> square_slots() {
   return {{1, {0, 0, 0}}, {2, {2, 2, 0}}, {3, {2, -2, 0}}, {4, {-2, -2, 0}}, {5, {-2, 2, 0}}};
 }
 
@@ -45,7 +45,7 @@ TEST(MonitorFormationError, RigidMotionOfTheDesiredShapeHasZeroError) {
             .toRotationMatrix();
     const Eigen::Vector3d t(u(rng), u(rng), u(rng));
     std::map<uint16_t, Eigen::Vector3d> positions;
-    for (const SlotInput& s : square_slots()) positions[s.uav_id] = r * s.offset + t;
+    for (const MissionSlot& s : square_slots()) positions[s.uav_id] = r * s.offset + t;
     const FormationError fe = formation_error(square_slots(), positions, 1);
     ASSERT_TRUE(fe.laplacian.has_value());
     EXPECT_NEAR(*fe.laplacian, 0.0, 1e-12);
@@ -60,7 +60,7 @@ TEST(MonitorFormationError, RigidMotionOfTheDesiredShapeHasZeroError) {
 
 TEST(MonitorFormationError, RadialDisplacementGivesItsLengthAsDeviation) {
   std::map<uint16_t, Eigen::Vector3d> positions;
-  for (const SlotInput& s : square_slots())
+  for (const MissionSlot& s : square_slots())
     positions[s.uav_id] = s.offset + Eigen::Vector3d(5, 1, 2);
   // UAV 3 moves 0.7 m further away from the central along its radius; UAV 4
   // moves 0.4 m sideways (tangentially): its distance grows to sqrt(8 + 0.16).
@@ -72,7 +72,7 @@ TEST(MonitorFormationError, RadialDisplacementGivesItsLengthAsDeviation) {
   EXPECT_NEAR(fe.deviation_m.at(2), 0.0, 1e-12);
   std::vector<Eigen::Vector3d> p;
   std::vector<Eigen::Vector3d> q;
-  for (const SlotInput& s : square_slots()) {
+  for (const MissionSlot& s : square_slots()) {
     p.push_back(positions[s.uav_id]);
     q.push_back(s.offset);
   }
@@ -85,7 +85,7 @@ TEST(MonitorFormationError, OnlyLiveSlottedUavsCount) {
   std::map<uint16_t, Eigen::Vector3d> positions;
   std::mt19937_64 rng(11);
   std::normal_distribution<double> noise(0.0, 0.3);
-  for (const SlotInput& s : square_slots()) {
+  for (const MissionSlot& s : square_slots()) {
     if (s.uav_id == 3) continue;  // lost
     positions[s.uav_id] = s.offset + Eigen::Vector3d(noise(rng), noise(rng), noise(rng));
   }
@@ -96,7 +96,7 @@ TEST(MonitorFormationError, OnlyLiveSlottedUavsCount) {
   EXPECT_EQ(fe.deviation_m.count(9), 0u);
   std::vector<Eigen::Vector3d> p;
   std::vector<Eigen::Vector3d> q;
-  for (const SlotInput& s : square_slots()) {
+  for (const MissionSlot& s : square_slots()) {
     if (s.uav_id == 3) continue;
     p.push_back(positions[s.uav_id]);
     q.push_back(s.offset);
@@ -109,7 +109,7 @@ TEST(MonitorFormationError, UndefinedCasesGiveNoValue) {
   EXPECT_FALSE(formation_error(square_slots(), one, 1).laplacian.has_value());
   // Everybody at one point: the degrees are zero, the metric is undefined.
   std::map<uint16_t, Eigen::Vector3d> heap;
-  for (const SlotInput& s : square_slots()) heap[s.uav_id] = {1, 1, 1};
+  for (const MissionSlot& s : square_slots()) heap[s.uav_id] = {1, 1, 1};
   EXPECT_FALSE(formation_error(square_slots(), heap, 1).laplacian.has_value());
   // Without the central's position there is no per-UAV deviation.
   std::map<uint16_t, Eigen::Vector3d> no_central = {{2, {2, 2, 0}}, {3, {2, -2, 0}}};

@@ -6,11 +6,11 @@ namespace swarm::monitor {
 namespace {
 
 // Home at the origin, POIs 11, 12, 13 on a square route, 10 s takeoff.
-MissionInput route() {
-  MissionInput m;
+MissionPlan route() {
+  MissionPlan m;
   m.mission_id = 7;
   m.central_uav_id = 1;
-  m.takeoff_duration_s = 10.0;
+  m.takeoff_duration = 10.0;
   m.waypoints = {{0, {0, 0, 2}, 0, 0, 1e6},
                  {11, {10, 0, 2}, 15, 12, 20},
                  {12, {10, 10, 2}, 22, 0, 21},

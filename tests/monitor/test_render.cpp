@@ -9,11 +9,11 @@ namespace {
 Snapshot sample_snapshot() {
   MonitorParams params;
   SwarmView view(params, 172, 0.0);
-  MissionInput m;
+  MissionPlan m;
   m.mission_id = 3;
   m.central_uav_id = 1;
-  m.shape = "line";
-  m.scale_m = 2.0;
+  m.shape = 1;  // line (kFormationShapeNames)
+  m.scale = 2.0;
   m.waypoints = {{0, {0, 0, 0}, 0, 0, 1e6}, {8, {5, 0, 2}, 10, 0, 50}, {0, {0, 0, 0}, 20, 0, 1e6}};
   m.slots = {{1, {0, 0, 0}}, {2, {2, 0, 0}}, {3, {-2, 0, 0}}};
   view.on_mission(m);

@@ -7,13 +7,21 @@
 namespace swarm::monitor {
 namespace {
 
-MissionInput square_mission() {
-  MissionInput m;
+SimEvent failed_event(uint16_t id, double t) {
+  SimEvent e;
+  e.kind = SimEventKind::kFailed;
+  e.time = t;
+  e.uav_id = id;
+  return e;
+}
+
+MissionPlan square_mission() {
+  MissionPlan m;
   m.mission_id = 7;
   m.central_uav_id = 1;
-  m.shape = "polygon";
-  m.scale_m = 4.0;
-  m.takeoff_duration_s = 8.0;
+  m.shape = 0;  // polygon (kFormationShapeNames)
+  m.scale = 4.0;
+  m.takeoff_duration = 8.0;
   m.waypoints = {{0, {0, 0, 2}, 0, 0, 1e6}, {3, {6, 0, 2}, 12, 0, 100}, {0, {0, 0, 2}, 30, 0, 1e6}};
   m.slots = {{1, {0, 0, 0}}, {2, {2, 2, 0}}, {3, {2, -2, 0}}, {4, {-2, -2, 0}}, {5, {-2, 2, 0}}};
   return m;
@@ -64,10 +72,10 @@ class MonitorSwarmView : public ::testing::Test {
 
   void run(SwarmView& view, double from_s, double to_s,
            const std::map<uint16_t, double>& silent_after = {}, int odom_every = 1) {
-    const MissionInput m = square_mission();
+    const MissionPlan m = square_mission();
     for (int k = static_cast<int>(std::lround(from_s * 100)); k <= std::lround(to_s * 100); ++k) {
       const double t = k * 0.01;
-      for (const SlotInput& s : m.slots) {
+      for (const MissionSlot& s : m.slots) {
         auto silent = silent_after.find(s.uav_id);
         if (silent != silent_after.end() && t > silent->second) continue;
         if (k % 2 == 0 && (k / 2) % odom_every == 0) {  // 50 Hz / odom_every
@@ -160,7 +168,7 @@ TEST_F(MonitorSwarmView, LivelinessLostMarksTheUavOfThatWriter) {
   // A restarted agent (new writer) is live again even if the old writer died
   // and simworld declared the old process failed.
   view.on_liveliness({1000 + 4, false});
-  view.on_sim_event({"failed", 4, 12.0});
+  view.on_sim_event(failed_event(4, 12.0));
   EXPECT_EQ(find(view.snapshot(1.0), 4).lost_reasons,
             (std::vector<std::string>{"liveliness_lost", "sim_failed"}));
   HeartbeatInput restarted = heartbeat(4, 1);
@@ -272,7 +280,7 @@ TEST_F(MonitorSwarmView, DeadlineMissIsAttributedToItsInstance) {
 TEST_F(MonitorSwarmView, SimFailedEventMarksTheUavLost) {
   SwarmView view(params_, 171, 0.0);
   run(view, 0.0, 1.0);
-  view.on_sim_event({"failed", 2, 12.0});
+  view.on_sim_event(failed_event(2, 12.0));
   EXPECT_EQ(find(view.snapshot(1.0), 2).lost_reasons, std::vector<std::string>{"sim_failed"});
   EXPECT_TRUE(find(view.snapshot(1.0), 2).failed_by_sim);
 }

@@ -47,7 +47,8 @@ Surface nearest_surface(const simworld::WorldSpec& w, const Eigen::Vector3d& p) 
 bool inside_obstacle(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
   if (p.z() <= w.ground_height_m) return true;
   for (const simworld::Cylinder& c : w.cylinders) {
-    if (std::hypot(p.x() - c.x, p.y() - c.y) <= c.radius && p.z() >= c.base_z && p.z() <= c.top_z()) {
+    if (std::hypot(p.x() - c.x, p.y() - c.y) <= c.radius && p.z() >= c.base_z &&
+        p.z() <= c.top_z()) {
       return true;
     }
   }
@@ -60,7 +61,7 @@ bool inside_obstacle(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
 // map's log-odds update, where neighbouring rays carve the edge free) does
 // not measure a surface seen edge-on.
 constexpr double kMinIncidenceCos = 0.5;  // at most 60 deg from the normal
-bool seen_in(const simworld::DepthFrame& f, const Eigen::Vector3d& q, double max_range, double tol,
+bool seen_in(const DepthImage& f, const Eigen::Vector3d& q, double max_range, double tol,
              const Eigen::Vector3d* normal = nullptr) {
   if (normal) {
     const Eigen::Vector3d to_camera = (f.camera_position - q).normalized();
@@ -75,23 +76,9 @@ bool seen_in(const simworld::DepthFrame& f, const Eigen::Vector3d& q, double max
   return d == 0 || d * 1e-3 >= c.z() - tol;
 }
 
-perception::DepthImage to_image(const simworld::DepthFrame& f) {
-  perception::DepthImage img;
-  img.stamp_s = f.stamp;
-  img.width = f.width;
-  img.height = f.height;
-  img.fx = f.fx;
-  img.fy = f.fy;
-  img.cx = f.cx;
-  img.cy = f.cy;
-  img.camera_position = f.camera_position;
-  img.camera_orientation = f.camera_orientation;
-  img.depth_mm = f.depth_mm;
-  return img;
-}
-
 TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
-  const simworld::WorldSpec world = simworld::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
+  const simworld::WorldSpec world =
+      simworld::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
   ASSERT_EQ(world.cylinders.size(), 110u);
   // A viewpoint in the middle of the forest, at least 1 m from every trunk.
   Eigen::Vector3d centre(30.0, 12.5, kAltitude);
@@ -100,7 +87,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     for (double y = 9.0; y <= 16.0; y += 0.5) {
       const Eigen::Vector3d p(x, y, kAltitude);
       double clear = 1e9;
-      for (const auto& c : world.cylinders) clear = std::min(clear, std::hypot(x - c.x, y - c.y) - c.radius);
+      for (const auto& c : world.cylinders)
+        clear = std::min(clear, std::hypot(x - c.x, y - c.y) - c.radius);
       if (clear > best_clearance) best_clearance = clear, centre = p;
     }
   }
@@ -108,21 +96,23 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
 
   simworld::SimulationParams sim_params;  // depth noise off by default
   ASSERT_FALSE(sim_params.camera.noise_enabled);
-  simworld::Simulation sim(sim_params, world,
-                           vehicle::VehicleParams::load_file(SWARM_SOURCE_DIR "/config/vehicles/hummingbird.yaml"),
-                           {simworld::Spawn{1, centre, 0.0}});
-  perception::LocalMapParams params;             // 10 x 10 x 4 m at 0.1 m
-  params.esdf.max_distance_m = 0.0;              // compare unsaturated distances
+  simworld::Simulation sim(
+      sim_params, world,
+      vehicle::VehicleParams::load_file(SWARM_SOURCE_DIR "/config/vehicles/hummingbird.yaml"),
+      {simworld::Spawn{1, centre, 0.0}});
+  perception::LocalMapParams params;  // 10 x 10 x 4 m at 0.1 m
+  params.esdf.max_distance_m = 0.0;   // compare unsaturated distances
   perception::LocalMap map(params, centre);
-  std::vector<simworld::DepthFrame> frames;
+  std::vector<DepthImage> frames;
   for (int k = 0; k < kHeadings; ++k) {
     simworld::UavState s = sim.truth(1);
     s.position = centre;
     s.velocity.setZero();
-    s.orientation = Eigen::AngleAxisd(2.0 * std::numbers::pi * k / kHeadings, Eigen::Vector3d::UnitZ());
+    s.orientation =
+        Eigen::AngleAxisd(2.0 * std::numbers::pi * k / kHeadings, Eigen::Vector3d::UnitZ());
     ASSERT_TRUE(sim.set_state(1, s));
     frames.push_back(sim.render_depth(1));
-    const perception::FrameUpdate u = map.integrate_frame(to_image(frames.back()));
+    const perception::FrameUpdate u = map.integrate_frame(frames.back());
     ASSERT_TRUE(u.ok) << u.error;
   }
 
@@ -140,7 +130,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     if ((p - centre).norm() > range || inside_obstacle(world, p)) continue;
     if (map.voxel_class(p) != perception::VoxelClass::kFree) continue;
     const Surface s = nearest_surface(world, p);
-    if (((s.point - lo).array() < margin.array()).any() || ((hi - s.point).array() < margin.array()).any()) {
+    if (((s.point - lo).array() < margin.array()).any() ||
+        ((hi - s.point).array() < margin.array()).any()) {
       continue;
     }
     bool p_seen = false, q_seen = false;
@@ -151,8 +142,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     }
     if (!p_seen || !q_seen) continue;
     const double error = std::abs(map.distance(p) - s.distance);
-    EXPECT_LE(error, 1.5 * res) << "at " << p.transpose() << ": analytic " << s.distance << ", esdf "
-                                << map.distance(p);
+    EXPECT_LE(error, 1.5 * res) << "at " << p.transpose() << ": analytic " << s.distance
+                                << ", esdf " << map.distance(p);
     max_error = std::max(max_error, error);
     sum_error += error;
     near += s.distance < 1.0 ? 1 : 0;
@@ -160,8 +151,9 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
   }
   ASSERT_EQ(accepted, 1000) << "too few observed free points";
   EXPECT_GE(near, 200) << "the sample must probe the field near surfaces";
-  std::printf("paper world: %d points (%d within 1 m of a surface), mean error %.4f m, max %.4f m\n",
-              accepted, near, sum_error / accepted, max_error);
+  std::printf(
+      "paper world: %d points (%d within 1 m of a surface), mean error %.4f m, max %.4f m\n",
+      accepted, near, sum_error / accepted, max_error);
 }
 
 }  // namespace

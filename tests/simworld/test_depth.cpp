@@ -29,7 +29,7 @@ double sdf_box(const Eigen::Vector3d& p, const Box& b) {
 }
 
 // Optical-axis depth of the first surface along the pixel's ray, or infinity.
-double traced_depth(const DepthFrame& f, int u, int v, const Sdf& sdf) {
+double traced_depth(const DepthImage& f, int u, int v, const Sdf& sdf) {
   const Eigen::Vector3d ray_optical((u - f.cx) / f.fx, (v - f.cy) / f.fy, 1.0);
   const Eigen::Vector3d dir = (f.camera_orientation * ray_optical).normalized();
   const double cos_axis = ray_optical.normalized().z();
@@ -49,7 +49,7 @@ struct Comparison {
   double worst_mm = 0.0;
 };
 
-Comparison compare(const DepthFrame& f, const CameraParams& cam, const Sdf& scene,
+Comparison compare(const DepthImage& f, const CameraParams& cam, const Sdf& scene,
                    const Sdf& object) {
   Comparison c;
   for (int v = 0; v < f.height; ++v) {
@@ -69,11 +69,11 @@ Comparison compare(const DepthFrame& f, const CameraParams& cam, const Sdf& scen
   return c;
 }
 
-DepthFrame render(const WorldSpec& world, const CameraParams& cam, const Eigen::Vector3d& position,
+DepthImage render(const WorldSpec& world, const CameraParams& cam, const Eigen::Vector3d& position,
                   const Eigen::Quaterniond& body, double pitch, std::vector<Sphere> spheres = {}) {
   DepthRenderer renderer(cam, world);
   SeededRandom noise(1);
-  DepthFrame f;
+  DepthImage f;
   renderer.render(position, body * DepthRenderer::optical_to_body(pitch), spheres, noise, f);
   return f;
 }
@@ -101,7 +101,7 @@ TEST(Depth, CylinderPixelsEqualTracedDistanceWithinOneMillimetre) {
       {{3.6, -0.6, 1.0}, Eigen::Quaterniond(Eigen::AngleAxisd(1.2, Eigen::Vector3d::UnitZ())), 0.0},
   };
   for (const Pose& pose : poses) {
-    const DepthFrame f = render(world, cam, pose.position, pose.body, pose.pitch);
+    const DepthImage f = render(world, cam, pose.position, pose.body, pose.pitch);
     ASSERT_EQ(f.width, 160);
     ASSERT_EQ(f.height, 120);
     EXPECT_DOUBLE_EQ(f.fx, 80.0);  // 90 deg HFOV over 160 px
@@ -123,7 +123,7 @@ TEST(Depth, BoxPixelsEqualTracedDistanceWithinOneMillimetre) {
                                 Eigen::AngleAxisd(-0.15, Eigen::Vector3d::UnitX()));
   for (const Eigen::Vector3d& position :
        {Eigen::Vector3d(0.0, 0.0, 1.0), Eigen::Vector3d(1.0, 1.5, 3.0)}) {
-    const DepthFrame f = render(world, cam, position, body, 0.3);
+    const DepthImage f = render(world, cam, position, body, 0.3);
     const Comparison c = compare(f, cam, scene, object);
     EXPECT_GT(c.on_object, 300);
     EXPECT_LE(c.worst_mm, 1.0);
@@ -137,7 +137,7 @@ TEST(Depth, OtherUavsAppearAsSpheres) {
   const Sphere uav{{2.0, 0.2, 1.4}, 0.3};
   const Sdf object = [&](const Eigen::Vector3d& p) { return (p - uav.center).norm() - uav.radius; };
   const Sdf scene = [&](const Eigen::Vector3d& p) { return std::min(object(p), p.z()); };
-  const DepthFrame f =
+  const DepthImage f =
       render(world, cam, {0.0, 0.0, 1.5}, Eigen::Quaterniond::Identity(), 0.0, {uav});
   const Comparison c = compare(f, cam, scene, object);
   EXPECT_GT(c.on_object, 200);
@@ -184,7 +184,7 @@ TEST(Depth, OutOfRangePixelsAreZero) {
   for (uint16_t d : wall_pixels(0.15, cam)) ASSERT_EQ(d, 0);  // nearer than 0.2 m
   for (uint16_t d : wall_pixels(9.9, cam)) ASSERT_EQ(d, 9900);
   // Looking up into an empty sky: the upper half has no return at all.
-  const DepthFrame sky =
+  const DepthImage sky =
       render(test::empty_world(), cam, {0.0, 0.0, 1.0}, Eigen::Quaterniond::Identity(), -0.3);
   for (int v = 0; v < sky.height / 2; ++v) {
     for (int u = 0; u < sky.width; ++u)
@@ -202,8 +202,7 @@ TEST(Depth, SimulationFramesBackProjectOntoSurfaces) {
   Simulation sim(params, world, {}, {{7, {0.0, 0.0, 1.5}, 0.1}, {8, {2.0, -0.8, 1.4}, 0.0}});
   ASSERT_TRUE(sim.set_state(7, test::hovering_at(sim.vehicle(), {0.0, 0.0, 1.5})));
   ASSERT_TRUE(sim.depth_due(7));
-  const DepthFrame f = sim.render_depth(7);
-  EXPECT_EQ(f.uav_id, 7);
+  const DepthImage f = sim.render_depth(7);
   EXPECT_FALSE(sim.depth_due(7));
   ObstacleMap obstacles(world, 1.0);
   int on_cylinder = 0;

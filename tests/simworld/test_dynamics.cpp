@@ -232,7 +232,7 @@ TEST(Dynamics, RunsAreDeterministicWithNoiseAndGusts) {
         const UavState m = sim.measured(id);
         trace.insert(trace.end(), m.position.data(), m.position.data() + 3);
         if (sim.depth_due(id)) {
-          const DepthFrame f = sim.render_depth(id);
+          const DepthImage f = sim.render_depth(id);
           for (std::size_t i = 0; i < f.depth_mm.size(); i += 97) trace.push_back(f.depth_mm[i]);
         }
       }

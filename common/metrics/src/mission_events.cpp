@@ -1,7 +1,10 @@
 #include "swarm/metrics/mission_events.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
+
+#include "swarm/common/sim_event.hpp"
 
 namespace swarm::metrics {
 
@@ -17,12 +20,31 @@ MissionEvents mission_events(const truthlog::TruthLog& truth) {
   std::map<uint16_t, double> last_landed;
   std::set<uint16_t> failed, crashed;
   for (const truthlog::EventRecord& e : truth.events) {
-    if (e.kind == "collision_obstacle") ++m.collisions_obstacle;
-    if (e.kind == "collision_uav") ++m.collisions_uav;
-    if (e.kind == "collision_ground") ++m.collisions_ground;
-    if (e.kind == "failed") failed.insert(e.uav_id);
-    if (e.kind == "crashed") crashed.insert(e.uav_id);
-    if (e.kind == "landed") last_landed[e.uav_id] = std::max(last_landed[e.uav_id], e.time);
+    const std::optional<SimEventKind> kind = sim_event_kind(e.kind);
+    if (!kind) continue;
+    switch (*kind) {
+      case SimEventKind::kCollisionObstacle:
+        ++m.collisions_obstacle;
+        break;
+      case SimEventKind::kCollisionUav:
+        ++m.collisions_uav;
+        break;
+      case SimEventKind::kCollisionGround:
+        ++m.collisions_ground;
+        break;
+      case SimEventKind::kFailed:
+        failed.insert(e.uav_id);
+        break;
+      case SimEventKind::kCrashed:
+        crashed.insert(e.uav_id);
+        break;
+      case SimEventKind::kLanded:
+        last_landed[e.uav_id] = std::max(last_landed[e.uav_id], e.time);
+        break;
+      case SimEventKind::kSpawned:
+      case SimEventKind::kSimEnd:
+        break;
+    }
   }
   m.failed_uavs = static_cast<int>(failed.size());
   m.crashed_uavs = static_cast<int>(crashed.size());

@@ -3,6 +3,9 @@
 #include <algorithm>
 
 #include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/command.hpp"
+#include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/sim_event.hpp"
 
 namespace swarm::monitor {
 namespace {
@@ -15,82 +18,6 @@ dds::SampleLimits limits(const MonitorParams& p) {
   dds::SampleLimits l;
   l.max_uav_id = static_cast<uint16_t>(p.max_uav_id);
   return l;
-}
-
-const char* command_name(swarm_msgs_CommandKind k) {
-  switch (k) {
-    case swarm_msgs_CMD_EXECUTE:
-      return "EXECUTE";
-    case swarm_msgs_CMD_ABORT:
-      return "ABORT";
-    case swarm_msgs_CMD_RETURN_HOME:
-      return "RETURN_HOME";
-    case swarm_msgs_CMD_LAND:
-      return "LAND";
-  }
-  return "UNKNOWN";
-}
-
-const char* shape_name(swarm_msgs_FormationShape s) {
-  switch (s) {
-    case swarm_msgs_SHAPE_POLYGON:
-      return "polygon";
-    case swarm_msgs_SHAPE_LINE:
-      return "line";
-    case swarm_msgs_SHAPE_WEDGE:
-      return "wedge";
-    case swarm_msgs_SHAPE_TETRAHEDRON:
-      return "tetrahedron";
-    case swarm_msgs_SHAPE_PRISM:
-      return "prism";
-    case swarm_msgs_SHAPE_CUSTOM:
-      return "custom";
-  }
-  return "unknown";
-}
-
-// The names the truth log uses (common/truthlog/README.md).
-const char* event_name(swarm_msgs_SimEventKind k) {
-  switch (k) {
-    case swarm_msgs_EVENT_COLLISION_OBSTACLE:
-      return "collision_obstacle";
-    case swarm_msgs_EVENT_COLLISION_UAV:
-      return "collision_uav";
-    case swarm_msgs_EVENT_COLLISION_GROUND:
-      return "collision_ground";
-    case swarm_msgs_EVENT_SPAWNED:
-      return "spawned";
-    case swarm_msgs_EVENT_LANDED:
-      return "landed";
-    case swarm_msgs_EVENT_FAILED:
-      return "failed";
-    case swarm_msgs_EVENT_CRASHED:
-      return "crashed";
-    case swarm_msgs_EVENT_SIM_END:
-      return "sim_end";
-  }
-  return "unknown";
-}
-
-MissionInput mission_input(const swarm_msgs_Mission& m) {
-  MissionInput in;
-  in.mission_id = m.mission_id;
-  in.central_uav_id = m.central_uav_id;
-  in.shape = shape_name(m.formation.shape);
-  in.scale_m = m.formation.scale;
-  in.cruise_speed_mps = m.cruise_speed;
-  in.flight_time_budget_s = m.flight_time_budget;
-  in.takeoff_duration_s = m.takeoff_duration;
-  for (uint32_t i = 0; i < m.waypoints._length; ++i) {
-    const swarm_msgs_Waypoint& w = m.waypoints._buffer[i];
-    in.waypoints.push_back(
-        {w.poi_id, dds::from_msg(w.position), w.planned_arrival, w.window_open, w.window_close});
-  }
-  for (uint32_t i = 0; i < m.formation.slots._length; ++i) {
-    const swarm_msgs_FormationSlot& s = m.formation.slots._buffer[i];
-    in.slots.push_back({s.uav_id, dds::from_msg(s.offset)});
-  }
-  return in;
 }
 
 bool install_listener(const dds::Participant& participant, ReaderStatusListener& listener) {
@@ -177,16 +104,17 @@ void MonitorNode::take_all() {
     view_.on_trajectory({t.uav_id, t.seq, t.start_time}, now);
   });
   mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
-    view_.on_mission(mission_input(m));
+    view_.on_mission(dds::from_msg(m));
   });
   command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
-    view_.on_command({c.mission_id, command_name(c.kind), c.issue_time, c.effective_time, c.seq});
+    view_.on_command(
+        {c.mission_id, dds::command_name(c.kind), c.issue_time, c.effective_time, c.seq});
   });
   clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
     view_.on_clock({c.tick, c.sim_time, c.lockstep});
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
-    view_.on_sim_event({event_name(e.kind), e.uav_id, e.stamp});
+    view_.on_sim_event(dds::from_msg(e));
   });
   std::vector<LivelinessInput> liveliness;
   std::vector<DeadlineMissInput> deadlines;

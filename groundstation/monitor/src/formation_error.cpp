@@ -7,13 +7,13 @@
 
 namespace swarm::monitor {
 
-FormationError formation_error(const std::vector<SlotInput>& slots,
+FormationError formation_error(const std::vector<MissionSlot>& slots,
                                const std::map<uint16_t, Eigen::Vector3d>& positions,
                                uint16_t central_id) {
   FormationError out;
-  std::vector<const SlotInput*> present;
-  const SlotInput* central_slot = nullptr;
-  for (const SlotInput& s : slots) {
+  std::vector<const MissionSlot*> present;
+  const MissionSlot* central_slot = nullptr;
+  for (const MissionSlot& s : slots) {
     if (positions.count(s.uav_id) == 0) continue;
     present.push_back(&s);
     if (s.uav_id == central_id) central_slot = &s;
@@ -36,7 +36,7 @@ FormationError formation_error(const std::vector<SlotInput>& slots,
   }
   if (central_slot != nullptr) {
     const Eigen::Vector3d& pc = positions.at(central_id);
-    for (const SlotInput* s : present) {
+    for (const MissionSlot* s : present) {
       if (s == central_slot) continue;
       const double d0 = (s->offset - central_slot->offset).norm();
       out.desired_distance_m[s->uav_id] = d0;

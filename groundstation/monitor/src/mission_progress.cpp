@@ -4,17 +4,17 @@
 
 namespace swarm::monitor {
 
-void MissionProgress::on_mission(const MissionInput& mission) {
+void MissionProgress::on_mission(const MissionPlan& mission) {
   pois_.clear();
   first_odometry_seen_ = false;
   any_arrival_seen_ = false;
   joined_late_ = false;
   have_mission_ = true;
-  takeoff_duration_s_ = mission.takeoff_duration_s;
+  takeoff_duration_s_ = mission.takeoff_duration;
   std::vector<metrics::PoiTarget> targets;
   // Home is the first and the last waypoint (idl/gs.idl); the POIs are between.
   for (std::size_t i = 1; i + 1 < mission.waypoints.size(); ++i) {
-    const WaypointInput& w = mission.waypoints[i];
+    const MissionWaypoint& w = mission.waypoints[i];
     PoiStatus p;
     p.poi_id = w.poi_id;
     p.window_open = w.window_open;

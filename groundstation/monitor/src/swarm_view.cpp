@@ -81,7 +81,7 @@ void SwarmView::on_trajectory(const TrajectoryInput& traj, double now_s) {
   u.trajectory_rate.record(now_s);
 }
 
-void SwarmView::on_mission(const MissionInput& mission) {
+void SwarmView::on_mission(const MissionPlan& mission) {
   if (mission_ && mission_->mission_id == mission.mission_id) return;  // a repeat
   mission_ = mission;
   progress_ = MissionProgress(params_.arrival_radius_m);
@@ -108,10 +108,10 @@ void SwarmView::on_clock(const ClockInput& clock) {
   if (!clock_ || clock.tick >= clock_->tick) clock_ = clock;
 }
 
-void SwarmView::on_sim_event(const SimEventInput& event) {
+void SwarmView::on_sim_event(const SimEvent& event) {
   if (event.uav_id == 0) return;
-  if (event.kind == "failed") uav(event.uav_id).failed_by_sim = true;
-  if (event.kind == "spawned") uav(event.uav_id).failed_by_sim = false;
+  if (event.kind == SimEventKind::kFailed) uav(event.uav_id).failed_by_sim = true;
+  if (event.kind == SimEventKind::kSpawned) uav(event.uav_id).failed_by_sim = false;
 }
 
 void SwarmView::on_liveliness(const LivelinessInput& change) {
@@ -135,7 +135,7 @@ void SwarmView::on_endpoint_gone(const std::string& guid) { endpoints_.erase(gui
 
 bool SwarmView::complete() const {
   if (!mission_) return false;
-  for (const SlotInput& s : mission_->slots) {
+  for (const MissionSlot& s : mission_->slots) {
     auto it = uavs_.find(s.uav_id);
     if (it == uavs_.end() || !it->second.heartbeat || !it->second.odometry) return false;
   }
@@ -147,7 +147,7 @@ UavSnapshot SwarmView::uav_snapshot(uint16_t id, const Uav& u, double now_s) con
   s.id = id;
   if (mission_) {
     s.in_mission = std::any_of(mission_->slots.begin(), mission_->slots.end(),
-                               [&](const SlotInput& slot) { return slot.uav_id == id; });
+                               [&](const MissionSlot& slot) { return slot.uav_id == id; });
   }
   s.heartbeat_rate_hz = u.heartbeat_rate.rate_hz(now_s);
   s.odometry_rate_hz = u.odometry_rate.rate_hz(now_s);
@@ -230,7 +230,7 @@ Snapshot SwarmView::snapshot(double now_s) const {
   std::set<uint16_t> ids;
   for (const auto& [id, u] : uavs_) ids.insert(id);
   if (mission_) {
-    for (const SlotInput& s : mission_->slots) ids.insert(s.uav_id);
+    for (const MissionSlot& s : mission_->slots) ids.insert(s.uav_id);
   }
   const Uav empty(params_.rate_window_s, start_s_);
   for (uint16_t id : ids) {
@@ -247,8 +247,8 @@ Snapshot SwarmView::snapshot(double now_s) const {
   if (mission_) {
     sw.mission_id = mission_->mission_id;
     sw.mission_central_id = mission_->central_uav_id;
-    sw.formation_shape = mission_->shape;
-    sw.formation_scale_m = mission_->scale_m;
+    sw.formation_shape = formation_shape_name(mission_->shape);
+    sw.formation_scale_m = mission_->scale;
     std::map<uint16_t, Eigen::Vector3d> positions;
     for (const UavSnapshot& u : snap.uavs) {
       if (u.status == UavStatus::kLive && u.position && u.odometry_age_s &&

@@ -240,7 +240,7 @@ bool DepthRenderer::project(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi
 
 void DepthRenderer::render(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
                            std::span<const Sphere> spheres, SeededRandom& noise,
-                           DepthFrame& frame) {
+                           DepthImage& frame) {
   origin_ = position;
   rotation_ = orientation.normalized().toRotationMatrix();
   const int width = camera_.width_px;

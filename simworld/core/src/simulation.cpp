@@ -38,26 +38,6 @@ std::string format_detail(const char* label, double value, const char* unit) {
 
 }  // namespace
 
-const char* kind_name(SimEvent::Kind kind) {
-  switch (kind) {
-    case SimEvent::Kind::kCollisionObstacle:
-      return "collision_obstacle";
-    case SimEvent::Kind::kCollisionUav:
-      return "collision_uav";
-    case SimEvent::Kind::kCollisionGround:
-      return "collision_ground";
-    case SimEvent::Kind::kSpawned:
-      return "spawned";
-    case SimEvent::Kind::kLanded:
-      return "landed";
-    case SimEvent::Kind::kFailed:
-      return "failed";
-    case SimEvent::Kind::kCrashed:
-      return "crashed";
-  }
-  return "unknown";
-}
-
 Simulation::Simulation(SimulationParams params, WorldSpec world, VehicleParams vehicle,
                        std::vector<Spawn> spawns)
     : params_((params.validate(), std::move(params))),
@@ -368,7 +348,7 @@ bool Simulation::depth_due(uint16_t uav_id) const {
   return time_ + kScheduleTolerance_s >= uav(uav_id).next_depth_time;
 }
 
-DepthFrame Simulation::render_depth(uint16_t uav_id) {
+DepthImage Simulation::render_depth(uint16_t uav_id) {
   Uav& u = uav(uav_id);
   std::vector<Sphere> others;
   for (const Uav& other : uavs_) {
@@ -378,9 +358,8 @@ DepthFrame Simulation::render_depth(uint16_t uav_id) {
   const Eigen::Vector3d camera_position = u.flight.position + q * params_.camera.offset_body_m;
   const Eigen::Quaterniond camera_orientation =
       q * DepthRenderer::optical_to_body(params_.camera.pitch_rad);
-  DepthFrame frame;
-  frame.uav_id = u.id;
-  frame.stamp = time_;
+  DepthImage frame;
+  frame.stamp_s = time_;
   renderer_.render(camera_position, camera_orientation, others, u.depth_noise, frame);
   const double period = 1.0 / params_.camera.rate_hz;
   while (u.next_depth_time <= time_ + kScheduleTolerance_s) u.next_depth_time += period;

@@ -19,7 +19,7 @@ truthlog::StateRecord to_state_record(uint16_t uav_id, const UavState& s) {
 truthlog::EventRecord to_event_record(const SimEvent& e) {
   truthlog::EventRecord r;
   r.time = e.time;
-  r.kind = kind_name(e.kind);
+  r.kind = event_name(e.kind);
   r.uav_id = e.uav_id;
   r.other_uav_id = e.kind == SimEvent::Kind::kCollisionUav ? e.other_uav_id : -1;
   r.obstacle_index = e.obstacle_index;

@@ -23,7 +23,7 @@ void BM_DepthFramePaperWorld(benchmark::State& state) {
   const WorldSpec world = WorldSpec::load_file(kPaperWorld);
   DepthRenderer renderer(CameraParams{}, world);
   SeededRandom noise(1);
-  DepthFrame frame;
+  DepthImage frame;
   const Pose& pose = kPoses[state.range(0)];
   const Eigen::Quaterniond orientation =
       Eigen::Quaterniond(Eigen::AngleAxisd(pose.yaw, Eigen::Vector3d::UnitZ())) *
@@ -45,7 +45,7 @@ void BM_DepthFramePaperWorldNoisy(benchmark::State& state) {
   camera.noise_enabled = true;
   DepthRenderer renderer(camera, world);
   SeededRandom noise(1);
-  DepthFrame frame;
+  DepthImage frame;
   const Eigen::Quaterniond orientation = DepthRenderer::optical_to_body(0.0);
   for (auto _ : state) {
     renderer.render(kPoses[1].position, orientation, {}, noise, frame);

@@ -30,7 +30,7 @@ struct FormationError {
 
 // `positions`: current position of each live UAV. `central_id`: the central
 // UAV whose slot is the reference for the per-UAV deviation.
-FormationError formation_error(const std::vector<SlotInput>& slots,
+FormationError formation_error(const std::vector<MissionSlot>& slots,
                                const std::map<uint16_t, Eigen::Vector3d>& positions,
                                uint16_t central_id);
 

@@ -2,7 +2,8 @@
 // and statuses it observed, without any DDS type, so that the aggregation is
 // tested on synthetic data. Times named *_s without "stamp" are the
 // monitor's own monotonic clock (s since it started); stamps are the
-// senders' (simulation or mission) time.
+// senders' (simulation or mission) time. The mission is handed over as the
+// swarm::MissionPlan every process keeps (swarm/common/mission.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -10,6 +11,9 @@
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "swarm/common/mission.hpp"
+#include "swarm/common/sim_event.hpp"
 
 namespace swarm::monitor {
 
@@ -39,31 +43,6 @@ struct TrajectoryInput {
   double start_time = 0.0;  // s
 };
 
-struct WaypointInput {
-  uint32_t poi_id = 0;  // 0 = home
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();
-  double planned_arrival = 0.0;  // s, mission time
-  double window_open = 0.0;      // s
-  double window_close = 0.0;     // s
-};
-
-struct SlotInput {
-  uint16_t uav_id = 0;
-  Eigen::Vector3d offset = Eigen::Vector3d::Zero();  // m, formation frame
-};
-
-struct MissionInput {
-  uint32_t mission_id = 0;
-  uint16_t central_uav_id = 0;
-  std::string shape;  // "polygon", ...
-  double scale_m = 0.0;
-  double cruise_speed_mps = 0.0;
-  double flight_time_budget_s = 0.0;
-  double takeoff_duration_s = 0.0;
-  std::vector<WaypointInput> waypoints;  // home first and last
-  std::vector<SlotInput> slots;
-};
-
 struct CommandInput {
   uint32_t mission_id = 0;
   std::string kind;             // "EXECUTE", "ABORT", "RETURN_HOME", "LAND"
@@ -76,12 +55,6 @@ struct ClockInput {
   uint64_t tick = 0;
   double sim_time = 0.0;  // s
   bool lockstep = false;
-};
-
-struct SimEventInput {
-  std::string kind;  // "failed", "collision_uav", ...
-  uint16_t uav_id = 0;
-  double stamp = 0.0;  // s
 };
 
 // A change of a heartbeat writer's liveliness seen by the monitor's reader.

@@ -38,7 +38,7 @@ class MissionProgress {
   explicit MissionProgress(double arrival_radius_m) : arrival_radius_m_(arrival_radius_m) {}
 
   // A new mission replaces the route and forgets every arrival.
-  void on_mission(const MissionInput& mission);
+  void on_mission(const MissionPlan& mission);
   void on_execute(double effective_time) { execute_time_ = effective_time; }
   // Odometry of the UAV currently acting as central.
   void on_central_odometry(double stamp, const Eigen::Vector3d& position);

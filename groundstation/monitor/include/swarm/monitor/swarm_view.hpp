@@ -32,10 +32,10 @@ class SwarmView {
   void on_heartbeat(const HeartbeatInput& hb, double now_s);
   void on_odometry(const OdometryInput& odom, double now_s);
   void on_trajectory(const TrajectoryInput& traj, double now_s);
-  void on_mission(const MissionInput& mission);
+  void on_mission(const MissionPlan& mission);
   void on_command(const CommandInput& command);
   void on_clock(const ClockInput& clock);
-  void on_sim_event(const SimEventInput& event);
+  void on_sim_event(const SimEvent& event);
   void on_liveliness(const LivelinessInput& change);
   void on_deadline_missed(const DeadlineMissInput& miss, double now_s);
   void on_participant(const ParticipantInput& participant);
@@ -78,7 +78,7 @@ class SwarmView {
   uint32_t domain_id_;
   double start_s_;
   std::map<uint16_t, Uav> uavs_;
-  std::optional<MissionInput> mission_;
+  std::optional<MissionPlan> mission_;
   std::optional<CommandInput> last_command_;
   std::optional<ClockInput> clock_;
   MissionProgress progress_;

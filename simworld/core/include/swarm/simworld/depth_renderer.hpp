@@ -35,7 +35,7 @@ class DepthRenderer {
   // optical->world rotation `orientation`; `noise` is drawn from only when
   // the camera's noise is enabled. Leaves uav_id and stamp untouched.
   void render(const Eigen::Vector3d& position, const Eigen::Quaterniond& orientation,
-              std::span<const Sphere> spheres, SeededRandom& noise, DepthFrame& frame);
+              std::span<const Sphere> spheres, SeededRandom& noise, DepthImage& frame);
 
   const CameraParams& camera() const { return camera_; }
 

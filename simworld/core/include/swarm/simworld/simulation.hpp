@@ -75,7 +75,7 @@ class Simulation {
   bool depth_due(uint16_t uav_id) const;
   // Renders the UAV's camera now and schedules the next frame one camera
   // period later. Throws std::out_of_range for an unknown id.
-  DepthFrame render_depth(uint16_t uav_id);
+  DepthImage render_depth(uint16_t uav_id);
 
   // Scenario/test hook: replaces position, velocity, orientation, angular
   // velocity, rotor speeds and the landed/crashed/failsafe flags. False for
