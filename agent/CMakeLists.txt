@@ -1,6 +1,5 @@
 add_subdirectory(core)
 add_subdirectory(mission)
-add_subdirectory(membership)
 add_subdirectory(flight)
 add_subdirectory(perception)
 add_subdirectory(planner)

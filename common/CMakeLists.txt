@@ -32,3 +32,6 @@ add_subdirectory(vehicle)
 add_subdirectory(exploredmap)
 add_subdirectory(bspline)
 add_subdirectory(metrics)
+# Swarm membership: failure detection and central election, shared by the
+# agents and the ground station.
+add_subdirectory(membership)

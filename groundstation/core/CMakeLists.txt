@@ -1,5 +1,6 @@
 # groundstation_core: mission planning without DDS (POI input, fleet
-# database, swarm selection, cost tables, PC-TSP-TW solver on CBC).
+# database, swarm selection, cost tables, PC-TSP-TW solver on CBC) and the
+# tracker of a mission in flight (POI arrivals, member failures).
 add_library(groundstation_core STATIC
   src/benchmark_io.cpp
   src/clustering.cpp
@@ -10,6 +11,7 @@ add_library(groundstation_core STATIC
   src/heuristic.cpp
   src/hierarchical_planner.cpp
   src/milp_solver.cpp
+  src/mission_tracker.cpp
   src/planner.cpp
   src/planning_problem.cpp
   src/poi_csv.cpp
@@ -23,6 +25,6 @@ add_library(groundstation_core STATIC
 )
 target_include_directories(groundstation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(groundstation_core
-  PUBLIC swarm_common Eigen3::Eigen spdlog::spdlog
+  PUBLIC swarm_common swarm_membership swarm_metrics Eigen3::Eigen spdlog::spdlog
   PRIVATE PkgConfig::CBC SQLite::SQLite3)
 swarm_target_settings(groundstation_core)

@@ -8,11 +8,90 @@
 #include <sstream>
 
 #include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/sim_event.hpp"
 
 namespace swarm::groundstation {
 namespace {
 
 constexpr std::chrono::milliseconds kMaxWaitSlice{100};
+
+// The shape's index in idl/gs.idl FormationShape (MissionPlan::shape).
+int shape_index(agent::FormationShape s) {
+  switch (s) {
+    case agent::FormationShape::kPolygon:
+      return swarm_msgs_SHAPE_POLYGON;
+    case agent::FormationShape::kLine:
+      return swarm_msgs_SHAPE_LINE;
+    case agent::FormationShape::kWedge:
+      return swarm_msgs_SHAPE_WEDGE;
+    case agent::FormationShape::kTetrahedron:
+      return swarm_msgs_SHAPE_TETRAHEDRON;
+    case agent::FormationShape::kPrism:
+      return swarm_msgs_SHAPE_PRISM;
+    case agent::FormationShape::kCustom:
+      return swarm_msgs_SHAPE_CUSTOM;
+  }
+  return swarm_msgs_SHAPE_CUSTOM;
+}
+
+// The gs/mission content: home, the route, home again, with planned
+// arrivals (the planner's, or straight legs at cruise speed from the start
+// of the central reference; the agents' global reference re-times them
+// within the windows), which are also written back into `route`; the
+// formation's slots (slot 0, the geometric centre, is the central UAV's; the
+// others take the remaining slots in id order).
+MissionPlan mission_plan(const MissionConfig& mission, const Scenario& scenario,
+                         const std::vector<uint16_t>& ids, std::vector<RouteWaypoint>& route) {
+  MissionPlan plan;
+  const Eigen::Vector3d home = scenario.home();
+  std::vector<MissionWaypoint>& waypoints = plan.waypoints;
+  auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open,
+                 double close) {
+    MissionWaypoint w;
+    w.poi_id = poi;
+    w.position = p;
+    w.window_open = open;
+    w.window_close = close;
+    w.service_time = service;
+    waypoints.push_back(w);
+  };
+  constexpr double kOpenEnded = 1.0e6;  // s, "no window" (SampleLimits::max_time_s)
+  add(0, home, 0.0, 0.0, kOpenEnded);
+  double t = mission.takeoff_duration_s;
+  Eigen::Vector3d prev = home + Eigen::Vector3d(0, 0, mission.cruise_altitude_m);
+  for (RouteWaypoint& w : route) {
+    t += (w.position - prev).norm() / mission.cruise_speed_mps;
+    add(w.poi_id, w.position, w.service_time_s, w.window_open_s, w.window_close_s);
+    waypoints.back().planned_arrival =
+        w.planned_arrival_s > 0 ? w.planned_arrival_s : std::max(t, w.window_open_s);
+    w.planned_arrival_s = waypoints.back().planned_arrival;
+    t = waypoints.back().planned_arrival + w.service_time_s;
+    prev = w.position;
+  }
+  add(0, home, 0.0, 0.0, kOpenEnded);
+  waypoints.back().planned_arrival =
+      t + (home + Eigen::Vector3d(0, 0, mission.cruise_altitude_m) - prev).norm() /
+              mission.cruise_speed_mps;
+
+  const uint16_t central = scenario.swarm().central_id;
+  const std::map<uint16_t, Eigen::Vector3d> slots =
+      agent::assign_formation_slots(ids, central, agent::formation_offsets(mission.formation));
+  plan.slots.push_back({central, slots.at(central)});
+  for (const auto& [id, offset] : slots) {
+    if (id != central) plan.slots.push_back({id, offset});
+  }
+  plan.mission_id = mission.mission_id;
+  plan.start_time = 0.0;
+  plan.shape = shape_index(mission.formation.shape);
+  plan.scale = mission.formation.edge_length_m;
+  plan.central_uav_id = central;
+  plan.cruise_speed = mission.cruise_speed_mps;
+  plan.flight_time_budget = mission.flight_time_budget_s;
+  plan.takeoff_duration = mission.takeoff_duration_s;
+  plan.cruise_altitude = mission.cruise_altitude_m;
+  return plan;
+}
 
 }  // namespace
 
@@ -52,6 +131,10 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       odometry_reader_(participant_, odometry_topic_, dds::swarm_limits(scenario.swarm().count)),
       wake_(participant_),
       waitset_(participant_),
+      route_(make_route(mission_, scenario_.home())),
+      plan_(mission_plan(mission_, scenario_, ids_, route_)),
+      sample_(dds::to_msg(plan_, sample_storage_)),
+      tracker_(plan_, MissionTrackerParams{params_.arrival_radius_m, params_.membership}),
       wall_origin_(std::chrono::steady_clock::now()) {
   for (uint16_t id : ids_) agents_[id] = AgentStatus{};
   waitset_.attach(heartbeat_reader_);
@@ -60,91 +143,10 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
   waitset_.attach(odometry_reader_);
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
-  build_mission_sample();
 }
 
 double DispatchNode::wall_now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
-}
-
-swarm_msgs_FormationShape shape_msg(agent::FormationShape s) {
-  switch (s) {
-    case agent::FormationShape::kPolygon:
-      return swarm_msgs_SHAPE_POLYGON;
-    case agent::FormationShape::kLine:
-      return swarm_msgs_SHAPE_LINE;
-    case agent::FormationShape::kWedge:
-      return swarm_msgs_SHAPE_WEDGE;
-    case agent::FormationShape::kTetrahedron:
-      return swarm_msgs_SHAPE_TETRAHEDRON;
-    case agent::FormationShape::kPrism:
-      return swarm_msgs_SHAPE_PRISM;
-    case agent::FormationShape::kCustom:
-      return swarm_msgs_SHAPE_CUSTOM;
-  }
-  return swarm_msgs_SHAPE_CUSTOM;
-}
-
-void DispatchNode::build_mission_sample() {
-  const Eigen::Vector3d home = scenario_.home();
-  auto add = [&](uint32_t poi, const Eigen::Vector3d& p, double service, double open,
-                 double close) {
-    swarm_msgs_Waypoint w{};
-    w.poi_id = poi;
-    w.position = dds::to_msg(p);
-    w.window_open = open;
-    w.window_close = close;
-    w.service_time = service;
-    waypoints_.push_back(w);
-  };
-  constexpr double kOpenEnded = 1.0e6;  // s, "no window" (SampleLimits::max_time_s)
-  add(0, home, 0.0, 0.0, kOpenEnded);
-  // Planned arrivals: the planner's, or straight legs at cruise speed from
-  // the start of the central reference; the agents' global reference
-  // re-times them within the windows.
-  double t = mission_.takeoff_duration_s;
-  Eigen::Vector3d prev = home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m);
-  for (const RouteWaypoint& w : make_route(mission_, home)) {
-    progress_.push_back({w, -1.0});
-    t += (w.position - prev).norm() / mission_.cruise_speed_mps;
-    add(w.poi_id, w.position, w.service_time_s, w.window_open_s, w.window_close_s);
-    waypoints_.back().planned_arrival =
-        w.planned_arrival_s > 0 ? w.planned_arrival_s : std::max(t, w.window_open_s);
-    t = waypoints_.back().planned_arrival + w.service_time_s;
-    prev = w.position;
-  }
-  add(0, home, 0.0, 0.0, kOpenEnded);
-  waypoints_.back().planned_arrival =
-      t + (home + Eigen::Vector3d(0, 0, mission_.cruise_altitude_m) - prev).norm() /
-              mission_.cruise_speed_mps;
-  route_end_planned_s_ = waypoints_.back().planned_arrival;
-  for (std::size_t i = 0; i < progress_.size(); ++i) {
-    progress_[i].waypoint.planned_arrival_s = waypoints_[i + 1].planned_arrival;
-  }
-  arrivals_ = metrics::PoiArrivals(poi_targets(/*judge_windows=*/true));
-
-  // Slot 0 (the geometric centre) is the central UAV; the others take the
-  // remaining slots in id order.
-  const uint16_t central = scenario_.swarm().central_id;
-  const std::map<uint16_t, Eigen::Vector3d> slots =
-      agent::assign_formation_slots(ids_, central, agent::formation_offsets(mission_.formation));
-  slots_.push_back({central, dds::to_msg(slots.at(central))});
-  for (const auto& [id, offset] : slots) {
-    if (id != central) slots_.push_back({id, dds::to_msg(offset)});
-  }
-  sample_.mission_id = mission_.mission_id;
-  sample_.start_time = 0.0;
-  sample_.waypoints = {static_cast<uint32_t>(waypoints_.size()),
-                       static_cast<uint32_t>(waypoints_.size()), waypoints_.data(), false};
-  sample_.formation.shape = shape_msg(mission_.formation.shape);
-  sample_.formation.scale = mission_.formation.edge_length_m;
-  sample_.formation.slots = {static_cast<uint32_t>(slots_.size()),
-                             static_cast<uint32_t>(slots_.size()), slots_.data(), false};
-  sample_.central_uav_id = central;
-  sample_.cruise_speed = mission_.cruise_speed_mps;
-  sample_.flight_time_budget = mission_.flight_time_budget_s;
-  sample_.takeoff_duration = mission_.takeoff_duration_s;
-  sample_.cruise_altitude = mission_.cruise_altitude_m;
 }
 
 void DispatchNode::take_inputs() {
@@ -154,16 +156,6 @@ void DispatchNode::take_inputs() {
     if (a.state != hb.state) {
       spdlog::info("groundstation: agent {} is {}", hb.uav_id, dds::agent_state_name(hb.state));
     }
-    // A failed agent that takes off again in this mission was readmitted
-    // by simworld (docs/resilience.md, "Rejoin"): it counts again, and the
-    // mission is done only once it has landed too. TAKEOFF is the first
-    // state a readmitted agent reports; a continued agent's stale heartbeat
-    // still says what it flew before it was dropped.
-    if (a.failed && hb.mission_id == mission_.mission_id && hb.state == swarm_msgs_AGENT_TAKEOFF) {
-      a.failed = false;
-      spdlog::warn("groundstation: t={:.2f} s agent {} rejoined the mission (readmitted)",
-                   sim_time_, hb.uav_id);
-    }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
     if (hb.is_central && !a.is_central && execute_sim_time_ >= 0) {
@@ -171,37 +163,31 @@ void DispatchNode::take_inputs() {
                    hb.uav_id);
     }
     a.is_central = hb.is_central;
-    a.last_heartbeat_wall = wall;
+    tracker_.on_heartbeat(hb.uav_id, wall);
   });
   clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
     sim_time_ = std::max(sim_time_, c.sim_time);
     have_clock_ = true;
+    std::vector<uint16_t> live;
+    for (uint32_t i = 0; i < c.live._length; ++i) live.push_back(c.live._buffer[i].uav_id);
+    log_membership(tracker_.on_clock(c.lockstep, live));
   });
-  events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
+  events_reader_.take([&](const swarm_msgs_SimEvent& msg, const dds_sample_info_t&) {
+    const SimEvent e = dds::from_msg(msg);
     std::ostringstream line;
-    constexpr const char* kKinds[] = {"collision_obstacle",
-                                      "collision_uav",
-                                      "collision_ground",
-                                      "spawned",
-                                      "landed",
-                                      "failed",
-                                      "crashed",
-                                      "sim_end"};
-    static_assert(swarm_msgs_EVENT_SIM_END == 7, "keep event names in step with sim.idl");
-    line << "t=" << e.stamp << " s " << kKinds[static_cast<int>(e.kind)] << " uav=" << e.uav_id
+    line << "t=" << e.time << " s " << event_name(e.kind) << " uav=" << e.uav_id
          << " other=" << e.other_uav_id << " obstacle=" << e.obstacle_index << " " << e.detail;
     event_lines_.push_back(line.str());
     switch (e.kind) {
-      case swarm_msgs_EVENT_SIM_END:
+      case SimEventKind::kSimEnd:
         sim_ended_ = true;
         break;
-      case swarm_msgs_EVENT_FAILED:
-        if (agents_.count(e.uav_id)) agents_[e.uav_id].failed = true;
+      case SimEventKind::kFailed:
         spdlog::warn("groundstation: simworld declared agent {} failed: {}", e.uav_id, e.detail);
         break;
-      case swarm_msgs_EVENT_COLLISION_OBSTACLE:
-      case swarm_msgs_EVENT_COLLISION_UAV:
-      case swarm_msgs_EVENT_COLLISION_GROUND:
+      case SimEventKind::kCollisionObstacle:
+      case SimEventKind::kCollisionUav:
+      case SimEventKind::kCollisionGround:
         ++collisions_;
         spdlog::warn("groundstation: collision reported: {}", line.str());
         break;
@@ -209,82 +195,51 @@ void DispatchNode::take_inputs() {
         break;
     }
   });
-  const uint16_t central = current_central();
   odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
-    // The central UAV's arrival is the swarm's; every POI is judged on its
-    // own (a POI missed costs its prize only).
-    if (o.uav_id != central || !following()) return;
-    // A central elected after a loss keeps its own slot (docs/resilience.md):
-    // it passes a POI at its slot offset from the formation's reference.
-    const double radius = params_.arrival_radius_m + slot_offset_norm(central);
-    // Restarted mid-route, the ground station does not know mission time
-    // zero: arrivals are kept in simulated time.
-    const double t = recovered_ ? o.stamp : o.stamp - execute_sim_time_;
-    for (const std::size_t i : arrivals_.observe(dds::from_msg(o.position), radius, t)) {
-      PoiProgress& p = progress_[i];
-      if (recovered_) {
-        p.arrival_sim_s = t;
+    for (const std::size_t i : tracker_.on_odometry(o.uav_id, o.stamp, dds::from_msg(o.position))) {
+      const RouteWaypoint& w = route_[i];
+      const TrackedPoi& p = tracker_.pois()[i];
+      if (tracker_.restarted()) {
         spdlog::info(
             "groundstation: POI {} {} reached at t={:.1f} s (simulated; mission time unknown "
             "after the restart)",
-            p.waypoint.poi_id, p.waypoint.name, t);
+            w.poi_id, w.name, p.arrival_sim_s);
         continue;
       }
-      p.arrival_s = t;
       spdlog::info(
           "groundstation: POI {} {} reached at t={:.1f} s (mission time; window {:.0f}..{:.0f} "
           "s){}",
-          p.waypoint.poi_id, p.waypoint.name, p.arrival_s, p.waypoint.window_open_s,
-          p.waypoint.window_close_s, p.in_window() ? "" : " OUTSIDE ITS WINDOW");
+          w.poi_id, w.name, p.arrival_s, w.window_open_s, w.window_close_s,
+          p.in_window() ? "" : " OUTSIDE ITS WINDOW");
     }
   });
-  for (auto& [id, a] : agents_) {
-    // Restarted mid-mission: an agent not heard since is gone (simworld's
-    // earlier events are not replayed to a late joiner).
-    if (recovered_ && !a.failed && a.last_heartbeat_wall < 0 &&
-        wall - recovered_wall_ > params_.heartbeat_timeout_s) {
-      a.failed = true;
-      spdlog::warn("groundstation: agent {} not heard since the restart; counted as lost", id);
+  log_membership(tracker_.update(wall));
+}
+
+void DispatchNode::log_membership(const std::vector<MembershipChange>& changes) const {
+  for (const MembershipChange& c : changes) {
+    switch (c.kind) {
+      case MembershipChange::Kind::kLost:
+        spdlog::warn("groundstation: t={:.2f} s agent {} lost ({})", sim_time_, c.id,
+                     to_string(c.reason));
+        break;
+      case MembershipChange::Kind::kRejoined:
+        spdlog::warn("groundstation: t={:.2f} s agent {} rejoined the mission (readmitted)",
+                     sim_time_, c.id);
+        break;
+      case MembershipChange::Kind::kCentralChanged:
+        spdlog::warn("groundstation: t={:.2f} s central UAV is now {} (was {})", sim_time_, c.id,
+                     c.previous);
+        break;
+      case MembershipChange::Kind::kInFormation:
+        break;
     }
-    if (!a.failed && a.last_heartbeat_wall >= 0 &&
-        wall - a.last_heartbeat_wall > params_.heartbeat_timeout_s) {
-      a.failed = true;
-      spdlog::warn("groundstation: agent {} lost (no heartbeat for {} s)", id,
-                   params_.heartbeat_timeout_s);
-    }
   }
-}
-
-std::vector<metrics::PoiTarget> DispatchNode::poi_targets(bool judge_windows) const {
-  constexpr double kAlways = std::numeric_limits<double>::infinity();
-  std::vector<metrics::PoiTarget> out;
-  for (const PoiProgress& p : progress_) {
-    const RouteWaypoint& w = p.waypoint;
-    out.push_back({w.position, judge_windows ? w.window_open_s : -kAlways,
-                   judge_windows ? w.window_close_s : kAlways});
-  }
-  return out;
-}
-
-uint16_t DispatchNode::current_central() const {
-  // The live agent that reports the role (the agents elect a new one when
-  // the central is lost); the mission's central until anyone does.
-  for (const auto& [id, a] : agents_) {
-    if (a.is_central && !a.failed) return id;
-  }
-  return scenario_.swarm().central_id;
-}
-
-double DispatchNode::slot_offset_norm(uint16_t id) const {
-  for (const swarm_msgs_FormationSlot& s : slots_) {
-    if (s.uav_id == id) return dds::from_msg(s.offset).norm();
-  }
-  return 0.0;
 }
 
 bool DispatchNode::mission_in_progress() const {
   for (const auto& [id, a] : agents_) {
-    if (a.failed || a.mission_id != mission_.mission_id) continue;
+    if (tracker_.is_lost(id) || a.mission_id != mission_.mission_id) continue;
     switch (a.state) {
       case swarm_msgs_AGENT_TAKEOFF:
       case swarm_msgs_AGENT_EXECUTING:
@@ -302,7 +257,7 @@ bool DispatchNode::mission_in_progress() const {
 
 bool DispatchNode::all_have_mission() const {
   for (const auto& [id, a] : agents_) {
-    if (a.failed) continue;
+    if (tracker_.is_lost(id)) continue;
     if (a.mission_id != mission_.mission_id || a.state != swarm_msgs_AGENT_MISSION_RECEIVED)
       return false;
   }
@@ -312,7 +267,7 @@ bool DispatchNode::all_have_mission() const {
 bool DispatchNode::all_done() const {
   bool any_alive = false;
   for (const auto& [id, a] : agents_) {
-    if (a.failed) continue;
+    if (tracker_.is_lost(id)) continue;
     any_alive = true;
     if (a.state != swarm_msgs_AGENT_LANDED) return false;
   }
@@ -330,12 +285,17 @@ void DispatchNode::send_command(swarm_msgs_CommandKind kind) {
   if (const dds_return_t rc = command_writer_.write(c); rc < 0) {
     spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
   }
-  if (kind == swarm_msgs_CMD_EXECUTE) execute_sim_time_ = c.effective_time;
+  if (kind == swarm_msgs_CMD_EXECUTE) {
+    execute_sim_time_ = c.effective_time;
+    tracker_.on_execute(execute_sim_time_);
+  }
 }
 
 double DispatchNode::prize_collected() const {
   double prize = 0.0;
-  for (const PoiProgress& p : progress_) prize += p.in_window() ? p.waypoint.prize : 0.0;
+  for (std::size_t i = 0; i < route_.size(); ++i) {
+    prize += tracker_.pois()[i].in_window() ? route_[i].prize : 0.0;
+  }
   return prize;
 }
 
@@ -343,18 +303,18 @@ void DispatchNode::print_progress() {
   std::ostringstream s;
   for (const auto& [id, a] : agents_) {
     s << " " << id << (a.is_central ? "*" : "") << ":"
-      << (a.failed ? "LOST" : dds::agent_state_name(a.state));
+      << (tracker_.is_lost(id) ? "LOST" : dds::agent_state_name(a.state));
   }
   const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
   spdlog::info(
       "groundstation: t={:.1f} s, POIs {}/{}, prize {}, ETA home {:.0f} s, collisions {}, agents{}",
-      sim_time_, arrivals_.reached_count(), progress_.size(), prize_collected(),
-      std::max(0.0, route_end_planned_s_ - mission_time), collisions_, s.str());
+      sim_time_, tracker_.reached_count(), route_.size(), prize_collected(),
+      std::max(0.0, plan_.waypoints.back().planned_arrival - mission_time), collisions_, s.str());
 }
 
 MissionOutcome DispatchNode::run(const std::string& report_path) {
   spdlog::info("groundstation: publishing mission {} ({} waypoints incl. home) to {} agents",
-               mission_.mission_id, waypoints_.size(), ids_.size());
+               mission_.mission_id, plan_.waypoints.size(), ids_.size());
   if (const dds_return_t rc = mission_writer_.write(sample_); rc < 0) {
     throw dds::DdsError("publish gs/mission", rc);
   }
@@ -365,9 +325,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
     if (!following() && mission_in_progress()) {
-      recovered_ = true;
-      recovered_wall_ = wall_now();
-      arrivals_ = metrics::PoiArrivals(poi_targets(/*judge_windows=*/false));
+      tracker_.on_restart(wall_now());
       spdlog::warn(
           "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
           "mission, following it without sending EXECUTE again",
@@ -428,7 +386,7 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "- outcome: " << to_string(outcome) << "\n";
   out << "- simulated time at the end: " << sim_time_ << " s\n";
   out << "- collisions reported by simworld: " << collisions_ << "\n";
-  if (recovered_) {
+  if (tracker_.restarted()) {
     out << "- the ground station was restarted during the mission: POIs before the restart "
            "are not known, later arrivals are in simulated time (window not judged)\n";
   }
@@ -436,16 +394,18 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "| UAV | role | final state |\n|---|---|---|\n";
   for (const auto& [id, a] : agents_) {
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
-        << (a.failed ? "LOST" : dds::agent_state_name(a.state)) << " |\n";
+        << (tracker_.is_lost(id) ? "LOST" : dds::agent_state_name(a.state)) << " |\n";
   }
   out << "\n## POIs (mission time, s; arrival of the central UAV within "
       << params_.arrival_radius_m << " m)\n\n";
   out << "| POI | name | prize | window | planned | arrival | in window "
          "|\n|---|---|---|---|---|---|---|\n";
-  for (const PoiProgress& p : progress_) {
-    out << "| " << p.waypoint.poi_id << " | " << p.waypoint.name << " | " << p.waypoint.prize
-        << " | " << p.waypoint.window_open_s << "-" << p.waypoint.window_close_s << " | "
-        << p.waypoint.planned_arrival_s << " | ";
+  int in_window = 0;
+  for (std::size_t i = 0; i < route_.size(); ++i) {
+    const RouteWaypoint& w = route_[i];
+    const TrackedPoi& p = tracker_.pois()[i];
+    out << "| " << w.poi_id << " | " << w.name << " | " << w.prize << " | " << w.window_open_s
+        << "-" << w.window_close_s << " | " << w.planned_arrival_s << " | ";
     if (p.arrival_s >= 0) {
       out << p.arrival_s << " | " << (p.in_window() ? "yes" : "NO") << " |\n";
     } else if (p.arrival_sim_s >= 0) {
@@ -453,11 +413,10 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
     } else {
       out << "- | not visited |\n";
     }
+    in_window += p.in_window() ? 1 : 0;
   }
-  out << "\n- POIs visited in their window: "
-      << std::count_if(progress_.begin(), progress_.end(),
-                       [](const PoiProgress& p) { return p.in_window(); })
-      << " of " << progress_.size() << "\n- prize collected: " << prize_collected() << "\n";
+  out << "\n- POIs visited in their window: " << in_window << " of " << route_.size()
+      << "\n- prize collected: " << prize_collected() << "\n";
   out << "\n## simworld events\n\n";
   for (const std::string& l : event_lines_) out << "- " << l << "\n";
   spdlog::info("groundstation: report written to {}", path);

@@ -29,12 +29,15 @@ int main(int argc, char** argv) {
   std::string report;
   swarm::LoggingOptions log;
   log.process_name = "groundstation";
-  app.add_option("-c,--config", config,
-                 "Scenario YAML file (its 'mission' and 'groundstation' sections configure this process)")
+  app.add_option(
+         "-c,--config", config,
+         "Scenario YAML file (its 'mission' and 'groundstation' sections configure this process)")
       ->capture_default_str();
   app.add_option("--agents", agents, "Number of UAVs (overrides swarm.count of the scenario)")
       ->check(CLI::Range(1, 64));
-  app.add_option("--domain-id", domain_id, "DDS domain id")->check(CLI::Range(0, 230))->capture_default_str();
+  app.add_option("--domain-id", domain_id, "DDS domain id")
+      ->check(CLI::Range(0, 230))
+      ->capture_default_str();
   app.add_option("--report", report, "Write the mission report (Markdown) to this file");
   std::string usage_file;
   app.add_option(
@@ -53,10 +56,13 @@ int main(int argc, char** argv) {
   double map_resolution = swarm::exploredmap::ExploredMapParams{}.resolution_m;
   CLI::App* merge = app.add_subcommand(
       "merge-maps", "Merge the agents' explored-area maps (OctoMap .bt) into one map of the area");
-  merge->add_option("inputs", map_inputs, "Input .bt files (one per agent)")->required()->check(CLI::ExistingFile);
+  merge->add_option("inputs", map_inputs, "Input .bt files (one per agent)")
+      ->required()
+      ->check(CLI::ExistingFile);
   merge->add_option("-o,--output", map_output, "Merged .bt file to write")->required();
   merge->add_option("--resolution", map_resolution, "Leaf size of the merged map, m")
-      ->check(CLI::Range(0.01, 10.0))->capture_default_str();
+      ->check(CLI::Range(0.01, 10.0))
+      ->capture_default_str();
   merge->callback([&] {
     try {
       swarm::exploredmap::ExploredMapParams p;
@@ -88,7 +94,9 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < query_points.size(); i += 3) {
         const octomap::OcTreeNode* n =
             tree->search(query_points[i], query_points[i + 1], query_points[i + 2]);
-        std::printf("%s\n", n == nullptr ? "unknown" : tree->isNodeOccupied(n) ? "occupied" : "free");
+        std::printf("%s\n", n == nullptr              ? "unknown"
+                            : tree->isNodeOccupied(n) ? "occupied"
+                                                      : "free");
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: map-query: %s\n", e.what());
@@ -108,6 +116,7 @@ int main(int argc, char** argv) {
                  [&](const std::string& p) { return scenario.resolve(p); });
     swarm::groundstation::DispatchParams params;
     params.load(scenario.section("groundstation"));
+    if (auto m = scenario.section("agent").optional_child("membership")) params.membership.load(*m);
     swarm::groundstation::MissionOutcome outcome;
     {
       swarm::groundstation::DispatchNode node(scenario, mission, params, domain_id, shutdown);

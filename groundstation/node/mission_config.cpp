@@ -46,7 +46,6 @@ void DispatchParams::load(const ConfigNode& node) {
   node.read("ready_timeout_s", ready_timeout_s, Bounds<double>{0.1, 3600.0});
   node.read("execute_margin_s", execute_margin_s, Bounds<double>{0.0, 600.0});
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 3600.0});
-  node.read("heartbeat_timeout_s", heartbeat_timeout_s, Bounds<double>{0.1, 600.0});
   node.read("end_wait_s", end_wait_s, Bounds<double>{0.0, 600.0});
   node.read("arrival_radius_m", arrival_radius_m, Bounds<double>{0.05, 50.0});
   node.reject_unknown_keys();
@@ -60,14 +59,16 @@ std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen:
   // The swarm leaves home when the central reference starts.
   input.home = home + Eigen::Vector3d(0.0, 0.0, mission.cruise_altitude_m);
   input.start_time_s = std::max(input.start_time_s, mission.takeoff_duration_s);
-  const PlanningProblem problem = make_planning_problem(
-      input, mission.planning_speed_fraction * mission.cruise_speed_mps, mission.flight_time_budget_s);
-  spdlog::info("groundstation: planning a tour of {} POIs from {} (time limit {} s)", input.pois.size(),
-               mission.poi_file, mission.planner.time_limit_s);
+  const PlanningProblem problem =
+      make_planning_problem(input, mission.planning_speed_fraction * mission.cruise_speed_mps,
+                            mission.flight_time_budget_s);
+  spdlog::info("groundstation: planning a tour of {} POIs from {} (time limit {} s)",
+               input.pois.size(), mission.poi_file, mission.planner.time_limit_s);
   const PlanResult plan = plan_tour(problem, mission.planner);
-  spdlog::info("groundstation: tour of {} POIs, prize {} (bound {}, {}), travel {:.1f} s, {:.2f} s to solve",
-               plan.tour_poi_ids.size(), plan.prize, plan.prize_bound,
-               plan.optimal ? "optimal" : "not proven optimal", plan.travel_time_s, plan.seconds);
+  spdlog::info(
+      "groundstation: tour of {} POIs, prize {} (bound {}, {}), travel {:.1f} s, {:.2f} s to solve",
+      plan.tour_poi_ids.size(), plan.prize, plan.prize_bound,
+      plan.optimal ? "optimal" : "not proven optimal", plan.travel_time_s, plan.seconds);
   std::vector<RouteWaypoint> route;
   for (std::size_t k = 0; k < plan.tour_poi_ids.size(); ++k) {
     for (const Poi& p : input.pois) {
@@ -84,7 +85,8 @@ std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen:
       route.push_back(w);
     }
   }
-  if (route.empty()) throw ConfigError(mission.poi_file + ": the planner found no feasible POI to visit");
+  if (route.empty())
+    throw ConfigError(mission.poi_file + ": the planner found no feasible POI to visit");
   return route;
 }
 

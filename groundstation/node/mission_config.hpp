@@ -13,6 +13,7 @@
 #include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/config.hpp"
 #include "swarm/groundstation/planner.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 
 namespace swarm::groundstation {
 
@@ -23,26 +24,26 @@ struct RouteWaypoint {
   double window_open_s = 0.0;                          // s, mission time
   double window_close_s = 1.0e6;                       // s, mission time
   double planned_arrival_s = 0.0;                      // s, mission time (0: not planned)
-  double prize = 0.0;                                  // value of visiting (POI file), 0 for waypoints
-  std::string name;                                    // for the report
+  double prize = 0.0;  // value of visiting (POI file), 0 for waypoints
+  std::string name;    // for the report
 };
 
 struct MissionConfig {
   uint32_t mission_id = 1;
-  double cruise_speed_mps = 2.0;        // m/s (DESIGN.md reference: 2 m/s)
-  double flight_time_budget_s = 1200.0; // s
+  double cruise_speed_mps = 2.0;         // m/s (DESIGN.md reference: 2 m/s)
+  double flight_time_budget_s = 1200.0;  // s
   // s, from EXECUTE until the central reference starts; every UAV climbs to
   // its formation slot in this time (must fit the slowest take-off move).
   double takeoff_duration_s = 8.0;
-  double cruise_altitude_m = 2.0;       // m above home, of the route's ends
+  double cruise_altitude_m = 2.0;  // m above home, of the route's ends
   // The TSP's leg times use this fraction of the cruise speed, so that the
   // min-snap reference (which must accelerate and brake at every stop) can
   // still meet the windows the planner promises.
   double planning_speed_fraction = 0.8;
-  agent::FormationSpec formation;       // shape and edge length; uav_count = swarm size
-  std::string poi_file;                 // absolute; empty: use `waypoints`
+  agent::FormationSpec formation;  // shape and edge length; uav_count = swarm size
+  std::string poi_file;            // absolute; empty: use `waypoints`
   PlannerParams planner;
-  std::vector<RouteWaypoint> waypoints; // hand-written route, home excluded
+  std::vector<RouteWaypoint> waypoints;  // hand-written route, home excluded
 
   // `resolve` turns a path relative to the scenario file into an absolute one.
   template <class Resolve>
@@ -70,13 +71,15 @@ struct DispatchParams {
   double execute_margin_s = 1.0;
   // s (wall): refresh period of the progress line.
   double progress_period_s = 5.0;
-  // s (wall): an agent whose heartbeat is older than this counts as lost.
-  double heartbeat_timeout_s = 3.0;
   // s (wall): after every UAV has landed, how long to wait for simworld to
   // end the run before exiting anyway.
   double end_wait_s = 10.0;
   // m: the central UAV has reached a POI when it comes this close to it.
   double arrival_radius_m = 1.0;
+  // How members are found lost and the central re-elected: the agents'
+  // own rules and parameters (scenario section agent.membership), not
+  // loaded from the groundstation section.
+  MembershipParams membership;
 
   void load(const ConfigNode& node);
 };

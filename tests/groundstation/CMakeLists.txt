@@ -22,3 +22,7 @@ swarm_add_test(NAME test_gs_hierarchical
   SOURCES test_hierarchical.cpp
   LIBS groundstation_core
   LABELS unit)
+swarm_add_test(NAME test_gs_mission_tracker
+  SOURCES test_mission_tracker.cpp
+  LIBS groundstation_core
+  LABELS unit)

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "swarm/agent/swarm_membership.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 
 namespace swarm::agent {
 namespace {

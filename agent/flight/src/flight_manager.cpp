@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "swarm/agent/late_takeoff.hpp"
-#include "swarm/agent/swarm_membership.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 #include "swarm/planner/executed_reference.hpp"
 
 namespace swarm::agent {

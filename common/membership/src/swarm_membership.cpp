@@ -1,10 +1,10 @@
-#include "swarm/agent/swarm_membership.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
-namespace swarm::agent {
+namespace swarm {
 
 void MembershipParams::load(const ConfigNode& node) {
   node.read("lost_after_s", lost_after_s, Bounds<double>{0.05, 60.0});
@@ -63,6 +63,16 @@ const char* to_string(LossReason r) {
       return "heartbeat deadline missed";
   }
   return "unknown";
+}
+
+std::vector<Member> mission_members(const MissionPlan& plan) {
+  constexpr double kMillimetresPerMetre = 1000.0;  // capability resolution: 1 mm
+  std::vector<Member> members;
+  for (const MissionSlot& s : plan.slots) {
+    members.push_back(
+        {s.uav_id, -static_cast<int64_t>(std::llround(s.offset.norm() * kMillimetresPerMetre))});
+  }
+  return members;
 }
 
 std::optional<uint16_t> elect_central(std::span<const ElectionCandidate> candidates) {
@@ -251,4 +261,4 @@ std::vector<MembershipChange> SwarmMembership::update_real_time(double wall_now)
   return out;
 }
 
-}  // namespace swarm::agent
+}  // namespace swarm

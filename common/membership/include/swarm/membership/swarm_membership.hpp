@@ -40,8 +40,9 @@
 #include <vector>
 
 #include "swarm/common/config.hpp"
+#include "swarm/common/mission.hpp"
 
-namespace swarm::agent {
+namespace swarm {
 
 struct MembershipParams {
   // s (wall), real time: a peer whose newest heartbeat is older is lost.
@@ -95,6 +96,13 @@ struct Member {
   // lowest id.
   int64_t capability = 0;
 };
+
+// Every slot of the mission as a member. Capability to be central: the
+// closeness of the slot to the formation's centre (the reference every slot
+// is offset from), the offset's length in whole millimetres, negated so
+// that closer is higher (docs/resilience.md). Only mission data, so every
+// agent and the ground station derive the same list.
+std::vector<Member> mission_members(const MissionPlan& plan);
 
 struct ElectionCandidate {
   uint16_t id = 0;
@@ -191,4 +199,4 @@ class SwarmMembership {
   bool seen_self_in_view_ = false;
 };
 
-}  // namespace swarm::agent
+}  // namespace swarm
