@@ -6,6 +6,10 @@
 
 #include "swarm/bspline/trajectory_message.hpp"
 #include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/depth.hpp"
+#include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/dds/convert/trajectory.hpp"
 
 namespace swarm::agent {
 namespace {
@@ -35,44 +39,6 @@ std::optional<MissionCommand> command_from_msg(swarm_msgs_CommandKind k) {
   return std::nullopt;
 }
 
-MissionPlan plan_from_msg(const swarm_msgs_Mission& m) {
-  MissionPlan p;
-  p.mission_id = m.mission_id;
-  p.start_time = m.start_time;
-  for (uint32_t i = 0; i < m.waypoints._length; ++i) {
-    const swarm_msgs_Waypoint& w = m.waypoints._buffer[i];
-    p.waypoints.push_back({w.poi_id, from_msg(w.position), w.planned_arrival, w.window_open,
-                           w.window_close, w.service_time});
-  }
-  p.shape = static_cast<int>(m.formation.shape);
-  p.scale = m.formation.scale;
-  for (uint32_t i = 0; i < m.formation.slots._length; ++i) {
-    const swarm_msgs_FormationSlot& s = m.formation.slots._buffer[i];
-    p.slots.push_back({s.uav_id, from_msg(s.offset)});
-  }
-  p.central_uav_id = m.central_uav_id;
-  p.cruise_speed = m.cruise_speed;
-  p.flight_time_budget = m.flight_time_budget;
-  p.takeoff_duration = m.takeoff_duration;
-  p.cruise_altitude = m.cruise_altitude;
-  return p;
-}
-
-perception::DepthImage depth_from_msg(const swarm_msgs_DepthImage& d) {
-  perception::DepthImage img;
-  img.stamp_s = d.stamp;
-  img.width = d.width;
-  img.height = d.height;
-  img.fx = d.fx;
-  img.fy = d.fy;
-  img.cx = d.cx;
-  img.cy = d.cy;
-  img.camera_position = from_msg(d.camera_position);
-  img.camera_orientation = from_msg(d.camera_orientation);
-  img.depth_mm.assign(d.depth_mm._buffer, d.depth_mm._buffer + d.depth_mm._length);
-  return img;
-}
-
 OwnState state_from_msg(const swarm_msgs_SimState& s) {
   OwnState own;
   own.tick = s.tick;
@@ -87,30 +53,11 @@ OwnState state_from_msg(const swarm_msgs_SimState& s) {
   return own;
 }
 
-bspline::TrajectoryMessage trajectory_from_msg(const swarm_msgs_Trajectory& t) {
-  bspline::TrajectoryMessage msg;
-  msg.uav_id = t.uav_id;
-  msg.seq = t.seq;
-  msg.start_time_s = t.start_time;
-  msg.knot_interval_s = t.knot_interval;
-  msg.degree = t.degree;
-  for (uint32_t i = 0; i < t.control_points._length; ++i) {
-    msg.control_points.push_back(from_msg(t.control_points._buffer[i]));
-  }
-  return msg;
-}
-
 ClockTick clock_from_msg(const swarm_msgs_Clock& c) {
   ClockTick t{c.tick, c.sim_time, c.dt, static_cast<bool>(c.lockstep), {}};
   for (uint32_t i = 0; i < c.live._length; ++i)
     t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
   return t;
-}
-
-SimEventKind event_from_msg(swarm_msgs_SimEventKind k) {
-  if (k == swarm_msgs_EVENT_SIM_END) return SimEventKind::kSimEnd;
-  if (k == swarm_msgs_EVENT_FAILED) return SimEventKind::kFailed;
-  return SimEventKind::kOther;
 }
 
 }  // namespace
@@ -216,12 +163,12 @@ void AgentNode::take_inputs() {
     if (s.uav_id == id_) core_.accept_state(state_from_msg(s), wall_now());
   });
   depth_reader_.take([&](const swarm_msgs_DepthImage& d, const dds_sample_info_t&) {
-    if (d.uav_id == id_) core_.accept_depth(depth_from_msg(d), d.seq);
+    if (d.uav_id == id_) core_.accept_depth(from_msg(d), d.seq);
   });
   trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
     if (t.uav_id == id_) return;
     std::string error;
-    auto spline = bspline::from_message(trajectory_from_msg(t), &error);
+    auto spline = bspline::from_message(from_msg(t), &error);
     if (!spline) {
       spdlog::warn("agent {}: trajectory {} of UAV {} rejected: {}", id_, t.seq, t.uav_id, error);
       return;
@@ -229,10 +176,10 @@ void AgentNode::take_inputs() {
     core_.accept_peer_trajectory(t.uav_id, t.seq, std::move(*spline));
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {
-    core_.accept_sim_event(event_from_msg(e.kind), e.uav_id, std::string(e.detail));
+    core_.accept_sim_event(from_msg(e));
   });
   mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
-    core_.accept_mission(plan_from_msg(m));
+    core_.accept_mission(from_msg(m));
   });
   if (auto hb = core_.poll_mission_preparation(wall_now())) publish_heartbeat(*hb);
   command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
@@ -313,16 +260,8 @@ void AgentNode::write_logs(const TickOutputs& out) {
 
 void AgentNode::publish_trajectory(const PlanBroadcast& plan) {
   const bspline::TrajectoryMessage msg = bspline::to_message(plan.spline, id_, plan.seq);
-  std::vector<swarm_msgs_Vec3> cps;
-  for (const Eigen::Vector3d& p : msg.control_points) cps.push_back(to_msg(p));
-  swarm_msgs_Trajectory t{};
-  t.uav_id = id_;
-  t.seq = msg.seq;
-  t.start_time = msg.start_time_s;
-  t.knot_interval = msg.knot_interval_s;
-  t.degree = msg.degree;
-  t.control_points = {static_cast<uint32_t>(cps.size()), static_cast<uint32_t>(cps.size()),
-                      cps.data(), false};
+  std::vector<swarm_msgs_Vec3> storage;
+  const swarm_msgs_Trajectory t = to_msg(msg, storage);
   if (const dds_return_t rc = trajectory_writer_.write(t); rc < 0) {
     spdlog::error("agent {}: writing swarm/trajectory failed: {}", id_, dds::retcode_text(rc));
   }

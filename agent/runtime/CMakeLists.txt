@@ -12,6 +12,6 @@ add_library(agent_runtime STATIC
   src/core_rejoin.cpp
 )
 target_include_directories(agent_runtime PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(agent_runtime PUBLIC agent_flight agent_mission agent_membership agent_core
+target_link_libraries(agent_runtime PUBLIC agent_flight agent_mission swarm_membership agent_core
   agent_perception agent_planner swarm_bspline swarm_exploredmap swarm_vehicle swarm_common)
 swarm_target_settings(agent_runtime)

@@ -62,10 +62,10 @@ void AgentCore::accept_peer_trajectory(uint16_t uav_id, uint32_t seq,
   newest = std::max(newest, seq);
 }
 
-void AgentCore::accept_sim_event(SimEventKind kind, uint16_t uav_id, const std::string& detail) {
-  if (kind == SimEventKind::kSimEnd) sim_ended_ = true;
-  if (kind == SimEventKind::kFailed && uav_id == id_) {
-    spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, detail);
+void AgentCore::accept_sim_event(const SimEvent& event) {
+  if (event.kind == SimEventKind::kSimEnd) sim_ended_ = true;
+  if (event.kind == SimEventKind::kFailed && event.uav_id == id_) {
+    spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, event.detail);
   }
 }
 

@@ -11,8 +11,6 @@ namespace {
 // fraction of a period below a grid point counts as on it (tick times are
 // sums of dt and carry rounding).
 constexpr double kOdometryGridSlack = 1e-6;
-// mm per m: the capability score's resolution.
-constexpr double kCapabilityPerMetre = 1000.0;
 
 }  // namespace
 
@@ -46,15 +44,6 @@ int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTraje
   for (const planner::PeerTrajectory& p : peers)
     centres.push_back(p.spline.evaluate(image.stamp_s, 0));
   return perception::mask_spheres(image, centres, radius_m);
-}
-
-std::vector<Member> mission_members(const MissionPlan& plan) {
-  std::vector<Member> members;
-  for (const MissionSlot& s : plan.slots) {
-    members.push_back(
-        {s.uav_id, -static_cast<int64_t>(std::llround(s.offset.norm() * kCapabilityPerMetre))});
-  }
-  return members;
 }
 
 bool OdometryGrid::due(double sim_time) {

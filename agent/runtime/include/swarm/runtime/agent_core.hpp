@@ -24,13 +24,14 @@
 #include <vector>
 
 #include "swarm/agent/flight_manager.hpp"
-#include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
-#include "swarm/agent/swarm_membership.hpp"
 #include "swarm/bspline/uniform_bspline.hpp"
 #include "swarm/common/clock.hpp"
+#include "swarm/common/mission.hpp"
+#include "swarm/common/sim_event.hpp"
 #include "swarm/exploredmap/background_inserter.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 #include "swarm/perception/depth_image.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
@@ -60,8 +61,6 @@ struct CommandSample {
   double effective_time = 0.0;  // s, simulation time
   uint32_t seq = 0;
 };
-
-enum class SimEventKind { kSimEnd, kFailed, kOther };
 
 // swarm/heartbeat content.
 struct Heartbeat {
@@ -147,7 +146,8 @@ class AgentCore {
   void accept_depth(perception::DepthImage image, uint32_t seq);
   // A peer's plan (the own id is ignored).
   void accept_peer_trajectory(uint16_t uav_id, uint32_t seq, bspline::UniformBSpline spline);
-  void accept_sim_event(SimEventKind kind, uint16_t uav_id, const std::string& detail);
+  // sim/events: the end of the simulation, this agent declared failed.
+  void accept_sim_event(const SimEvent& event);
   // Kept until the state machine can take it; missions without this UAV
   // are ignored.
   void accept_mission(MissionPlan plan);

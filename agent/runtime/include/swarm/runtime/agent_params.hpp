@@ -4,9 +4,9 @@
 
 #include "swarm/agent/flight_manager.hpp"
 #include "swarm/agent/flight_params.hpp"
-#include "swarm/agent/swarm_membership.hpp"
 #include "swarm/common/config.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/planner_params.hpp"
 #include "swarm/runtime/state_estimator.hpp"

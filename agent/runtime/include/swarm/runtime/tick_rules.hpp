@@ -1,5 +1,5 @@
 // Rules of the agent's tick that need no state beyond their arguments:
-// when depth is mapped and which pixels are peers, the odometry grid, the central-capability score,
+// when depth is mapped and which pixels are peers, the odometry grid,
 // which of a peer's plans a tick uses.
 #pragma once
 
@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
-#include "swarm/agent/mission_plan.hpp"
 #include "swarm/agent/mission_state.hpp"
-#include "swarm/agent/swarm_membership.hpp"
 #include "swarm/bspline/uniform_bspline.hpp"
+#include "swarm/common/mission.hpp"
+#include "swarm/membership/swarm_membership.hpp"
 #include "swarm/perception/depth_image.hpp"
 #include "swarm/planner/peer_prediction.hpp"
 
@@ -35,12 +35,6 @@ bool maps_depth_in(MissionState state);
 // Returns the number of pixels dropped.
 int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTrajectory> peers,
                double radius_m);
-
-// The central-capability score of each mission member: closeness of its
-// slot to the formation's centre (the reference every slot is offset from),
-// in mm, so that ties are exact; ties go to the lowest id
-// (docs/resilience.md). Only mission data: the same on every agent.
-std::vector<Member> mission_members(const MissionPlan& plan);
 
 // swarm/odometry on the grid k * period of simulated time, so that every
 // run publishes the same samples whatever the tick times' rounding.
