@@ -22,3 +22,15 @@ add_subdirectory(simworld)
 add_subdirectory(agent)
 add_subdirectory(groundstation)
 add_subdirectory(tests)
+
+# Each process is its own core plus a thin node; types two processes share
+# live in common/. No process links another process's core.
+include(LinkCheck)
+set(_swarm_boundary_why "Move the shared type into common/ instead.")
+swarm_forbid_links(TARGET simworld FORBID "^agent_" "^groundstation_" "^swarm_eval" "^swarm_monitor"
+                   WHY "${_swarm_boundary_why}")
+swarm_forbid_links(TARGET groundstation FORBID "^agent_" "^simworld_" WHY "${_swarm_boundary_why}")
+swarm_forbid_links(TARGET swarm-eval FORBID "^agent_" WHY "${_swarm_boundary_why}")
+swarm_forbid_links(TARGET swarm-monitor FORBID "^agent_" "^simworld_" WHY "${_swarm_boundary_why}")
+swarm_forbid_links(TARGET agent FORBID "^simworld_" "^groundstation_" "^swarm_eval" "^swarm_monitor"
+                   WHY "${_swarm_boundary_why}")

@@ -11,7 +11,7 @@ target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
 swarm_target_settings(swarm_common)
 
-# Formation similarity metric (normalized Laplacian, paper Eq. 1).
+# Formation shapes and the similarity metric (normalized Laplacian, paper Eq. 1).
 add_subdirectory(formation)
 # Ground-truth log format shared by simworld (writer) and evaluation (reader).
 add_subdirectory(truthlog)

@@ -1,4 +1,4 @@
-# agent_core: the agent's flight math without DDS (formation shapes and frame,
+# agent_core: the agent's flight math without DDS (formation frame,
 # minimum-snap global reference with Ipopt time allocation, SE(3) geometric
 # controller, GPS/IMU EKF). The DDS node in agent/node wires it to topics.
 add_library(agent_core STATIC
@@ -7,7 +7,6 @@ add_library(agent_core STATIC
   src/segment_time_problem.cpp
   src/segment_time_nlp.cpp
   src/global_reference.cpp
-  src/formation_shape.cpp
   src/formation_frame.cpp
   src/geometric_controller.cpp
   src/navigation_ekf.cpp

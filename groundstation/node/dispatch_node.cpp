@@ -67,19 +67,19 @@ double DispatchNode::wall_now() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_origin_).count();
 }
 
-swarm_msgs_FormationShape shape_msg(agent::FormationShape s) {
+swarm_msgs_FormationShape shape_msg(formation::FormationShape s) {
   switch (s) {
-    case agent::FormationShape::kPolygon:
+    case formation::FormationShape::kPolygon:
       return swarm_msgs_SHAPE_POLYGON;
-    case agent::FormationShape::kLine:
+    case formation::FormationShape::kLine:
       return swarm_msgs_SHAPE_LINE;
-    case agent::FormationShape::kWedge:
+    case formation::FormationShape::kWedge:
       return swarm_msgs_SHAPE_WEDGE;
-    case agent::FormationShape::kTetrahedron:
+    case formation::FormationShape::kTetrahedron:
       return swarm_msgs_SHAPE_TETRAHEDRON;
-    case agent::FormationShape::kPrism:
+    case formation::FormationShape::kPrism:
       return swarm_msgs_SHAPE_PRISM;
-    case agent::FormationShape::kCustom:
+    case formation::FormationShape::kCustom:
       return swarm_msgs_SHAPE_CUSTOM;
   }
   return swarm_msgs_SHAPE_CUSTOM;
@@ -126,8 +126,8 @@ void DispatchNode::build_mission_sample() {
   // Slot 0 (the geometric centre) is the central UAV; the others take the
   // remaining slots in id order.
   const uint16_t central = scenario_.swarm().central_id;
-  const std::map<uint16_t, Eigen::Vector3d> slots =
-      agent::assign_formation_slots(ids_, central, agent::formation_offsets(mission_.formation));
+  const std::map<uint16_t, Eigen::Vector3d> slots = formation::assign_formation_slots(
+      ids_, central, formation::formation_offsets(mission_.formation));
   slots_.push_back({central, dds::to_msg(slots.at(central))});
   for (const auto& [id, offset] : slots) {
     if (id != central) slots_.push_back({id, dds::to_msg(offset)});

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/config.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/groundstation/planner.hpp"
 
 namespace swarm::groundstation {
@@ -23,26 +23,26 @@ struct RouteWaypoint {
   double window_open_s = 0.0;                          // s, mission time
   double window_close_s = 1.0e6;                       // s, mission time
   double planned_arrival_s = 0.0;                      // s, mission time (0: not planned)
-  double prize = 0.0;                                  // value of visiting (POI file), 0 for waypoints
-  std::string name;                                    // for the report
+  double prize = 0.0;  // value of visiting (POI file), 0 for waypoints
+  std::string name;    // for the report
 };
 
 struct MissionConfig {
   uint32_t mission_id = 1;
-  double cruise_speed_mps = 2.0;        // m/s (DESIGN.md reference: 2 m/s)
-  double flight_time_budget_s = 1200.0; // s
+  double cruise_speed_mps = 2.0;         // m/s (DESIGN.md reference: 2 m/s)
+  double flight_time_budget_s = 1200.0;  // s
   // s, from EXECUTE until the central reference starts; every UAV climbs to
   // its formation slot in this time (must fit the slowest take-off move).
   double takeoff_duration_s = 8.0;
-  double cruise_altitude_m = 2.0;       // m above home, of the route's ends
+  double cruise_altitude_m = 2.0;  // m above home, of the route's ends
   // The TSP's leg times use this fraction of the cruise speed, so that the
   // min-snap reference (which must accelerate and brake at every stop) can
   // still meet the windows the planner promises.
   double planning_speed_fraction = 0.8;
-  agent::FormationSpec formation;       // shape and edge length; uav_count = swarm size
-  std::string poi_file;                 // absolute; empty: use `waypoints`
+  formation::FormationSpec formation;  // shape and edge length; uav_count = swarm size
+  std::string poi_file;                // absolute; empty: use `waypoints`
   PlannerParams planner;
-  std::vector<RouteWaypoint> waypoints; // hand-written route, home excluded
+  std::vector<RouteWaypoint> waypoints;  // hand-written route, home excluded
 
   // `resolve` turns a path relative to the scenario file into an absolute one.
   template <class Resolve>

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <thread>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/dds/convert.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
 
@@ -53,11 +53,11 @@ bool is_collision(SimEvent::Kind k) {
 // a warning, rather than stopping the simulator.
 std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
   try {
-    agent::FormationSpec formation;
-    formation.uav_count = scenario.swarm().count;
-    if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
-    return agent::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
-                                         agent::formation_offsets(formation));
+    formation::FormationSpec spec;
+    spec.uav_count = scenario.swarm().count;
+    if (auto f = scenario.section("mission").optional_child("formation")) spec.load(*f);
+    return formation::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
+                                             formation::formation_offsets(spec));
   } catch (const ConfigError& e) {
     spdlog::warn("simworld: spawn ring in id order, not by formation slot: {}", e.what());
     return {};

@@ -7,10 +7,10 @@ swarm_add_test(NAME agent_min_snap_test SOURCES min_snap_test.cpp
   LIBS agent_core LABELS unit)
 swarm_add_test(NAME agent_global_reference_test SOURCES global_reference_test.cpp
   LIBS agent_core LABELS unit)
-swarm_add_test(NAME agent_formation_shape_test SOURCES formation_shape_test.cpp
-  LIBS agent_core swarm_formation LABELS unit)
+swarm_add_test(NAME agent_formation_frame_test SOURCES formation_frame_test.cpp
+  LIBS agent_core LABELS unit)
 swarm_add_test(NAME agent_controller_closed_loop_test SOURCES controller_closed_loop_test.cpp
-  LIBS agent_core simworld_core LABELS unit)
+  LIBS agent_core swarm_formation simworld_core LABELS unit)
 swarm_add_test(NAME agent_navigation_ekf_test SOURCES navigation_ekf_test.cpp
   LIBS agent_core LABELS unit)
 swarm_add_test(NAME agent_flight_params_test SOURCES flight_params_test.cpp

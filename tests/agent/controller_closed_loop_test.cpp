@@ -8,10 +8,10 @@
 #include <span>
 
 #include "swarm/agent/formation_frame.hpp"
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/agent/geometric_controller.hpp"
 #include "swarm/agent/global_reference.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/simworld/simulation.hpp"
 
 namespace swarm::agent {
@@ -229,7 +229,7 @@ TEST(GeometricControllerClosedLoop, CornerSlotTracksItsGlobalReference) {
   const GlobalReference central = plan_global_reference(waypoints, 0.0, limits);
   ASSERT_TRUE(central.ok()) << central.message;
   const FormationFrame frame(central.trajectory, FormationFrameParams{});
-  const Eigen::Vector3d offset = formation_offsets(FormationSpec{}).col(1);
+  const Eigen::Vector3d offset = formation::formation_offsets(formation::FormationSpec{}).col(1);
   const SlotReference start = frame.slot_reference(0.0, offset);
   ClosedLoop loop({}, start.position);
   double sum = 0.0, max_deviation = 0.0;

@@ -3,8 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include "swarm/agent/formation_shape.hpp"
-
 namespace swarm::agent {
 namespace {
 
@@ -31,16 +29,6 @@ TEST(AgentFlightParams, UnknownSectionOrKeyIsRejected) {
     FAIL() << "expected ConfigError";
   } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("controller.max_tilt_rad"), std::string::npos) << e.what();
-  }
-}
-
-TEST(FormationSpec, ShippedFormationsLoad) {
-  for (const char* name : {"square5.yaml", "tetrahedron5.yaml", "custom_diamond.yaml"}) {
-    FormationSpec spec;
-    spec.load(ConfigNode::load_file(kConfigDir + "formations/" + name));
-    const Eigen::Matrix3Xd offsets = formation_offsets(spec);
-    EXPECT_EQ(offsets.cols(), 5) << name;
-    EXPECT_LT(offsets.rowwise().mean().norm(), 1e-12) << name;
   }
 }
 

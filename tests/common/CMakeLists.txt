@@ -3,3 +3,4 @@ swarm_add_test(NAME test_common_config SOURCES test_config.cpp test_scenario.cpp
 swarm_add_test(NAME test_common_validation SOURCES test_sample_validation.cpp test_liveliness_report.cpp
                LIBS swarm_dds LABELS unit)
 swarm_add_test(NAME test_common_dds SOURCES test_dds_layer.cpp LIBS swarm_dds LABELS unit DDS)
+add_subdirectory(formation)

@@ -12,7 +12,6 @@
 #include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/scenario.hpp"
 #include "swarm/eval/figures.hpp"
 #include "swarm/eval/mission_report.hpp"
@@ -22,6 +21,7 @@
 #include "swarm/eval/run_result.hpp"
 #include "swarm/eval/run_scenario.hpp"
 #include "swarm/eval/summary.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/simworld/world_spec.hpp"
 #include "synthetic_run.hpp"
 
@@ -295,11 +295,11 @@ TEST_P(ScenarioVariant, LoadsAndSpawnsClearOfTheForest) {
       std::string(SWARM_SOURCE_DIR) + "/config/scenarios/paper-" + std::to_string(n) + ".yaml";
   const Scenario s = Scenario::load(path);
   EXPECT_EQ(s.swarm().count, n);
-  agent::FormationSpec formation;
+  formation::FormationSpec formation;
   formation.uav_count = n;
   formation.load(s.section("mission").child("formation"));
   EXPECT_EQ(formation.uav_count, n);
-  const Eigen::Matrix3Xd offsets = agent::formation_offsets(formation);
+  const Eigen::Matrix3Xd offsets = formation::formation_offsets(formation);
   double cruise = 0.0;
   s.section("mission").read("cruise_altitude_m", cruise);
   EXPECT_GT(cruise + offsets.row(2).minCoeff(), 1.0) << "a slot flies lower than 1 m";
@@ -319,7 +319,7 @@ TEST_P(ScenarioVariant, LoadsAndSpawnsClearOfTheForest) {
     if (k.label == "home") home_radius = k.radius;
   }
   const std::map<uint16_t, Eigen::Vector3d> slots =
-      agent::assign_formation_slots(s.swarm().ids(), s.swarm().central_id, offsets);
+      formation::assign_formation_slots(s.swarm().ids(), s.swarm().central_id, offsets);
   const std::vector<SpawnPose> spawns = ring_spawn_layout(s.swarm(), s.home(), slots);
   for (const SpawnPose& pose : spawns) {
     EXPECT_LE((pose.position - s.home()).head<2>().norm(), home_radius) << "UAV " << pose.uav_id;

@@ -31,7 +31,7 @@ RouteWindow route_window(const RunData& run) {
 // Formation slot of each UAV id: slot 0 the central UAV, then id order.
 std::map<uint16_t, Eigen::Vector3d> slot_offsets(const RunData& run) {
   std::map<uint16_t, Eigen::Vector3d> out;
-  const Eigen::Matrix3Xd offsets = agent::formation_offsets(run.formation);
+  const Eigen::Matrix3Xd offsets = formation::formation_offsets(run.formation);
   out[run.central_id] = offsets.col(0);
   int slot = 1;
   for (int id = 1; id <= run.swarm_size; ++id) {

@@ -5,16 +5,16 @@
 
 #include <random>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/agent/global_reference.hpp"
 #include "swarm/agent/min_snap.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/formation/laplacian_similarity.hpp"
 
 namespace {
 
 void BM_FormationMetricAndGradient5(benchmark::State& state) {
-  swarm::agent::FormationSpec spec;  // the paper's square + centre, 4 m edge
-  const Eigen::Matrix3Xd desired = swarm::agent::formation_offsets(spec);
+  swarm::formation::FormationSpec spec;  // the paper's square + centre, 4 m edge
+  const Eigen::Matrix3Xd desired = swarm::formation::formation_offsets(spec);
   swarm::formation::LaplacianSimilarity metric(desired);
   std::mt19937_64 rng(5);
   std::normal_distribution<double> jitter(0.0, 0.3);

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/process_usage.hpp"
 #include "swarm/eval/mission_report.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/metrics/clearance.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
 #include "swarm/metrics/replan_log.hpp"
@@ -39,7 +39,7 @@ struct RunData {
   double uav_radius_m = 0.3;  // m, vehicle body_radius_m
   Eigen::Vector3d home = Eigen::Vector3d::Zero();
   double cruise_altitude_m = 2.0;  // m above home at both ends of the route
-  agent::FormationSpec formation;
+  formation::FormationSpec formation;
   simworld::WorldSpec world;
   truthlog::TruthLog truth;
   std::map<uint16_t, std::vector<metrics::ReferenceSample>> references;

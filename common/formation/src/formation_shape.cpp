@@ -1,11 +1,11 @@
-#include "swarm/agent/formation_shape.hpp"
+#include "swarm/formation/formation_shape.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
 
-namespace swarm::agent {
+namespace swarm::formation {
 namespace {
 
 // Relative tolerance of the centroid rule for custom offsets and of the
@@ -188,4 +188,4 @@ std::map<uint16_t, Eigen::Vector3d> assign_formation_slots(const std::vector<uin
   return out;
 }
 
-}  // namespace swarm::agent
+}  // namespace swarm::formation

@@ -13,7 +13,7 @@
 
 #include "swarm/common/config.hpp"
 
-namespace swarm::agent {
+namespace swarm::formation {
 
 enum class FormationShape {
   kPolygon,      // regular (N-1)-gon of edge e around the central UAV (5 = square + centre)
@@ -53,4 +53,4 @@ std::map<uint16_t, Eigen::Vector3d> assign_formation_slots(const std::vector<uin
                                                            uint16_t central_id,
                                                            const Eigen::Matrix3Xd& offsets);
 
-}  // namespace swarm::agent
+}  // namespace swarm::formation
