@@ -30,7 +30,7 @@ set(_swarm_boundary_why "Move the shared type into common/ instead.")
 swarm_forbid_links(TARGET simworld FORBID "^agent_" "^groundstation_" "^swarm_eval" "^swarm_monitor"
                    WHY "${_swarm_boundary_why}")
 swarm_forbid_links(TARGET groundstation FORBID "^agent_" "^simworld_" WHY "${_swarm_boundary_why}")
-swarm_forbid_links(TARGET swarm-eval FORBID "^agent_" WHY "${_swarm_boundary_why}")
+swarm_forbid_links(TARGET swarm-eval FORBID "^agent_" "^simworld_" WHY "${_swarm_boundary_why}")
 swarm_forbid_links(TARGET swarm-monitor FORBID "^agent_" "^simworld_" WHY "${_swarm_boundary_why}")
 swarm_forbid_links(TARGET agent FORBID "^simworld_" "^groundstation_" "^swarm_eval" "^swarm_monitor"
                    WHY "${_swarm_boundary_why}")

@@ -15,6 +15,8 @@ swarm_target_settings(swarm_common)
 add_subdirectory(formation)
 # Ground-truth log format shared by simworld (writer) and evaluation (reader).
 add_subdirectory(truthlog)
+# The world file shared by simworld (simulates it) and evaluation (draws it).
+add_subdirectory(world)
 
 # swarm_dds: RAII types over the Cyclone C API, QoS profiles, sample
 # validation. Links the generated message types.

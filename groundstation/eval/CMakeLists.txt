@@ -14,7 +14,7 @@ add_library(swarm_eval_core STATIC
 )
 target_include_directories(swarm_eval_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_eval_core
-  PUBLIC swarm_metrics swarm_common swarm_truthlog simworld_core swarm_formation nlohmann_json::nlohmann_json
+  PUBLIC swarm_metrics swarm_common swarm_truthlog swarm_world swarm_formation nlohmann_json::nlohmann_json
   PRIVATE groundstation_core swarm_vehicle yaml-cpp opencv::core opencv::imgproc opencv::imgcodecs)
 swarm_target_settings(swarm_eval_core)
 

@@ -11,8 +11,7 @@ add_library(simworld_core STATIC
   src/simulation_params.cpp
   src/tick_walls.cpp
   src/truth_records.cpp
-  src/world_spec.cpp
 )
 target_include_directories(simworld_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(simworld_core PUBLIC swarm_common swarm_vehicle swarm_truthlog Eigen3::Eigen)
+target_link_libraries(simworld_core PUBLIC swarm_common swarm_vehicle swarm_truthlog swarm_world Eigen3::Eigen)
 swarm_target_settings(simworld_core)

@@ -65,7 +65,7 @@ std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
 }
 
 Simulation make_simulation(const Scenario& scenario, const SimulationParams& params) {
-  WorldSpec world = WorldSpec::load_file(scenario.world_file());
+  world::WorldSpec world = world::WorldSpec::load_file(scenario.world_file());
   std::vector<Spawn> spawns;
   for (const SpawnPose& p :
        ring_spawn_layout(scenario.swarm(), world.home, mission_slots(scenario))) {

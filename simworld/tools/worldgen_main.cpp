@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
   try {
     swarm::simworld::ForestParams params = swarm::simworld::ForestParams::load_file(config_path);
     if (seed) params.seed = *seed;
-    const swarm::simworld::WorldSpec world = swarm::simworld::generate_forest(params);
+    const swarm::world::WorldSpec world = swarm::simworld::generate_forest(params);
     const std::string text = world.to_yaml(swarm::simworld::forest_file_header(
         params, std::filesystem::path(config_path).filename().string()));
     if (output_path == "-") {

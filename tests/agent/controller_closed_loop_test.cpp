@@ -37,7 +37,7 @@ class ClosedLoop {
                       const Eigen::Vector3d& start = {0.0, 0.0, 2.0},
                       const Eigen::Vector3d& start_velocity = Eigen::Vector3d::Zero(),
                       bool sensor_noise = false)
-      : sim_(sim_params(sensor_noise), simworld::WorldSpec{}, vehicle::VehicleParams{},
+      : sim_(sim_params(sensor_noise), world::WorldSpec{}, vehicle::VehicleParams{},
              {simworld::Spawn{kUav, start, 0.0}}),
         controller_(sim_.vehicle(), params),
         ekf_(NavigationEkfParams{}),

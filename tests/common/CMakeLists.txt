@@ -4,3 +4,4 @@ swarm_add_test(NAME test_common_validation SOURCES test_sample_validation.cpp te
                LIBS swarm_dds LABELS unit)
 swarm_add_test(NAME test_common_dds SOURCES test_dds_layer.cpp LIBS swarm_dds LABELS unit DDS)
 add_subdirectory(formation)
+add_subdirectory(world)

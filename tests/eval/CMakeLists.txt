@@ -2,7 +2,7 @@
 # one short end-to-end run of swarm-eval on the default scenario.
 swarm_add_test(NAME test_eval_core
   SOURCES test_eval_core.cpp synthetic_run.cpp
-  LIBS swarm_eval_core swarm_truthlog simworld_core swarm_formation opencv::core opencv::imgcodecs
+  LIBS swarm_eval_core swarm_truthlog swarm_world swarm_formation opencv::core opencv::imgcodecs
   LABELS unit)
 
 # swarm-eval --scenario default --runs 2 on DDS domains 160-161 (the range

@@ -22,7 +22,7 @@
 #include "swarm/eval/run_scenario.hpp"
 #include "swarm/eval/summary.hpp"
 #include "swarm/formation/formation_shape.hpp"
-#include "swarm/simworld/world_spec.hpp"
+#include "swarm/world/world_spec.hpp"
 #include "synthetic_run.hpp"
 
 namespace swarm::eval {
@@ -313,7 +313,7 @@ TEST_P(ScenarioVariant, LoadsAndSpawnsClearOfTheForest) {
           << "slots " << i << " and " << j;
     }
   }
-  const simworld::WorldSpec world = simworld::WorldSpec::load_file(s.world_file());
+  const world::WorldSpec world = world::WorldSpec::load_file(s.world_file());
   double home_radius = 0.0;
   for (const auto& k : world.keep_out) {
     if (k.label == "home") home_radius = k.radius;

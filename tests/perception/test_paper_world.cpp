@@ -28,9 +28,9 @@ struct Surface {
 
 // Exact distance from p (outside every obstacle) to the nearest cylinder
 // surface (side or top) or the ground, and that surface point.
-Surface nearest_surface(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
+Surface nearest_surface(const world::WorldSpec& w, const Eigen::Vector3d& p) {
   Surface best{p.z() - w.ground_height_m, Eigen::Vector3d(p.x(), p.y(), w.ground_height_m)};
-  for (const simworld::Cylinder& c : w.cylinders) {
+  for (const world::Cylinder& c : w.cylinders) {
     const Eigen::Vector2d d(p.x() - c.x, p.y() - c.y);
     const double r = d.norm();
     const Eigen::Vector2d dir = r > 1e-12 ? Eigen::Vector2d(d / r) : Eigen::Vector2d(1, 0);
@@ -44,10 +44,11 @@ Surface nearest_surface(const simworld::WorldSpec& w, const Eigen::Vector3d& p) 
   return best;
 }
 
-bool inside_obstacle(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
+bool inside_obstacle(const world::WorldSpec& w, const Eigen::Vector3d& p) {
   if (p.z() <= w.ground_height_m) return true;
-  for (const simworld::Cylinder& c : w.cylinders) {
-    if (std::hypot(p.x() - c.x, p.y() - c.y) <= c.radius && p.z() >= c.base_z && p.z() <= c.top_z()) {
+  for (const world::Cylinder& c : w.cylinders) {
+    if (std::hypot(p.x() - c.x, p.y() - c.y) <= c.radius && p.z() >= c.base_z &&
+        p.z() <= c.top_z()) {
       return true;
     }
   }
@@ -91,7 +92,8 @@ perception::DepthImage to_image(const simworld::DepthFrame& f) {
 }
 
 TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
-  const simworld::WorldSpec world = simworld::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
+  const world::WorldSpec world =
+      world::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
   ASSERT_EQ(world.cylinders.size(), 110u);
   // A viewpoint in the middle of the forest, at least 1 m from every trunk.
   Eigen::Vector3d centre(30.0, 12.5, kAltitude);
@@ -100,7 +102,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     for (double y = 9.0; y <= 16.0; y += 0.5) {
       const Eigen::Vector3d p(x, y, kAltitude);
       double clear = 1e9;
-      for (const auto& c : world.cylinders) clear = std::min(clear, std::hypot(x - c.x, y - c.y) - c.radius);
+      for (const auto& c : world.cylinders)
+        clear = std::min(clear, std::hypot(x - c.x, y - c.y) - c.radius);
       if (clear > best_clearance) best_clearance = clear, centre = p;
     }
   }
@@ -108,18 +111,20 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
 
   simworld::SimulationParams sim_params;  // depth noise off by default
   ASSERT_FALSE(sim_params.camera.noise_enabled);
-  simworld::Simulation sim(sim_params, world,
-                           vehicle::VehicleParams::load_file(SWARM_SOURCE_DIR "/config/vehicles/hummingbird.yaml"),
-                           {simworld::Spawn{1, centre, 0.0}});
-  perception::LocalMapParams params;             // 10 x 10 x 4 m at 0.1 m
-  params.esdf.max_distance_m = 0.0;              // compare unsaturated distances
+  simworld::Simulation sim(
+      sim_params, world,
+      vehicle::VehicleParams::load_file(SWARM_SOURCE_DIR "/config/vehicles/hummingbird.yaml"),
+      {simworld::Spawn{1, centre, 0.0}});
+  perception::LocalMapParams params;  // 10 x 10 x 4 m at 0.1 m
+  params.esdf.max_distance_m = 0.0;   // compare unsaturated distances
   perception::LocalMap map(params, centre);
   std::vector<simworld::DepthFrame> frames;
   for (int k = 0; k < kHeadings; ++k) {
     simworld::UavState s = sim.truth(1);
     s.position = centre;
     s.velocity.setZero();
-    s.orientation = Eigen::AngleAxisd(2.0 * std::numbers::pi * k / kHeadings, Eigen::Vector3d::UnitZ());
+    s.orientation =
+        Eigen::AngleAxisd(2.0 * std::numbers::pi * k / kHeadings, Eigen::Vector3d::UnitZ());
     ASSERT_TRUE(sim.set_state(1, s));
     frames.push_back(sim.render_depth(1));
     const perception::FrameUpdate u = map.integrate_frame(to_image(frames.back()));
@@ -140,7 +145,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     if ((p - centre).norm() > range || inside_obstacle(world, p)) continue;
     if (map.voxel_class(p) != perception::VoxelClass::kFree) continue;
     const Surface s = nearest_surface(world, p);
-    if (((s.point - lo).array() < margin.array()).any() || ((hi - s.point).array() < margin.array()).any()) {
+    if (((s.point - lo).array() < margin.array()).any() ||
+        ((hi - s.point).array() < margin.array()).any()) {
       continue;
     }
     bool p_seen = false, q_seen = false;
@@ -151,8 +157,8 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
     }
     if (!p_seen || !q_seen) continue;
     const double error = std::abs(map.distance(p) - s.distance);
-    EXPECT_LE(error, 1.5 * res) << "at " << p.transpose() << ": analytic " << s.distance << ", esdf "
-                                << map.distance(p);
+    EXPECT_LE(error, 1.5 * res) << "at " << p.transpose() << ": analytic " << s.distance
+                                << ", esdf " << map.distance(p);
     max_error = std::max(max_error, error);
     sum_error += error;
     near += s.distance < 1.0 ? 1 : 0;
@@ -160,8 +166,9 @@ TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
   }
   ASSERT_EQ(accepted, 1000) << "too few observed free points";
   EXPECT_GE(near, 200) << "the sample must probe the field near surfaces";
-  std::printf("paper world: %d points (%d within 1 m of a surface), mean error %.4f m, max %.4f m\n",
-              accepted, near, sum_error / accepted, max_error);
+  std::printf(
+      "paper world: %d points (%d within 1 m of a surface), mean error %.4f m, max %.4f m\n",
+      accepted, near, sum_error / accepted, max_error);
 }
 
 }  // namespace

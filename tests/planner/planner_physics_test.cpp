@@ -100,7 +100,7 @@ PhysicsLog fly(simworld::Simulation& sim, std::vector<PhysicsAgent>& agents,
 }
 
 // Starts every UAV in flight at its reference start with rotors at hover.
-simworld::Simulation make_sim(const simworld::WorldSpec& world,
+simworld::Simulation make_sim(const world::WorldSpec& world,
                               const std::vector<std::pair<std::uint16_t, Eigen::Vector3d>>& uavs) {
   std::vector<simworld::Spawn> spawns;
   for (const auto& [id, p] : uavs) spawns.push_back({id, p, 0.0});
@@ -126,7 +126,7 @@ TEST(PlannerPhysics, SingleUavThroughCylinderFieldWithController) {
   // Seeded field as in planner_scenario_test (three cylinders on the line).
   std::mt19937_64 rng(40);
   std::uniform_real_distribution<double> x(3.0, 21.0), y(-4.0, 4.0), r(0.5, 0.8);
-  simworld::WorldSpec world;
+  world::WorldSpec world;
   std::vector<CylinderObstacle> cylinders;
   auto add = [&](double cx, double cy, double radius) {
     for (const auto& o : cylinders) {
@@ -166,7 +166,7 @@ TEST(PlannerPhysics, HeadOnSwapWithController) {
   const Eigen::Vector3d a_start(0, 0.05, kAltitude), a_goal(12, 0.05, kAltitude);
   const Eigen::Vector3d b_start(12, -0.05, kAltitude), b_goal(0, -0.05, kAltitude);
   const testing::LineReference a_ref(a_start, a_goal, 2.0, 1.0), b_ref(b_start, b_goal, 2.0, 1.0);
-  simworld::Simulation sim = make_sim(simworld::WorldSpec{}, {{1, a_start}, {2, b_start}});
+  simworld::Simulation sim = make_sim(world::WorldSpec{}, {{1, a_start}, {2, b_start}});
   std::vector<PhysicsAgent> agents(2);
   agents[0].id = 1;
   agents[0].reference = &a_ref;
@@ -197,7 +197,7 @@ TEST(PlannerPhysics, FormationThroughGapWithController) {
       0, 0, 0, 0, 0;
   const std::vector<std::uint16_t> ids{1, 2, 3, 4, 5};
   const double wall_end_x = 15.0;
-  simworld::WorldSpec world;
+  world::WorldSpec world;
   world.boxes.push_back({Eigen::Vector3d(14, 1.6, 0), Eigen::Vector3d(wall_end_x, 12, 8)});
   world.boxes.push_back({Eigen::Vector3d(14, -12, 0), Eigen::Vector3d(wall_end_x, -1.6, 8)});
   const AnalyticDistanceField field(

@@ -7,8 +7,8 @@
 
 namespace swarm::simworld::test {
 
-inline WorldSpec empty_world() {
-  WorldSpec w;
+inline world::WorldSpec empty_world() {
+  world::WorldSpec w;
   w.name = "test_empty";
   w.bounds_min = {-500.0, -500.0, 0.0};
   w.bounds_max = {500.0, 500.0, 500.0};

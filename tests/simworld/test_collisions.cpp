@@ -43,8 +43,8 @@ std::vector<SimEvent> fly_scripted(Simulation& sim, const std::vector<Script>& s
   return all;
 }
 
-WorldSpec one_cylinder_world() {
-  WorldSpec w = test::empty_world();
+world::WorldSpec one_cylinder_world() {
+  world::WorldSpec w = test::empty_world();
   w.cylinders.push_back({5.0, 0.0, 0.5, 0.0, 8.0});
   w.cylinders.push_back({5.0, 6.0, 0.5, 0.0, 8.0});  // never touched
   return w;

@@ -14,14 +14,14 @@ namespace {
 
 using Sdf = std::function<double(const Eigen::Vector3d&)>;
 
-double sdf_cylinder(const Eigen::Vector3d& p, const Cylinder& c) {
+double sdf_cylinder(const Eigen::Vector3d& p, const world::Cylinder& c) {
   const double radial = std::hypot(p.x() - c.x, p.y() - c.y) - c.radius;
   const double vertical = std::max(c.base_z - p.z(), p.z() - c.top_z());
   return std::min(std::max(radial, vertical), 0.0) +
          std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
 }
 
-double sdf_box(const Eigen::Vector3d& p, const Box& b) {
+double sdf_box(const Eigen::Vector3d& p, const world::Box& b) {
   const Eigen::Vector3d centre = 0.5 * (b.min + b.max);
   const Eigen::Vector3d half = 0.5 * (b.max - b.min);
   const Eigen::Vector3d q = (p - centre).cwiseAbs() - half;
@@ -69,8 +69,9 @@ Comparison compare(const DepthFrame& f, const CameraParams& cam, const Sdf& scen
   return c;
 }
 
-DepthFrame render(const WorldSpec& world, const CameraParams& cam, const Eigen::Vector3d& position,
-                  const Eigen::Quaterniond& body, double pitch, std::vector<Sphere> spheres = {}) {
+DepthFrame render(const world::WorldSpec& world, const CameraParams& cam,
+                  const Eigen::Vector3d& position, const Eigen::Quaterniond& body, double pitch,
+                  std::vector<Sphere> spheres = {}) {
   DepthRenderer renderer(cam, world);
   SeededRandom noise(1);
   DepthFrame f;
@@ -79,8 +80,8 @@ DepthFrame render(const WorldSpec& world, const CameraParams& cam, const Eigen::
 }
 
 TEST(Depth, CylinderPixelsEqualTracedDistanceWithinOneMillimetre) {
-  WorldSpec world = test::empty_world();
-  const Cylinder cyl{4.0, 0.3, 0.6, 0.0, 2.5};
+  world::WorldSpec world = test::empty_world();
+  const world::Cylinder cyl{4.0, 0.3, 0.6, 0.0, 2.5};
   world.cylinders.push_back(cyl);
   const CameraParams cam;
   const Sdf object = [&](const Eigen::Vector3d& p) { return sdf_cylinder(p, cyl); };
@@ -113,8 +114,8 @@ TEST(Depth, CylinderPixelsEqualTracedDistanceWithinOneMillimetre) {
 }
 
 TEST(Depth, BoxPixelsEqualTracedDistanceWithinOneMillimetre) {
-  WorldSpec world = test::empty_world();
-  const Box box{{3.0, -1.0, 0.0}, {4.5, 1.2, 2.0}};
+  world::WorldSpec world = test::empty_world();
+  const world::Box box{{3.0, -1.0, 0.0}, {4.5, 1.2, 2.0}};
   world.boxes.push_back(box);
   const CameraParams cam;
   const Sdf object = [&](const Eigen::Vector3d& p) { return sdf_box(p, box); };
@@ -132,7 +133,7 @@ TEST(Depth, BoxPixelsEqualTracedDistanceWithinOneMillimetre) {
 }
 
 TEST(Depth, OtherUavsAppearAsSpheres) {
-  const WorldSpec world = test::empty_world();
+  const world::WorldSpec world = test::empty_world();
   const CameraParams cam;
   const Sphere uav{{2.0, 0.2, 1.4}, 0.3};
   const Sdf object = [&](const Eigen::Vector3d& p) { return (p - uav.center).norm() - uav.radius; };
@@ -147,7 +148,7 @@ TEST(Depth, OtherUavsAppearAsSpheres) {
 
 // A wall square to the optical axis has the same depth at every pixel.
 std::vector<uint16_t> wall_pixels(double distance, const CameraParams& cam) {
-  WorldSpec world = test::empty_world();
+  world::WorldSpec world = test::empty_world();
   world.ground_height_m = -100.0;
   world.bounds_min.z() = -100.0;
   world.boxes.push_back({{distance, -100.0, -50.0}, {distance + 1.0, 100.0, 50.0}});
@@ -195,7 +196,7 @@ TEST(Depth, OutOfRangePixelsAreZero) {
 // Through the Simulation: the frame's pose and intrinsics back-project every
 // valid pixel onto a real surface (what the perception stack relies on).
 TEST(Depth, SimulationFramesBackProjectOntoSurfaces) {
-  WorldSpec world = test::empty_world();
+  world::WorldSpec world = test::empty_world();
   world.cylinders.push_back({3.0, 0.5, 0.5, 0.0, 6.0});
   SimulationParams params;
   params.camera.pitch_rad = 0.2;

@@ -93,8 +93,8 @@ MapFrame make_frame(const RunData& run, const FigureOptions& o) {
   };
   for (const truthlog::StateRecord& s : run.truth.states) add(s.position.head<2>(), 0.0);
   for (const RouteStop& s : run.pois) add(s.position.head<2>(), 0.0);
-  for (const simworld::Cylinder& c : run.world.cylinders) add({c.x, c.y}, c.radius);
-  for (const simworld::Box& b : run.world.boxes) {
+  for (const world::Cylinder& c : run.world.cylinders) add({c.x, c.y}, c.radius);
+  for (const world::Box& b : run.world.boxes) {
     add(b.min.head<2>(), 0.0);
     add(b.max.head<2>(), 0.0);
   }
@@ -103,11 +103,11 @@ MapFrame make_frame(const RunData& run, const FigureOptions& o) {
   return MapFrame(lo, hi, o);
 }
 
-void draw_obstacles(cv::Mat& img, const MapFrame& f, const simworld::WorldSpec& world) {
-  for (const simworld::Cylinder& c : world.cylinders) {
+void draw_obstacles(cv::Mat& img, const MapFrame& f, const world::WorldSpec& world) {
+  for (const world::Cylinder& c : world.cylinders) {
     cv::circle(img, f.px({c.x, c.y}), f.radius_px(c.radius), kObstacle, cv::FILLED, cv::LINE_AA);
   }
-  for (const simworld::Box& b : world.boxes) {
+  for (const world::Box& b : world.boxes) {
     cv::rectangle(img, f.px(b.min.head<2>()), f.px(b.max.head<2>()), kObstacle, cv::FILLED);
   }
 }

@@ -44,12 +44,12 @@ std::vector<RouteStop> mission_stops(const Scenario& scenario, const ConfigNode&
 
 }  // namespace
 
-metrics::ObstacleSet obstacle_set(const simworld::WorldSpec& world) {
+metrics::ObstacleSet obstacle_set(const world::WorldSpec& world) {
   metrics::ObstacleSet set;
-  for (const simworld::Cylinder& c : world.cylinders) {
+  for (const world::Cylinder& c : world.cylinders) {
     set.cylinders.push_back({{c.x, c.y}, c.radius, c.base_z, c.top_z()});
   }
-  for (const simworld::Box& b : world.boxes) set.boxes.push_back({b.min, b.max});
+  for (const world::Box& b : world.boxes) set.boxes.push_back({b.min, b.max});
   return set;
 }
 
@@ -63,7 +63,7 @@ RunData load_run(const std::string& run_dir, const std::string& scenario_file) {
   d.home = scenario.home();
   d.uav_radius_m = vehicle::VehicleParams::load_file(scenario.vehicle_file()).body_radius_m;
   d.world_file = scenario.world_file();
-  d.world = simworld::WorldSpec::load_file(d.world_file);
+  d.world = world::WorldSpec::load_file(d.world_file);
   const ConfigNode mission = scenario.section("mission");
   mission.read("cruise_altitude_m", d.cruise_altitude_m);
   d.formation.uav_count = d.swarm_size;

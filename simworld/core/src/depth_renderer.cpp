@@ -30,7 +30,8 @@ inline bool clip_slab(double o, double d, double lo, double hi, double& enter, d
   return enter <= exit;
 }
 
-inline double cylinder_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Cylinder& c) {
+inline double cylinder_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                           const world::Cylinder& c) {
   const double ox = o.x() - c.x;
   const double oy = o.y() - c.y;
   const double a = d.x() * d.x() + d.y() * d.y();
@@ -55,7 +56,8 @@ inline double cylinder_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, c
 // Camera beside a cylinder (outside its footprint, between its base and top
 // planes): the first hit, if any, is on the side, and the line's two
 // intersections lie on the same side of the camera.
-inline double side_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Cylinder& c) {
+inline double side_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d,
+                       const world::Cylinder& c) {
   const double ox = o.x() - c.x;
   const double oy = o.y() - c.y;
   const double a = d.x() * d.x() + d.y() * d.y();
@@ -68,7 +70,7 @@ inline double side_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const
   return (z >= c.base_z && z <= c.top_z()) ? t : kInfinity;
 }
 
-inline double box_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const Box& b) {
+inline double box_hit(const Eigen::Vector3d& o, const Eigen::Vector3d& d, const world::Box& b) {
   double enter = -kInfinity;
   double exit = kInfinity;
   for (int axis = 0; axis < 3; ++axis) {
@@ -103,7 +105,7 @@ struct ColumnSpan {
 };
 
 inline int cylinder_row_spans(const Eigen::Vector3d& origin, const Eigen::Vector3d& row,
-                              const Eigen::Vector3d& axis_x, const Cylinder& c, double fx,
+                              const Eigen::Vector3d& axis_x, const world::Cylinder& c, double fx,
                               double cx, int u0, int u1, ColumnSpan spans[2]) {
   const double ox = origin.x() - c.x;
   const double oy = origin.y() - c.y;
@@ -178,7 +180,7 @@ inline void fill_span(double* row, ColumnSpan span, double nearest_depth,
 
 }  // namespace
 
-DepthRenderer::DepthRenderer(const CameraParams& camera, const WorldSpec& world)
+DepthRenderer::DepthRenderer(const CameraParams& camera, const world::WorldSpec& world)
     : camera_(camera),
       cylinders_(world.cylinders),
       boxes_(world.boxes),
@@ -264,7 +266,7 @@ void DepthRenderer::render(const Eigen::Vector3d& position, const Eigen::Quatern
   candidates_.clear();
   Candidate c{};
   for (int i = 0; i < static_cast<int>(cylinders_.size()); ++i) {
-    const Cylinder& cyl = cylinders_[static_cast<std::size_t>(i)];
+    const world::Cylinder& cyl = cylinders_[static_cast<std::size_t>(i)];
     const Eigen::Vector3d lo(cyl.x - cyl.radius, cyl.y - cyl.radius, cyl.base_z);
     const Eigen::Vector3d hi(cyl.x + cyl.radius, cyl.y + cyl.radius, cyl.top_z());
     c.shape = Shape::kCylinder;
@@ -306,7 +308,7 @@ void DepthRenderer::render(const Eigen::Vector3d& position, const Eigen::Quatern
       for (int span = 0; span < span_count; ++span) {
         switch (cand.shape) {
           case Shape::kCylinder: {
-            const Cylinder& cyl = cylinders_[static_cast<std::size_t>(cand.index)];
+            const world::Cylinder& cyl = cylinders_[static_cast<std::size_t>(cand.index)];
             const bool beside = origin_.z() >= cyl.base_z && origin_.z() <= cyl.top_z() &&
                                 (origin_.x() - cyl.x) * (origin_.x() - cyl.x) +
                                         (origin_.y() - cyl.y) * (origin_.y() - cyl.y) >
@@ -324,7 +326,7 @@ void DepthRenderer::render(const Eigen::Vector3d& position, const Eigen::Quatern
             break;
           }
           case Shape::kBox: {
-            const Box& box = boxes_[static_cast<std::size_t>(cand.index)];
+            const world::Box& box = boxes_[static_cast<std::size_t>(cand.index)];
             fill_span(
                 row, spans[span], cand.nearest_depth, row_dir, axis_x,
                 [&](const Eigen::Vector3d& d) { return box_hit(origin_, d, box); }, column_x_);

@@ -23,8 +23,8 @@ double round_to(double value, double resolution) {
   return std::round(value * steps_per_metre) / steps_per_metre;
 }
 
-bool violates_keep_out(const Cylinder& c, const std::vector<KeepOutDisc>& discs) {
-  for (const KeepOutDisc& d : discs) {
+bool violates_keep_out(const world::Cylinder& c, const std::vector<world::KeepOutDisc>& discs) {
+  for (const world::KeepOutDisc& d : discs) {
     if (std::hypot(c.x - d.x, c.y - d.y) < d.radius + c.radius) return true;
   }
   return false;
@@ -32,7 +32,7 @@ bool violates_keep_out(const Cylinder& c, const std::vector<KeepOutDisc>& discs)
 
 }  // namespace
 
-double cylinder_gap(const Cylinder& a, const Cylinder& b) {
+double cylinder_gap(const world::Cylinder& a, const world::Cylinder& b) {
   return std::hypot(a.x - b.x, a.y - b.y) - a.radius - b.radius;
 }
 
@@ -62,7 +62,7 @@ void ForestParams::load(const ConfigNode& node) {
   if (node.has("poi_keep_out")) {
     poi_keep_out.clear();
     for (const ConfigNode& item : node.child_list("poi_keep_out")) {
-      KeepOutDisc d;
+      world::KeepOutDisc d;
       item.require("label", d.label);
       item.require("x", d.x, Bounds<double>{-kMaxCoordinate_m, kMaxCoordinate_m});
       item.require("y", d.y, Bounds<double>{-kMaxCoordinate_m, kMaxCoordinate_m});
@@ -105,14 +105,14 @@ ForestParams ForestParams::load_file(const std::string& path) {
   return params;
 }
 
-WorldSpec generate_forest(const ForestParams& p) {
+world::WorldSpec generate_forest(const ForestParams& p) {
   p.validate();
-  WorldSpec world;
+  world::WorldSpec world;
   world.name = p.name;
   world.ground_height_m = 0.0;
   world.home = p.home;
   world.keep_out.push_back({"home", p.home.x(), p.home.y(), p.home_keep_out_radius_m});
-  for (const KeepOutDisc& d : p.poi_keep_out) world.keep_out.push_back(d);
+  for (const world::KeepOutDisc& d : p.poi_keep_out) world.keep_out.push_back(d);
   const Eigen::Vector3d area_lo(std::min(p.area_min[0], p.home.x()),
                                 std::min(p.area_min[1], p.home.y()), 0.0);
   const Eigen::Vector3d area_hi(std::max(p.area_max[0], p.home.x()),
@@ -132,7 +132,7 @@ WorldSpec generate_forest(const ForestParams& p) {
                         std::to_string(p.cylinder_count) + " cylinders in " +
                         std::to_string(p.max_attempts) + " attempts; lower the density");
     }
-    Cylinder c;
+    world::Cylinder c;
     c.radius = round_to(random.uniform(p.radius_min_m, p.radius_max_m), res);
     c.x = round_to(random.uniform(p.area_min[0] + c.radius, p.area_max[0] - c.radius), res);
     c.y = round_to(random.uniform(p.area_min[1] + c.radius, p.area_max[1] - c.radius), res);
@@ -144,7 +144,7 @@ WorldSpec generate_forest(const ForestParams& p) {
     if (c.y - c.radius < p.area_min[1] || c.y + c.radius > p.area_max[1]) continue;
     if (violates_keep_out(c, world.keep_out)) continue;
     bool too_close = false;
-    for (const Cylinder& other : world.cylinders) {
+    for (const world::Cylinder& other : world.cylinders) {
       if (cylinder_gap(c, other) < p.min_gap_m) {
         too_close = true;
         break;

@@ -19,7 +19,7 @@ struct Footprint {
 
 }  // namespace
 
-double distance_to_cylinder(const Eigen::Vector3d& p, const Cylinder& c) {
+double distance_to_cylinder(const Eigen::Vector3d& p, const world::Cylinder& c) {
   const double radial = std::hypot(p.x() - c.x, p.y() - c.y) - c.radius;
   const double below = c.base_z - p.z();
   const double above = p.z() - c.top_z();
@@ -28,19 +28,20 @@ double distance_to_cylinder(const Eigen::Vector3d& p, const Cylinder& c) {
   return std::hypot(std::max(radial, 0.0), std::max(vertical, 0.0));
 }
 
-double distance_to_box(const Eigen::Vector3d& p, const Box& b) {
+double distance_to_box(const Eigen::Vector3d& p, const world::Box& b) {
   const Eigen::Vector3d outside = (b.min - p).cwiseMax(p - b.max);
   if (outside.maxCoeff() <= 0.0) return outside.maxCoeff();
   return outside.cwiseMax(0.0).norm();
 }
 
-ObstacleMap::ObstacleMap(const WorldSpec& world, double query_radius_m)
+ObstacleMap::ObstacleMap(const world::WorldSpec& world, double query_radius_m)
     : cylinders_(world.cylinders), boxes_(world.boxes) {
   std::vector<Footprint> footprints;
-  for (const Cylinder& c : cylinders_) {
+  for (const world::Cylinder& c : cylinders_) {
     footprints.push_back({c.x - c.radius, c.y - c.radius, c.x + c.radius, c.y + c.radius});
   }
-  for (const Box& b : boxes_) footprints.push_back({b.min.x(), b.min.y(), b.max.x(), b.max.y()});
+  for (const world::Box& b : boxes_)
+    footprints.push_back({b.min.x(), b.min.y(), b.max.x(), b.max.y()});
   if (footprints.empty()) {
     cell_begin_.assign(1, 0);
     return;

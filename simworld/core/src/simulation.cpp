@@ -58,7 +58,7 @@ const char* kind_name(SimEvent::Kind kind) {
   return "unknown";
 }
 
-Simulation::Simulation(SimulationParams params, WorldSpec world, VehicleParams vehicle,
+Simulation::Simulation(SimulationParams params, world::WorldSpec world, VehicleParams vehicle,
                        std::vector<Spawn> spawns)
     : params_((params.validate(), std::move(params))),
       world_((world.validate(), std::move(world))),

@@ -20,7 +20,7 @@ const Pose kPoses[] = {{{2.0, 12.5, 2.0}, 0.0}, {{20.0, 10.0, 2.0}, 0.4}, {{35.0
                        {{45.0, 5.0, 2.0}, 1.6}, {{30.0, 3.0, 2.0}, 0.0},  {{55.0, 20.0, 2.0}, 3.1}};
 
 void BM_DepthFramePaperWorld(benchmark::State& state) {
-  const WorldSpec world = WorldSpec::load_file(kPaperWorld);
+  const world::WorldSpec world = world::WorldSpec::load_file(kPaperWorld);
   DepthRenderer renderer(CameraParams{}, world);
   SeededRandom noise(1);
   DepthFrame frame;
@@ -40,7 +40,7 @@ void BM_DepthFramePaperWorld(benchmark::State& state) {
 BENCHMARK(BM_DepthFramePaperWorld)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond);
 
 void BM_DepthFramePaperWorldNoisy(benchmark::State& state) {
-  const WorldSpec world = WorldSpec::load_file(kPaperWorld);
+  const world::WorldSpec world = world::WorldSpec::load_file(kPaperWorld);
   CameraParams camera;
   camera.noise_enabled = true;
   DepthRenderer renderer(camera, world);
@@ -57,7 +57,7 @@ BENCHMARK(BM_DepthFramePaperWorldNoisy)->Unit(benchmark::kMicrosecond);
 // One control tick (10 RK4 substeps at 1 kHz + collision checks) of one
 // hovering UAV in the paper world.
 void BM_PhysicsTickOneUav(benchmark::State& state) {
-  Simulation sim({}, WorldSpec::load_file(kPaperWorld), {}, {{1, {20.0, 10.0, 2.0}, 0.0}});
+  Simulation sim({}, world::WorldSpec::load_file(kPaperWorld), {}, {{1, {20.0, 10.0, 2.0}, 0.0}});
   UavState hover;
   hover.position = {20.0, 10.0, 2.0};
   hover.rotor_speeds.assign(4, sim.vehicle().hover_rotor_speed_rad_s());

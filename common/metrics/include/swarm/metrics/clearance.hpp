@@ -6,7 +6,7 @@
 //
 // so that a clearance below zero is exactly DESIGN.md's collision condition.
 // Obstacles are the world's solid vertical cylinders and axis-aligned boxes
-// (the world file, simworld's WorldSpec; converted by the caller so that the
+// (the world file, swarm::world::WorldSpec; converted by the caller so that the
 // metrics do not depend on the simulator).
 #pragma once
 

@@ -15,8 +15,8 @@
 #include "swarm/metrics/clearance.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
 #include "swarm/metrics/replan_log.hpp"
-#include "swarm/simworld/world_spec.hpp"
 #include "swarm/truthlog/records.hpp"
+#include "swarm/world/world_spec.hpp"
 
 namespace swarm::eval {
 
@@ -40,7 +40,7 @@ struct RunData {
   Eigen::Vector3d home = Eigen::Vector3d::Zero();
   double cruise_altitude_m = 2.0;  // m above home at both ends of the route
   formation::FormationSpec formation;
-  simworld::WorldSpec world;
+  world::WorldSpec world;
   truthlog::TruthLog truth;
   std::map<uint16_t, std::vector<metrics::ReferenceSample>> references;
   std::map<uint16_t, metrics::ReplanLog> replan_logs;  // by UAV id: the planner-<id>.csv that exist
@@ -62,6 +62,6 @@ struct RunData {
 RunData load_run(const std::string& run_dir, const std::string& scenario_file);
 
 // Cylinders and boxes of a world as the metrics' obstacle set.
-metrics::ObstacleSet obstacle_set(const simworld::WorldSpec& world);
+metrics::ObstacleSet obstacle_set(const world::WorldSpec& world);
 
 }  // namespace swarm::eval

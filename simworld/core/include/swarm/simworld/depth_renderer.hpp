@@ -14,7 +14,7 @@
 #include "swarm/simworld/seeded_random.hpp"
 #include "swarm/simworld/sim_types.hpp"
 #include "swarm/simworld/simulation_params.hpp"
-#include "swarm/simworld/world_spec.hpp"
+#include "swarm/world/world_spec.hpp"
 
 namespace swarm::simworld {
 
@@ -25,7 +25,7 @@ struct Sphere {
 
 class DepthRenderer {
  public:
-  DepthRenderer(const CameraParams& camera, const WorldSpec& world);
+  DepthRenderer(const CameraParams& camera, const world::WorldSpec& world);
 
   // Rotation from the optical frame (z forward, x right, y down) to the body
   // frame (FLU) for a camera pitched down by `pitch_rad`.
@@ -51,8 +51,8 @@ class DepthRenderer {
   bool project(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, Candidate& out) const;
 
   CameraParams camera_;
-  std::vector<Cylinder> cylinders_;
-  std::vector<Box> boxes_;
+  std::vector<world::Cylinder> cylinders_;
+  std::vector<world::Box> boxes_;
   double ground_z_ = 0.0;
   double fx_ = 0.0, fy_ = 0.0, cx_ = 0.0, cy_ = 0.0;
   std::vector<double> column_x_;  // (u - cx) / fx

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "swarm/common/config.hpp"
-#include "swarm/simworld/world_spec.hpp"
+#include "swarm/world/world_spec.hpp"
 
 namespace swarm::simworld {
 
@@ -28,7 +28,7 @@ struct ForestParams {
   Eigen::Vector3d home{-3.0, 12.5, 0.0};  // m
   double home_keep_out_radius_m = 5.0;    // m, room for the formation at take-off
   // Keep-out discs of the points of interest (label, x, y, radius).
-  std::vector<KeepOutDisc> poi_keep_out;
+  std::vector<world::KeepOutDisc> poi_keep_out;
   double bounds_margin_m = 10.0;  // m, world bounds = area (and home) grown by this
   double ceiling_m = 20.0;        // m, top of the world bounds
   // Coordinates are rounded to this grid before constraints are checked, so
@@ -43,7 +43,7 @@ struct ForestParams {
 
 // Generates the forest; throws ConfigError if the cylinders do not fit
 // within max_attempts placements.
-WorldSpec generate_forest(const ForestParams& params);
+world::WorldSpec generate_forest(const ForestParams& params);
 
 // Comment lines heading a generated world file: what made it and how to
 // regenerate it (`config_name`: the generator file's name).
@@ -51,6 +51,6 @@ std::vector<std::string> forest_file_header(const ForestParams& params,
                                             const std::string& config_name);
 
 // Smallest surface-to-surface gap between two cylinders (negative: overlap).
-double cylinder_gap(const Cylinder& a, const Cylinder& b);
+double cylinder_gap(const world::Cylinder& a, const world::Cylinder& b);
 
 }  // namespace swarm::simworld

@@ -8,18 +8,18 @@
 #include <span>
 #include <vector>
 
-#include "swarm/simworld/world_spec.hpp"
+#include "swarm/world/world_spec.hpp"
 
 namespace swarm::simworld {
 
 // Signed distance from a point to a solid obstacle's surface: positive
 // outside, negative inside (minus the penetration depth).
-double distance_to_cylinder(const Eigen::Vector3d& p, const Cylinder& c);
-double distance_to_box(const Eigen::Vector3d& p, const Box& b);
+double distance_to_cylinder(const Eigen::Vector3d& p, const world::Cylinder& c);
+double distance_to_box(const Eigen::Vector3d& p, const world::Box& b);
 
 class ObstacleMap {
  public:
-  ObstacleMap(const WorldSpec& world, double query_radius_m);
+  ObstacleMap(const world::WorldSpec& world, double query_radius_m);
 
   // Indices (cylinders first, then boxes) of every obstacle whose surface may
   // be within query_radius_m of a point at (x, y); possibly more.
@@ -28,8 +28,8 @@ class ObstacleMap {
   int size() const { return static_cast<int>(cylinders_.size() + boxes_.size()); }
 
  private:
-  std::vector<Cylinder> cylinders_;
-  std::vector<Box> boxes_;
+  std::vector<world::Cylinder> cylinders_;
+  std::vector<world::Box> boxes_;
   Eigen::Vector2d origin_ = Eigen::Vector2d::Zero();
   double cell_size_m_ = 1.0;
   int cells_x_ = 0;

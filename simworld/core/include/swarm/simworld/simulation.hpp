@@ -24,8 +24,8 @@
 #include "swarm/simworld/seeded_random.hpp"
 #include "swarm/simworld/sim_types.hpp"
 #include "swarm/simworld/simulation_params.hpp"
-#include "swarm/simworld/world_spec.hpp"
 #include "swarm/vehicle/vehicle_params.hpp"
+#include "swarm/world/world_spec.hpp"
 
 namespace swarm::simworld {
 
@@ -37,7 +37,7 @@ class Simulation {
   // throws ConfigError on a problem. Spawns at or below the vehicle's landed
   // height stand on the ground; higher ones start in free flight with the
   // rotors stopped.
-  Simulation(SimulationParams params, WorldSpec world, VehicleParams vehicle,
+  Simulation(SimulationParams params, world::WorldSpec world, VehicleParams vehicle,
              std::vector<Spawn> spawns);
 
   double control_dt() const { return 1.0 / params_.control_rate_hz; }
@@ -83,7 +83,7 @@ class Simulation {
   bool set_state(uint16_t uav_id, const UavState& state);
 
   const SimulationParams& params() const { return params_; }
-  const WorldSpec& world() const { return world_; }
+  const world::WorldSpec& world() const { return world_; }
   const VehicleParams& vehicle() const { return model_.vehicle(); }
   const Eigen::Vector3d& wind() const { return wind_; }
   // Collision events (obstacle, UAV, ground) reported so far.
@@ -117,7 +117,7 @@ class Simulation {
   double contact_height() const;
 
   SimulationParams params_;
-  WorldSpec world_;
+  world::WorldSpec world_;
   MultirotorModel model_;
   FailsafeController failsafe_;
   ObstacleMap obstacles_;

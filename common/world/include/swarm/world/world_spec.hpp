@@ -20,7 +20,7 @@
 
 #include "swarm/common/config.hpp"
 
-namespace swarm::simworld {
+namespace swarm::world {
 
 struct Cylinder {
   double x = 0.0;       // m, axis position
@@ -65,4 +65,4 @@ struct WorldSpec {
   std::string to_yaml(const std::vector<std::string>& header_comment = {}) const;
 };
 
-}  // namespace swarm::simworld
+}  // namespace swarm::world

@@ -1,10 +1,10 @@
-#include "swarm/simworld/world_spec.hpp"
+#include "swarm/world/world_spec.hpp"
 
 #include <array>
 #include <charconv>
 #include <cmath>
 
-namespace swarm::simworld {
+namespace swarm::world {
 namespace {
 
 // Obstacles and bounds must be reasonable for a UAV scenario; these bound
@@ -118,4 +118,4 @@ std::string WorldSpec::to_yaml(const std::vector<std::string>& header_comment) c
   return out;
 }
 
-}  // namespace swarm::simworld
+}  // namespace swarm::world
