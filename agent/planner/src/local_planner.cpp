@@ -32,6 +32,11 @@ LbfgsParams solver_params(const OptimizerParams& p) {
   return out;
 }
 
+// The caller's deadline (PlannerInputs::stop_requested) has passed.
+bool stop_requested(const PlannerInputs& inputs) {
+  return inputs.stop_requested && inputs.stop_requested();
+}
+
 }  // namespace
 
 double reachable_goal_distance(const PlannerParams& params) {
@@ -172,17 +177,45 @@ Eigen::VectorXd LocalPlanner::initial_guess(const std::function<Eigen::Vector3d(
 
 PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   PlanResult result;
+  if (!inputs.reference || !std::isfinite(inputs.now_s)) return result;
+  const std::optional<StartState> start = start_state(inputs);
+  if (!start) return result;
+  const std::vector<PeerPrediction> peers = build_problem(inputs, *start, result);
+  const Guesses guesses = initial_guesses(inputs, *start, result);
+  std::optional<bspline::UniformBSpline> emergency;  // safe but over the limits
+  if (std::optional<Accepted> chosen =
+          choose_plan(guesses, *start, inputs, peers, result, emergency)) {
+    result.status = PlanStatus::kOptimized;
+    result.warm_started = chosen->warm_started;
+    result.trajectory = std::move(chosen->trajectory);
+    result.cost = chosen->cost;
+    result.check = chosen->check;
+    return result;
+  }
+  if (!guesses.guide_polyline.empty() && params_.optimizer.rescue_hop_m > 0.0 &&
+      !stop_requested(inputs)) {
+    if (auto rescue = rescue_along_guide(guesses.guide_polyline, inputs, peers, result)) {
+      result.status = PlanStatus::kOptimized;
+      result.rescued = true;
+      result.trajectory = std::move(*rescue);
+      return result;
+    }
+  }
+  fall_back(*start, inputs, peers, std::move(emergency), result);
+  return result;
+}
+
+std::optional<LocalPlanner::StartState> LocalPlanner::start_state(
+    const PlannerInputs& inputs) const {
   const int degree = params_.spline.degree;
   const double t0 = inputs.now_s;
-  const double dt = params_.spline.knot_interval_s;
-  if (!inputs.reference || !std::isfinite(t0)) return result;
-
-  // Current state (orders 0..degree-1) at t0.
-  const bool has_current = inputs.current && !inputs.current->empty();
-  std::vector<Eigen::Vector3d> state(degree, Eigen::Vector3d::Zero());
-  if (has_current && t0 <= inputs.current->end_time()) {
+  StartState start;
+  start.has_current = inputs.current && !inputs.current->empty();
+  std::vector<Eigen::Vector3d>& state = start.orders;
+  state.assign(degree, Eigen::Vector3d::Zero());
+  if (start.has_current && t0 <= inputs.current->end_time()) {
     for (int r = 0; r < degree; ++r) state[r] = inputs.current->evaluate(t0, r);
-  } else if (has_current) {
+  } else if (start.has_current) {
     state[0] = inputs.current->evaluate(t0, 0);  // past its end: holding at rest
   } else {
     state[0] = inputs.state.position;
@@ -190,83 +223,100 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     if (degree > 2) state[2] = inputs.state.acceleration;
   }
   for (const auto& s : state) {
-    if (!s.allFinite()) return result;
+    if (!s.allFinite()) return std::nullopt;
   }
+  return start;
+}
 
+std::vector<PeerPrediction> LocalPlanner::build_problem(const PlannerInputs& inputs,
+                                                        const StartState& start,
+                                                        PlanResult& result) {
+  const double t0 = inputs.now_s;
+  const std::vector<Eigen::Vector3d>& state = start.orders;
   ProblemSetup setup;
   setup.start_time_s = t0;
-  setup.fixed_points = bspline::control_points_from_state(degree, dt, state);
+  setup.fixed_points = bspline::control_points_from_state(params_.spline.degree,
+                                                          params_.spline.knot_interval_s, state);
   const double t_final = t0 + params_.horizon_s();
   setup.goal = reachable_goal(inputs.reference->sample(t_final), state[0], params_);
   setup.goal.position =
       goal_out_of_obstacles(setup.goal.position, inputs.field, params_.collision.clearance_m,
                             params_.endpoint.goal_push_steps);
   setup.field = inputs.field;
-  const std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
+  std::vector<PeerPrediction> peers = predict_peers(inputs.peers, t0, params_.peers);
   result.avoided_peers = static_cast<int>(peers.size());
   result.formation_members = inputs.own_in_formation ? prepare_formation(peers, t0, setup) : 0;
   cost_.set_problem(std::move(setup));
-  {
-    ProblemSetup& problem = cost_.mutable_problem();
-    problem.peer_positions.assign(peers.size(), Eigen::Matrix3Xd(3, cost_.sample_count()));
-    for (std::size_t i = 0; i < peers.size(); ++i) {
-      for (int k = 0; k < cost_.sample_count(); ++k) {
-        problem.peer_positions[i].col(k) = peers[i].position(cost_.sample_time(k));
-      }
-    }
-    const AltitudeParams& alt = params_.altitude;
-    const TrackingParams& tr = params_.tracking;
-    const bool tracking = tr.weight > 0.0;
-    problem.altitude_low.resize(cost_.sample_count());
-    problem.altitude_high.resize(cost_.sample_count());
-    problem.altitude_target.resize(cost_.sample_count());
-    double engaged =
-        0.0;  // the tracking pull's fade with the UAV's distance from its reference now
-    if (tracking) {
-      problem.track_target.resize(3, cost_.sample_count());
-      problem.track_scale.resize(cost_.sample_count());
-      const double gap = (state[0] - inputs.reference->sample(t0).position).norm();
-      engaged =
-          std::clamp((tr.release_gap_m - gap) / (tr.release_gap_m - tr.engage_gap_m), 0.0, 1.0);
-    }
+  ProblemSetup& problem = cost_.mutable_problem();
+  problem.peer_positions.assign(peers.size(), Eigen::Matrix3Xd(3, cost_.sample_count()));
+  for (std::size_t i = 0; i < peers.size(); ++i) {
     for (int k = 0; k < cost_.sample_count(); ++k) {
-      const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
-      const double z = target.z();
-      problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
-      problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
-      problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
-      if (!tracking) continue;
-      problem.track_target.col(k) = target;
-      // Off where the reference passes within tau of an obstacle.
-      const double clearance = inputs.field ? inputs.field->query(target).distance
-                                            : std::numeric_limits<double>::infinity();
-      problem.track_scale[k] =
-          engaged *
-          std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
-    }
-    if (std::isfinite(inputs.camera_yaw_rad)) {
-      problem.camera_heading =
-          Eigen::Vector2d(std::cos(inputs.camera_yaw_rad), std::sin(inputs.camera_yaw_rad));
+      problem.peer_positions[i].col(k) = peers[i].position(cost_.sample_time(k));
     }
   }
+  add_reference_samples(inputs, state[0]);
+  if (std::isfinite(inputs.camera_yaw_rad)) {
+    problem.camera_heading =
+        Eigen::Vector2d(std::cos(inputs.camera_yaw_rad), std::sin(inputs.camera_yaw_rad));
+  }
+  return peers;
+}
 
+void LocalPlanner::add_reference_samples(const PlannerInputs& inputs,
+                                         const Eigen::Vector3d& position) {
+  ProblemSetup& problem = cost_.mutable_problem();
+  const AltitudeParams& alt = params_.altitude;
+  const TrackingParams& tr = params_.tracking;
+  const bool tracking = tr.weight > 0.0;
+  problem.altitude_low.resize(cost_.sample_count());
+  problem.altitude_high.resize(cost_.sample_count());
+  problem.altitude_target.resize(cost_.sample_count());
+  double engaged = 0.0;  // the tracking pull's fade with the UAV's distance from its reference now
+  if (tracking) {
+    problem.track_target.resize(3, cost_.sample_count());
+    problem.track_scale.resize(cost_.sample_count());
+    const double gap = (position - inputs.reference->sample(inputs.now_s).position).norm();
+    engaged = std::clamp((tr.release_gap_m - gap) / (tr.release_gap_m - tr.engage_gap_m), 0.0, 1.0);
+  }
+  for (int k = 0; k < cost_.sample_count(); ++k) {
+    const Eigen::Vector3d target = inputs.reference->sample(cost_.sample_time(k)).position;
+    const double z = target.z();
+    problem.altitude_high[k] = std::max(z + alt.max_deviation_m, alt.min_altitude_m);
+    problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
+    problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
+    if (!tracking) continue;
+    problem.track_target.col(k) = target;
+    // Off where the reference passes within tau of an obstacle.
+    const double clearance = inputs.field ? inputs.field->query(target).distance
+                                          : std::numeric_limits<double>::infinity();
+    problem.track_scale[k] =
+        engaged *
+        std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
+  }
+}
+
+LocalPlanner::Guesses LocalPlanner::initial_guesses(const PlannerInputs& inputs,
+                                                    const StartState& start,
+                                                    PlanResult& result) const {
   // Warm start: the current trajectory carried over the horizon, continued
   // past its end by the reference's displacement. Cold start: the reference,
   // shifted to the current position with an offset fading over the horizon.
+  const double t0 = inputs.now_s;
+  const Eigen::Vector3d& position = start.orders[0];
   const ReferenceSource& reference = *inputs.reference;
-  const Eigen::Vector3d reference_offset = state[0] - reference.sample(t0).position;
+  const Eigen::Vector3d reference_offset = position - reference.sample(t0).position;
   const double horizon = params_.horizon_s();
   auto cold_path = [&](double t) -> Eigen::Vector3d {
     const double fade = std::max(0.0, 1.0 - (t - t0) / horizon);
     return reference.sample(t).position + fade * reference_offset;
   };
-  std::vector<Eigen::VectorXd> guesses;
-  if (has_current) {
+  Guesses guesses;
+  if (start.has_current) {
     const bspline::UniformBSpline& current = *inputs.current;
     const double current_end = current.end_time();
     const Eigen::Vector3d end_position = current.evaluate(current_end);
     const Eigen::Vector3d end_reference = reference.sample(current_end).position;
-    guesses.push_back(initial_guess(
+    guesses.variables.push_back(initial_guess(
         [&](double t) -> Eigen::Vector3d {
           if (t <= current_end) return current.evaluate(t);
           return end_position + reference.sample(t).position - end_reference;
@@ -276,112 +326,110 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
   // Guided: around the obstacles between here and the goal (guide_path.hpp),
   // only when the straight way is blocked.
   const Eigen::Vector3d goal_position = cost_.problem().goal.position;
-  std::vector<Eigen::Vector3d> guide_polyline;  // empty: no guide
   if (params_.guide.enabled && inputs.field &&
-      !segment_clear(*inputs.field, state[0], goal_position, params_.guide.clearance_m,
+      !segment_clear(*inputs.field, position, goal_position, params_.guide.clearance_m,
                      params_.guide.resolution_m)) {
-    if (auto guide = find_guide_path(*inputs.field, state[0], goal_position, params_.guide)) {
+    if (auto guide = find_guide_path(*inputs.field, position, goal_position, params_.guide)) {
       result.guided = true;
-      guide_polyline = std::move(*guide);
-      const std::vector<Eigen::Vector3d>& polyline = guide_polyline;
-      guesses.push_back(
+      guesses.guide_polyline = std::move(*guide);
+      const std::vector<Eigen::Vector3d>& polyline = guesses.guide_polyline;
+      guesses.variables.push_back(
           initial_guess([&](double t) { return point_along(polyline, (t - t0) / horizon); }, t0));
     }
   }
-  guesses.push_back(initial_guess(cold_path, t0));
+  guesses.variables.push_back(initial_guess(cold_path, t0));
+  return guesses;
+}
 
-  const auto on_iteration = [&inputs](int, double) {
-    return !(inputs.stop_requested && inputs.stop_requested());
-  };
-  const OptimizerParams& opt = params_.optimizer;
-  std::optional<bspline::UniformBSpline> emergency;  // safe but over the limits
-  // A warm start that passes but stalls is compared with the other guesses
-  // by their cost at the configured weights; the cheapest passing plan wins.
-  struct Accepted {
-    bspline::UniformBSpline trajectory;
-    CostBreakdown cost;
-    CheckReport check;
-    bool warm_started = false;
-    double unit_cost = 0.0;
-  };
+std::optional<LocalPlanner::Candidate> LocalPlanner::penalty_rounds(
+    Eigen::VectorXd x, const PlannerInputs& inputs, std::span<const PeerPrediction> peers,
+    PlanResult& result, std::optional<bspline::UniformBSpline>* emergency) {
+  const double t0 = inputs.now_s;
+  const auto on_iteration = [&inputs](int, double) { return !stop_requested(inputs); };
+  cost_.set_penalty_scale({});
+  for (int round = 0; round <= params_.optimizer.penalty_rounds; ++round) {
+    result.optimizer = solver_.minimize(cost_, x, on_iteration);
+    ++result.attempts;
+    if (!x.allFinite()) break;
+    Eigen::VectorXd gradient(cost_.variable_count());
+    cost_.evaluate_terms(x, gradient, result.cost);
+    bspline::UniformBSpline candidate(params_.spline.degree, t0, params_.spline.knot_interval_s,
+                                      cost_.control_points(x));
+    result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
+    result.attempt_failures.push_back(result.check.failure);
+    if (result.check.ok()) return Candidate{std::move(candidate), std::move(x)};
+    if (emergency && !*emergency && result.check.failure == CheckFailure::kLimits &&
+        check_trajectory(candidate, t0, inputs.field, peers, emergency_params_).ok()) {
+      *emergency = candidate;
+    }
+    if (stop_requested(inputs)) break;
+    // Raise the weight of the violated term and continue from x.
+    if (!raise_penalty(result.check.failure)) break;
+  }
+  return std::nullopt;
+}
+
+std::optional<LocalPlanner::Accepted> LocalPlanner::choose_plan(
+    const Guesses& guesses, const StartState& start, const PlannerInputs& inputs,
+    std::span<const PeerPrediction> peers, PlanResult& result,
+    std::optional<bspline::UniformBSpline>& emergency) {
+  // The first passing plan wins unless it is a stalled warm start; from then
+  // on every passing plan is compared by its cost at the configured weights
+  // and the cheapest wins.
   std::optional<Accepted> best;
   bool comparing = false;
-  // Stalled: slower than stall_speed at the end of the first knot interval
-  // while the goal is farther than that speed covers in a horizon. Replanned every
-  // 10 ms from its own slow start, such a plan ("wait half a second, then
-  // go") is a fixed point of warm starting: a UAV hovered 100 s behind two
-  // trunks with every plan accepted.
-  const double stall_speed = opt.stall_speed_mps;
-  auto stalls = [&](const bspline::UniformBSpline& plan, double start) {
-    const Eigen::Vector3d p0 = plan.evaluate(start, 0);
-    return plan.evaluate(start + dt, 1).norm() < stall_speed &&
-           (goal_position - p0).norm() > stall_speed * horizon;
-  };
-  for (std::size_t g = 0; g < guesses.size(); ++g) {
-    Eigen::VectorXd x = guesses[g];
-    cost_.set_penalty_scale({});
-    for (int round = 0; round <= opt.penalty_rounds; ++round) {
-      result.optimizer = solver_.minimize(cost_, x, on_iteration);
-      ++result.attempts;
-      Eigen::VectorXd gradient(cost_.variable_count());
-      cost_.evaluate_terms(x, gradient, result.cost);
-      if (!x.allFinite()) break;
-      bspline::UniformBSpline candidate(degree, t0, dt, cost_.control_points(x));
-      result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
-      result.attempt_failures.push_back(result.check.failure);
-      if (!emergency && result.check.failure == CheckFailure::kLimits &&
-          check_trajectory(candidate, t0, inputs.field, peers, emergency_params_).ok()) {
-        emergency = candidate;
+  for (std::size_t g = 0; g < guesses.variables.size(); ++g) {
+    std::optional<Candidate> passed =
+        penalty_rounds(guesses.variables[g], inputs, peers, result, &emergency);
+    if (passed) {
+      const bool warm = start.has_current && g == 0;
+      if (!comparing && !(warm && stalls(passed->trajectory, inputs.now_s))) {
+        return Accepted{std::move(passed->trajectory), result.cost, result.check, warm, 0.0};
       }
-      if (result.check.ok()) {
-        const bool warm = has_current && g == 0;
-        if (!comparing && !(warm && stalls(candidate, t0))) {
-          result.status = PlanStatus::kOptimized;
-          result.warm_started = warm;
-          result.trajectory = std::move(candidate);
-          return result;
-        }
-        comparing = true;
-        const PlanningCost::PenaltyScale scale = cost_.penalty_scale();
-        cost_.set_penalty_scale({});
-        CostBreakdown unit;
-        cost_.evaluate_terms(x, gradient, unit);
-        cost_.set_penalty_scale(scale);
-        if (!best || unit.total() < best->unit_cost) {
-          best = Accepted{std::move(candidate), result.cost, result.check, warm, unit.total()};
-        }
-        break;  // next guess
+      comparing = true;
+      const double unit = unit_cost(passed->variables);
+      if (!best || unit < best->unit_cost) {
+        best = Accepted{std::move(passed->trajectory), result.cost, result.check, warm, unit};
       }
-      if (inputs.stop_requested && inputs.stop_requested()) break;
-      // Raise the weight of the violated term and continue from x.
-      if (!raise_penalty(result.check.failure)) round = opt.penalty_rounds;  // next guess
     }
-    if (inputs.stop_requested && inputs.stop_requested()) break;
+    if (stop_requested(inputs)) break;
   }
+  return best;
+}
 
-  if (!best && !guide_polyline.empty() && opt.rescue_hop_m > 0.0 &&
-      !(inputs.stop_requested && inputs.stop_requested())) {
-    if (auto rescue = rescue_along_guide(guide_polyline, t0, peers, inputs, result)) {
-      result.status = PlanStatus::kOptimized;
-      result.rescued = true;
-      result.trajectory = std::move(*rescue);
-      return result;
-    }
-  }
-  if (best) {
-    result.status = PlanStatus::kOptimized;
-    result.warm_started = best->warm_started;
-    result.trajectory = std::move(best->trajectory);
-    result.cost = best->cost;
-    result.check = best->check;
-    return result;
-  }
+bool LocalPlanner::stalls(const bspline::UniformBSpline& plan, double start) const {
+  // Slower than stall_speed at the end of the first knot interval while the
+  // goal is farther than that speed covers in a horizon: such a plan
+  // ("wait, then go"), replanned from its own slow start, is a fixed point
+  // of warm starting.
+  const double stall_speed = params_.optimizer.stall_speed_mps;
+  const Eigen::Vector3d p0 = plan.evaluate(start, 0);
+  return plan.evaluate(start + params_.spline.knot_interval_s, 1).norm() < stall_speed &&
+         (cost_.problem().goal.position - p0).norm() > stall_speed * params_.horizon_s();
+}
+
+double LocalPlanner::unit_cost(const Eigen::VectorXd& x) {
+  const PlanningCost::PenaltyScale scale = cost_.penalty_scale();
+  cost_.set_penalty_scale({});
+  Eigen::VectorXd gradient(cost_.variable_count());
+  CostBreakdown unit;
+  cost_.evaluate_terms(x, gradient, unit);
+  cost_.set_penalty_scale(scale);
+  return unit.total();
+}
+
+void LocalPlanner::fall_back(const StartState& start, const PlannerInputs& inputs,
+                             std::span<const PeerPrediction> peers,
+                             std::optional<bspline::UniformBSpline> emergency,
+                             PlanResult& result) const {
+  const double t0 = inputs.now_s;
   result.status = PlanStatus::kFallbackBrake;
-  result.trajectory = brake_trajectory(has_current ? inputs.current : nullptr, t0, state[0],
-                                       state[1], cost_.problem().fixed_points, params_);
+  result.trajectory =
+      brake_trajectory(start.has_current ? inputs.current : nullptr, t0, start.orders[0],
+                       start.orders[1], cost_.problem().fixed_points, params_);
   if (emergency) {
-    // Braking along a path that runs into a trunk (seen late) or a peer is
-    // worse than flying a collision-free plan somewhat over the limits.
+    // Braking along a path that runs into an obstacle (seen late) or a peer
+    // is worse than flying a collision-free plan somewhat over the limits.
     const CheckReport brake =
         check_trajectory(result.trajectory, t0, inputs.field, peers, distances_only_params_);
     if (brake.failure == CheckFailure::kObstacle || brake.failure == CheckFailure::kPeer) {
@@ -389,7 +437,6 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
       result.trajectory = std::move(*emergency);
     }
   }
-  return result;
 }
 
 bool LocalPlanner::raise_penalty(CheckFailure failure) {
@@ -413,12 +460,12 @@ bool LocalPlanner::raise_penalty(CheckFailure failure) {
 }
 
 std::optional<bspline::UniformBSpline> LocalPlanner::rescue_along_guide(
-    const std::vector<Eigen::Vector3d>& polyline, double t0, std::span<const PeerPrediction> peers,
-    const PlannerInputs& inputs, PlanResult& result) {
-  const OptimizerParams& opt = params_.optimizer;
+    const std::vector<Eigen::Vector3d>& polyline, const PlannerInputs& inputs,
+    std::span<const PeerPrediction> peers, PlanResult& result) {
   const double length = polyline_length(polyline);
   if (length <= 0.0) return std::nullopt;
-  const double share = std::min(1.0, opt.rescue_hop_m / length);
+  const double t0 = inputs.now_s;
+  const double share = std::min(1.0, params_.optimizer.rescue_hop_m / length);
   const double horizon = params_.horizon_s();
   // A short hop to rest on the guide: the goal and the guess follow the
   // guide; the formation term stays out (it pulls straight at the slot).
@@ -428,33 +475,14 @@ std::optional<bspline::UniformBSpline> LocalPlanner::rescue_along_guide(
   problem.goal.velocity.setZero();
   const unsigned terms = cost_.terms();
   cost_.set_terms(terms & ~kFormationTerm);
-  cost_.set_penalty_scale({});
-  Eigen::VectorXd x = initial_guess(
+  const Eigen::VectorXd x = initial_guess(
       [&](double t) { return point_along(polyline, share * std::min(1.0, (t - t0) / horizon)); },
       t0);
-  const auto on_iteration = [&inputs](int, double) {
-    return !(inputs.stop_requested && inputs.stop_requested());
-  };
-  std::optional<bspline::UniformBSpline> accepted;
-  for (int round = 0; round <= opt.penalty_rounds; ++round) {
-    result.optimizer = solver_.minimize(cost_, x, on_iteration);
-    ++result.attempts;
-    if (!x.allFinite()) break;
-    Eigen::VectorXd gradient(cost_.variable_count());
-    cost_.evaluate_terms(x, gradient, result.cost);
-    bspline::UniformBSpline candidate(params_.spline.degree, t0, params_.spline.knot_interval_s,
-                                      cost_.control_points(x));
-    result.check = check_trajectory(candidate, t0, inputs.field, peers, params_);
-    result.attempt_failures.push_back(result.check.failure);
-    if (result.check.ok()) {
-      accepted = std::move(candidate);
-      break;
-    }
-    if (!raise_penalty(result.check.failure)) break;
-  }
+  std::optional<Candidate> passed = penalty_rounds(x, inputs, peers, result, nullptr);
   cost_.set_terms(terms);
   cost_.mutable_problem().goal = goal;
-  return accepted;
+  if (!passed) return std::nullopt;
+  return std::move(passed->trajectory);
 }
 
 }  // namespace swarm::planner

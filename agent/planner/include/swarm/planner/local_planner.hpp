@@ -134,6 +134,70 @@ class LocalPlanner {
   PlanningCost& cost() { return cost_; }
 
  private:
+  // The state at the new spline's start (orders 0..degree-1): from the
+  // current trajectory, else from PlannerInputs::state.
+  struct StartState {
+    bool has_current = false;  // PlannerInputs::current holds a trajectory
+    std::vector<Eigen::Vector3d> orders;
+  };
+  // The initial guesses, tried in this order: warm start (with a current
+  // trajectory), A* guide (when the straight way is blocked), cold start.
+  struct Guesses {
+    std::vector<Eigen::VectorXd> variables;
+    std::vector<Eigen::Vector3d> guide_polyline;  // empty: no guide
+  };
+  // A plan that passed the check and the variables it came from.
+  struct Candidate {
+    bspline::UniformBSpline trajectory;
+    Eigen::VectorXd variables;
+  };
+  // The plan chosen among the guesses.
+  struct Accepted {
+    bspline::UniformBSpline trajectory;
+    CostBreakdown cost;
+    CheckReport check;
+    bool warm_started = false;
+    double unit_cost = 0.0;  // cost at the configured weights (penalty scale 1)
+  };
+
+  // The stages of replan(), in order. Null when a state is not finite.
+  std::optional<StartState> start_state(const PlannerInputs& inputs) const;
+  // Sets the cost's problem (fixed points, goal, peers, formation, samples of
+  // the reference); returns the peer predictions it used.
+  std::vector<PeerPrediction> build_problem(const PlannerInputs& inputs, const StartState& start,
+                                            PlanResult& result);
+  // Altitude band and tracking target at every quadrature sample.
+  void add_reference_samples(const PlannerInputs& inputs, const Eigen::Vector3d& position);
+  Guesses initial_guesses(const PlannerInputs& inputs, const StartState& start,
+                          PlanResult& result) const;
+  // Penalty rounds from one guess (OptimizerParams::penalty_rounds): optimize,
+  // check, and after a failed check raise the weight of the violated term
+  // and optimize again from where the last round ended. Returns the first
+  // candidate that passes. With `emergency`, keeps the first candidate that
+  // fails the limits only and passes them at the emergency factor. Counts
+  // the attempts and their outcome in `result`.
+  std::optional<Candidate> penalty_rounds(Eigen::VectorXd x, const PlannerInputs& inputs,
+                                          std::span<const PeerPrediction> peers, PlanResult& result,
+                                          std::optional<bspline::UniformBSpline>* emergency);
+  // Runs the penalty rounds of every guess and picks the winner (null: no
+  // guess passed).
+  std::optional<Accepted> choose_plan(const Guesses& guesses, const StartState& start,
+                                      const PlannerInputs& inputs,
+                                      std::span<const PeerPrediction> peers, PlanResult& result,
+                                      std::optional<bspline::UniformBSpline>& emergency);
+  bool stalls(const bspline::UniformBSpline& plan, double start) const;
+  double unit_cost(const Eigen::VectorXd& x);
+  // The rescue attempt (OptimizerParams::rescue_hop_m) on the prepared
+  // problem; restores its goal and terms.
+  std::optional<bspline::UniformBSpline> rescue_along_guide(
+      const std::vector<Eigen::Vector3d>& polyline, const PlannerInputs& inputs,
+      std::span<const PeerPrediction> peers, PlanResult& result);
+  // No plan passed: brake to hover along the current path, or fly the
+  // emergency plan when braking would hit an obstacle or a peer.
+  void fall_back(const StartState& start, const PlannerInputs& inputs,
+                 std::span<const PeerPrediction> peers,
+                 std::optional<bspline::UniformBSpline> emergency, PlanResult& result) const;
+
   // Fills the formation part of `setup` for the members present.
   int prepare_formation(std::span<const PeerPrediction> peers, double t0, ProblemSetup& setup);
   Eigen::VectorXd initial_guess(const std::function<Eigen::Vector3d(double)>& path,
@@ -141,11 +205,6 @@ class LocalPlanner {
   // Penalty round: multiplies the weight of the term whose check failed by
   // penalty_growth; false when the failure has no such term.
   bool raise_penalty(CheckFailure failure);
-  // The rescue attempt (OptimizerParams::rescue_hop_m) on the prepared
-  // problem; restores its goal and terms. Counts attempts in `result`.
-  std::optional<bspline::UniformBSpline> rescue_along_guide(
-      const std::vector<Eigen::Vector3d>& polyline, double t0,
-      std::span<const PeerPrediction> peers, const PlannerInputs& inputs, PlanResult& result);
 
   PlannerParams params_;
   PlannerParams emergency_params_;       // params_ with check.limit_factor = emergency_limit_factor
