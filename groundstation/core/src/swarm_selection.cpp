@@ -53,27 +53,7 @@ std::optional<std::vector<std::size_t>> minimum_cover(const std::vector<unsigned
   return chosen;
 }
 
-}  // namespace
-
-void SelectionParams::load(const ConfigNode& node) {
-  node.read("cruise_speed_fraction", cruise_speed_fraction, Bounds<double>{0.05, 1.0});
-  node.read("reserve_fraction", reserve_fraction, Bounds<double>{0.0, 0.9});
-  node.reject_unknown_keys();
-  validate();
-}
-
-void SelectionParams::validate() const {
-  if (!(cruise_speed_fraction > 0.0 && cruise_speed_fraction <= 1.0)) {
-    throw ConfigError("swarm selection: cruise_speed_fraction must be in (0, 1]");
-  }
-  if (!(reserve_fraction >= 0.0 && reserve_fraction < 1.0)) {
-    throw ConfigError("swarm selection: reserve_fraction must be in [0, 1)");
-  }
-}
-
-SelectedSwarm select_swarm(const std::vector<UavCapabilities>& fleet, const SwarmRequirements& req,
-                           const SelectionParams& params) {
-  params.validate();
+void check_requirements(const std::vector<UavCapabilities>& fleet, const SwarmRequirements& req) {
   if (req.formation_size < 1 || req.formation_size > kMaxFormationSize) {
     throw ConfigError("swarm selection: formation size must be in [1, " +
                       std::to_string(kMaxFormationSize) + "], got " +
@@ -96,8 +76,15 @@ SelectedSwarm select_swarm(const std::vector<UavCapabilities>& fleet, const Swar
     throw ConfigError("swarm selection: at most " + std::to_string(kMaxRequiredSensors) +
                       " distinct required sensors are supported");
   }
+}
 
-  // 1. Central UAV.
+// Rule 1: the central UAV and the others, strongest first.
+struct CentralSplit {
+  UavCapabilities central;
+  std::vector<UavCapabilities> rest;
+};
+
+CentralSplit split_off_central(const std::vector<UavCapabilities>& fleet) {
   std::vector<UavCapabilities> sorted = fleet;
   std::sort(sorted.begin(), sorted.end(), stronger);
   const auto central_it = std::find_if(sorted.begin(), sorted.end(), [](const UavCapabilities& u) {
@@ -108,108 +95,147 @@ SelectedSwarm select_swarm(const std::vector<UavCapabilities>& fleet, const Swar
         "swarm selection: every UAV carries a specialized payload; the central UAV must carry "
         "only the navigation camera");
   }
-  const UavCapabilities central = *central_it;
-  std::vector<UavCapabilities> rest;
+  CentralSplit split{*central_it, {}};
   for (const auto& u : sorted) {
-    if (u.uav_id != central.uav_id) rest.push_back(u);
+    if (u.uav_id != split.central.uav_id) split.rest.push_back(u);
+  }
+  return split;
+}
+
+// The sensors still needed after the central UAV, as bit positions, and the
+// covers of them within the formation's other slots.
+class SensorCover {
+ public:
+  SensorCover(const std::set<std::string>& required, const UavCapabilities& central,
+              std::size_t slots)
+      : slots_(slots) {
+    for (const auto& s : required) {
+      if (!central.sensors.count(s)) {
+        const unsigned next = static_cast<unsigned>(bit_.size());
+        bit_[s] = next;
+      }
+    }
+    needed_ = bit_.empty() ? 0u : ((1u << bit_.size()) - 1u);
   }
 
-  // Sensors still needed after the central UAV, as bit positions.
-  std::map<std::string, unsigned> bit;
-  for (const auto& s : req.required_sensors) {
-    if (!central.sensors.count(s)) {
-      const unsigned next = static_cast<unsigned>(bit.size());
-      bit[s] = next;
-    }
-  }
-  const unsigned needed = bit.empty() ? 0u : ((1u << bit.size()) - 1u);
-  auto mask_of = [&](const UavCapabilities& u) {
-    unsigned m = 0;
-    for (const auto& s : u.sensors) {
-      if (auto it = bit.find(s); it != bit.end()) m |= 1u << it->second;
-    }
-    return m;
-  };
-  const std::size_t slots = static_cast<std::size_t>(req.formation_size - 1);
+  unsigned needed() const { return needed_; }
 
-  // A pool is feasible when it has enough UAVs and a cover within the slots.
-  auto cover_within_slots =
-      [&](const std::vector<UavCapabilities>& pool) -> std::optional<std::vector<std::size_t>> {
-    if (pool.size() < slots) return std::nullopt;
+  // The smallest cover in `pool` regardless of the slots (nullopt: none).
+  std::optional<std::vector<std::size_t>> minimum(const std::vector<UavCapabilities>& pool) const {
     std::vector<unsigned> masks;
     for (const auto& u : pool) masks.push_back(mask_of(u));
-    auto cover = minimum_cover(masks, needed);
-    if (!cover || cover->size() > slots) return std::nullopt;
-    return cover;
-  };
-  auto pool_with = [&](double min_flight, double min_speed) {
-    std::vector<UavCapabilities> pool;
-    for (const auto& u : rest) {
-      if (u.flight_duration_s >= min_flight && u.max_speed_m_s >= min_speed) pool.push_back(u);
-    }
-    return pool;
-  };
+    return minimum_cover(masks, needed_);
+  }
 
-  // 2. Bottleneck thresholds, flight duration first, then speed.
-  std::set<double, std::greater<>> flights, speeds;
-  for (const auto& u : rest) {
-    flights.insert(u.flight_duration_s);
-    speeds.insert(u.max_speed_m_s);
+  // A pool is feasible when it has enough UAVs and a cover within the slots.
+  std::optional<std::vector<std::size_t>> within_slots(
+      const std::vector<UavCapabilities>& pool) const {
+    if (pool.size() < slots_) return std::nullopt;
+    auto cover = minimum(pool);
+    if (!cover || cover->size() > slots_) return std::nullopt;
+    return cover;
   }
-  const double lowest = -std::numeric_limits<double>::infinity();
-  std::optional<double> best_flight;
+
+ private:
+  unsigned mask_of(const UavCapabilities& u) const {
+    unsigned m = 0;
+    for (const auto& s : u.sensors) {
+      if (auto it = bit_.find(s); it != bit_.end()) m |= 1u << it->second;
+    }
+    return m;
+  }
+
+  std::map<std::string, unsigned> bit_;
+  unsigned needed_ = 0;
+  std::size_t slots_;
+};
+
+std::vector<UavCapabilities> pool_with(const std::vector<UavCapabilities>& rest, double min_flight,
+                                       double min_speed) {
+  std::vector<UavCapabilities> pool;
+  for (const auto& u : rest) {
+    if (u.flight_duration_s >= min_flight && u.max_speed_m_s >= min_speed) pool.push_back(u);
+  }
+  return pool;
+}
+
+constexpr double kNoThreshold = -std::numeric_limits<double>::infinity();
+
+// Rule 2, first criterion: the highest flight duration threshold whose pool
+// still holds a cover within the slots (nullopt: none does).
+std::optional<double> bottleneck_flight(const std::vector<UavCapabilities>& rest,
+                                        const SensorCover& cover) {
+  std::set<double, std::greater<>> flights;
+  for (const auto& u : rest) flights.insert(u.flight_duration_s);
   for (double f : flights) {
-    if (cover_within_slots(pool_with(f, lowest))) {
-      best_flight = f;
-      break;
+    if (cover.within_slots(pool_with(rest, f, kNoThreshold))) return f;
+  }
+  return std::nullopt;
+}
+
+// Rule 2, second criterion at the given flight floor: the highest speed
+// threshold (capped by the central UAV's speed) with a cover within the slots.
+double bottleneck_speed(const std::vector<UavCapabilities>& rest, const SensorCover& cover,
+                        double flight_floor, double central_speed) {
+  std::set<double, std::greater<>> speeds;
+  for (const auto& u : rest) speeds.insert(u.max_speed_m_s);
+  for (double s : speeds) {
+    if (cover.within_slots(pool_with(rest, flight_floor, std::min(s, central_speed)))) return s;
+  }
+  return kNoThreshold;
+}
+
+// The cover's UAVs plus the strongest others of the pool, up to `slots`, in
+// pool order.
+std::vector<UavCapabilities> fill_slots(const std::vector<UavCapabilities>& pool,
+                                        const std::vector<std::size_t>& cover, std::size_t slots) {
+  std::vector<bool> taken(pool.size(), false);
+  for (std::size_t index : cover) taken[index] = true;
+  std::size_t count = cover.size();
+  for (std::size_t i = 0; i < pool.size() && count < slots; ++i) {
+    if (!taken[i]) {
+      taken[i] = true;
+      ++count;
     }
   }
+  std::vector<UavCapabilities> members;
+  for (std::size_t i = 0; i < pool.size(); ++i) {
+    if (taken[i]) members.push_back(pool[i]);
+  }
+  return members;
+}
+
+// Rule 2: the formation's other members.
+std::vector<UavCapabilities> choose_others(const CentralSplit& split, const SensorCover& cover,
+                                           const SwarmRequirements& req, std::size_t slots) {
+  const std::optional<double> best_flight = bottleneck_flight(split.rest, cover);
   if (slots > 0 && !best_flight) {
-    std::vector<unsigned> masks;
-    for (const auto& u : rest) masks.push_back(mask_of(u));
-    const auto cover = minimum_cover(masks, needed);
+    const auto minimum = cover.minimum(split.rest);
     throw ConfigError("swarm selection: covering the sensors {" + join(req.required_sensors) +
-                      "} needs " + (cover ? std::to_string(cover->size()) : "more") +
+                      "} needs " + (minimum ? std::to_string(minimum->size()) : "more") +
                       " UAVs besides the central one, but the formation has only " +
                       std::to_string(slots) + " other slots");
   }
-  if (slots == 0 && needed != 0) {
+  if (slots == 0 && cover.needed() != 0) {
     throw ConfigError("swarm selection: a formation of one UAV cannot carry the sensors {" +
                       join(req.required_sensors) + "}");
   }
-  std::vector<UavCapabilities> chosen{central};
-  if (slots > 0) {
-    // The central UAV caps the swarm's weakest values: demanding more than it
-    // offers from the others gains nothing and would needlessly shrink the
-    // pool for the speed criterion.
-    const double flight_floor = std::min(*best_flight, central.flight_duration_s);
-    double best_speed = lowest;
-    for (double s : speeds) {
-      if (cover_within_slots(pool_with(flight_floor, std::min(s, central.max_speed_m_s)))) {
-        best_speed = s;
-        break;
-      }
-    }
-    const std::vector<UavCapabilities> pool =
-        pool_with(flight_floor, std::min(best_speed, central.max_speed_m_s));
-    const auto cover = cover_within_slots(pool);
-    std::vector<bool> taken(pool.size(), false);
-    for (std::size_t index : *cover) taken[index] = true;
-    std::size_t count = cover->size();
-    for (std::size_t i = 0; i < pool.size() && count < slots; ++i) {
-      if (!taken[i]) {
-        taken[i] = true;
-        ++count;
-      }
-    }
-    for (std::size_t i = 0; i < pool.size(); ++i) {
-      if (taken[i]) chosen.push_back(pool[i]);
-    }
-  }
+  if (slots == 0) return {};
+  // The central UAV caps the swarm's weakest values: demanding more than it
+  // offers from the others gains nothing and would needlessly shrink the
+  // pool for the speed criterion.
+  const double central_speed = split.central.max_speed_m_s;
+  const double flight_floor = std::min(*best_flight, split.central.flight_duration_s);
+  const double best_speed = bottleneck_speed(split.rest, cover, flight_floor, central_speed);
+  const std::vector<UavCapabilities> pool =
+      pool_with(split.rest, flight_floor, std::min(best_speed, central_speed));
+  return fill_slots(pool, *cover.within_slots(pool), slots);
+}
 
-  // 3. Envelope of the weakest member.
+// Rule 3: the envelope of the weakest member.
+SelectedSwarm envelope(const std::vector<UavCapabilities>& chosen, const SelectionParams& params) {
   SelectedSwarm out;
-  out.central_uav_id = central.uav_id;
+  out.central_uav_id = chosen.front().uav_id;
   out.weakest_flight_duration_s = std::numeric_limits<double>::infinity();
   out.weakest_max_speed_m_s = std::numeric_limits<double>::infinity();
   for (const auto& u : chosen) {
@@ -222,6 +248,36 @@ SelectedSwarm select_swarm(const std::vector<UavCapabilities>& fleet, const Swar
   out.cruise_speed_m_s = out.weakest_max_speed_m_s * params.cruise_speed_fraction;
   out.flight_time_budget_s = out.weakest_flight_duration_s * (1.0 - params.reserve_fraction);
   return out;
+}
+
+}  // namespace
+
+void SelectionParams::load(const ConfigNode& node) {
+  node.read("cruise_speed_fraction", cruise_speed_fraction, Bounds<double>{0.05, 1.0});
+  node.read("reserve_fraction", reserve_fraction, Bounds<double>{0.0, 0.9});
+  node.reject_unknown_keys();
+  validate();
+}
+
+void SelectionParams::validate() const {
+  if (!(cruise_speed_fraction > 0.0 && cruise_speed_fraction <= 1.0)) {
+    throw ConfigError("swarm selection: cruise_speed_fraction must be in (0, 1]");
+  }
+  if (!(reserve_fraction >= 0.0 && reserve_fraction < 1.0)) {
+    throw ConfigError("swarm selection: reserve_fraction must be in [0, 1)");
+  }
+}
+
+SelectedSwarm select_swarm(const std::vector<UavCapabilities>& fleet, const SwarmRequirements& req,
+                           const SelectionParams& params) {
+  params.validate();
+  check_requirements(fleet, req);
+  const CentralSplit split = split_off_central(fleet);
+  const std::size_t slots = static_cast<std::size_t>(req.formation_size - 1);
+  const SensorCover cover(req.required_sensors, split.central, slots);
+  std::vector<UavCapabilities> chosen{split.central};
+  for (UavCapabilities& u : choose_others(split, cover, req, slots)) chosen.push_back(std::move(u));
+  return envelope(chosen, params);
 }
 
 }  // namespace swarm::groundstation
