@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <regex>
 #include <set>
+#include <string>
 
 #include "random_instances.hpp"
 #include "swarm/groundstation/clustering.hpp"
@@ -213,6 +215,73 @@ TEST(HierarchicalPlanner, DeterministicForAGivenSeed) {
   EXPECT_EQ(a.prize, b.prize);
   EXPECT_EQ(a.prize_bound, b.prize_bound);
   EXPECT_EQ(a.travel_time_s, b.travel_time_s);
+}
+
+// A node budget small enough that CBC stops by nodes rather than by proof
+// in some sub-problem (without the DSSR bound, which proves most of them
+// first): there a limit derived from the clock would make the tour depend
+// on the machine's speed [-].
+constexpr int kBindingNodeBudget = 5;
+// The wall limits are scaled up by this factor, and down by it (still far
+// above what the solve takes) [-].
+constexpr double kWallLimitScale = 4.0;
+
+// True when a construction in PlanResult::method ("... (proven/total
+// sub-problems proven) ...") left a sub-problem unproven.
+bool some_subproblem_unproven(const std::string& method) {
+  const std::regex counts(R"(\((\d+)/(\d+) sub-problems proven\))");
+  for (auto it = std::sregex_iterator(method.begin(), method.end(), counts);
+       it != std::sregex_iterator(); ++it) {
+    if (std::stoi((*it)[1]) < std::stoi((*it)[2])) return true;
+  }
+  return false;
+}
+
+TEST(HierarchicalPlanner, NodeBudgetNotTheWallClockDecidesTheTour) {
+  RandomInstanceSpec spec = large_spec();
+  spec.max_pois = spec.min_pois;
+  const PlanningProblem p = random_instance(7'700, spec);
+  PlannerParams params = hierarchical_params();
+  params.minimize_travel_time = false;
+  params.use_dssr_bound = false;
+  params.hierarchical.subproblem_max_nodes = kBindingNodeBudget;
+  PlannerParams longer = params;
+  longer.time_limit_s *= kWallLimitScale;
+  longer.hierarchical.subproblem_time_limit_s *= kWallLimitScale;
+  PlannerParams shorter = params;
+  shorter.time_limit_s /= kWallLimitScale;
+  shorter.hierarchical.subproblem_time_limit_s /= kWallLimitScale;
+
+  const PlanResult a = plan_tour(p, params);
+  ASSERT_TRUE(some_subproblem_unproven(a.method)) << a.method;
+  const PlanResult b = plan_tour(p, params);
+  const PlanResult c = plan_tour(p, longer);
+  const PlanResult d = plan_tour(p, shorter);
+  // The shorter wall limits were not reached (else the comparison is void).
+  ASSERT_LT(d.seconds, shorter.hierarchical.subproblem_time_limit_s) << d.method;
+  for (const PlanResult* other : {&b, &c, &d}) {
+    expect_valid_plan(p, *other);
+    EXPECT_EQ(other->tour_nodes, a.tour_nodes) << other->method;
+    EXPECT_EQ(other->prize, a.prize);
+    EXPECT_EQ(other->prize_bound, a.prize_bound);
+    EXPECT_EQ(other->method.substr(0, other->method.find("; kept")),
+              a.method.substr(0, a.method.find("; kept")));
+  }
+}
+
+TEST(HierarchicalParams, NodeBudgetFromYamlAndRejectedWhenZero) {
+  PlannerParams params;
+  params.load(ConfigNode::from_string(
+      "hierarchical: {subproblem_max_nodes: 750, subproblem_time_limit_s: 4}\n"
+      "milp_max_nodes: 300\n",
+      "planner.yaml"));
+  EXPECT_EQ(params.hierarchical.subproblem_max_nodes, 750);
+  EXPECT_EQ(params.hierarchical.subproblem_time_limit_s, 4.0);
+  EXPECT_EQ(params.milp_max_nodes, 300);
+  PlannerParams bad;
+  EXPECT_THROW(bad.load(ConfigNode::from_string("hierarchical: {subproblem_max_nodes: 0}\n", "b")),
+               ConfigError);
+  EXPECT_THROW(bad.load(ConfigNode::from_string("milp_max_nodes: -1\n", "b")), ConfigError);
 }
 
 TEST(Clustering, PartitionsTheEligiblePoisWithinCapacity) {

@@ -28,6 +28,7 @@ constexpr int kMaxClusterPois = kDssrMaxNodes - 1;  // sub-problems stay DSSR-si
 constexpr double kMaxWeight = 1.0e6;                // [-]
 constexpr int kMaxRounds = 1'000'000;               // [-]
 constexpr int kMaxLabels = 100'000'000;             // ~6 GB of labels [-]
+constexpr int kMaxNodes = 100'000'000;              // hours of branch and bound [-]
 // A sub-problem gets at least this much time, even when the overall limit
 // is spent, so that its exact solve can at least install its incumbent [s].
 constexpr double kMinimumSubproblemS = 0.5;
@@ -86,10 +87,10 @@ struct Construction {
   int subproblems = 0;
 };
 
+// The wall-clock guard of the whole hierarchical solve.
 struct Budget {
   Clock::time_point t0;
-  double limit_s = 0.0;      // whole hierarchical solve [s]
-  int subproblems_left = 0;  // still to solve in all constructions
+  double limit_s = 0.0;  // whole hierarchical solve [s]
 };
 
 // Step 3 for one slot policy: the clusters in `order`, one sub-problem each.
@@ -108,6 +109,7 @@ Construction construct(const PlanningProblem& p, const Reachability& reach,
   sub_params.method = PlanningMethod::kExact;
   sub_params.progress_log = false;
   sub_params.dssr = params.hierarchical.subproblem_dssr;
+  sub_params.milp_max_nodes = params.hierarchical.subproblem_max_nodes;
   for (int c : order) {
     const TourEvaluation so_far = evaluate_tour(p, out.tour);
     const int from = out.tour.empty() ? 0 : out.tour.back();
@@ -125,13 +127,12 @@ Construction construct(const PlanningProblem& p, const Reachability& reach,
       slot_end_s = std::min(slot_end_s, depart_s + share * (p.deadline_s - depart_s));
     }
     prize_left -= cluster_prize[c];
-    --budget.subproblems_left;
     if (!(slot_end_s > depart_s)) continue;
 
-    const double available_s = budget.limit_s - seconds_since(budget.t0);
-    sub_params.time_limit_s =
-        std::min(params.hierarchical.subproblem_time_limit_s,
-                 std::max(kMinimumSubproblemS, available_s / (budget.subproblems_left + 1)));
+    // The node budget ends the sub-problem; the wall limits only guard.
+    const double remaining_s = budget.limit_s - seconds_since(budget.t0);
+    sub_params.time_limit_s = std::min(params.hierarchical.subproblem_time_limit_s,
+                                       std::max(kMinimumSubproblemS, remaining_s));
     const PlanningProblem sub = make_subproblem(p, reach, clusters[c], from, depart_s, slot_end_s);
     const PlanResult solved = plan_exact(sub, sub_params);
     ++out.subproblems;
@@ -160,6 +161,7 @@ void HierarchicalParams::load(const ConfigNode& node) {
   node.read("max_cluster_pois", clustering.max_cluster_pois, Bounds<int>{1, kMaxClusterPois});
   node.read("window_weight", clustering.window_weight, Bounds<double>{0.0, kMaxWeight});
   node.read("time_order_weight", time_order_weight, Bounds<double>{0.0, kMaxWeight});
+  node.read("subproblem_max_nodes", subproblem_max_nodes, Bounds<int>{1, kMaxNodes});
   node.read("subproblem_time_limit_s", subproblem_time_limit_s,
             Bounds<double>{0.0, kMaxTimeLimitS});
   node.read("use_lp_bound", use_lp_bound);
@@ -187,6 +189,9 @@ void HierarchicalParams::validate() const {
   if (clustering.max_cluster_pois < 1 || clustering.max_cluster_pois > kMaxClusterPois) {
     throw ConfigError("planner.hierarchical: max_cluster_pois must be in [1, " +
                       std::to_string(kMaxClusterPois) + "]");
+  }
+  if (subproblem_max_nodes < 1) {
+    throw ConfigError("planner.hierarchical: subproblem_max_nodes must be at least 1");
   }
   if (!(subproblem_time_limit_s > 0.0)) {
     throw ConfigError("planner.hierarchical: subproblem_time_limit_s must be positive");
@@ -289,7 +294,6 @@ PlanResult plan_hierarchical(const PlanningProblem& problem, const PlannerParams
   Budget budget;
   budget.t0 = t0;
   budget.limit_s = params.time_limit_s;
-  budget.subproblems_left = 2 * static_cast<int>(order.size());
   Construction best;
   SlotPolicy best_policy = SlotPolicy::kWindows;
   std::string constructions;

@@ -283,6 +283,7 @@ struct PhaseRequest {
   std::optional<double> prize_cap;
   std::optional<double> prize_floor;
   double seconds = 0.0;
+  int max_nodes = 0;  // 0: no node limit
   double relative_gap = 0.0;
   bool log = false;
 };
@@ -305,10 +306,17 @@ MilpPhaseOutcome run_phase(const PlanningProblem& p, const OrienteeringModel& mo
   const std::string log_level = request.log ? "1" : "0";
   // CBC measures -sec in CPU time unless told otherwise; the planner's limit
   // is wall-clock time (the machine's cores are shared).
-  const char* argv[] = {"swarm_planner", "-log",          log_level.c_str(), "-timeMode", "elapsed",
-                        "-sec",          seconds.c_str(), "-ratio",          gap.c_str(), "-solve",
-                        "-quit"};
-  CbcMain1(static_cast<int>(std::size(argv)), argv, cbc, no_callback, data);
+  std::vector<const char*> argv = {"swarm_planner", "-log",    log_level.c_str(),
+                                   "-timeMode",     "elapsed", "-sec",
+                                   seconds.c_str(), "-ratio",  gap.c_str()};
+  const std::string max_nodes = std::to_string(request.max_nodes);
+  if (request.max_nodes > 0) {
+    argv.push_back("-maxNodes");
+    argv.push_back(max_nodes.c_str());
+  }
+  argv.push_back("-solve");
+  argv.push_back("-quit");
+  CbcMain1(static_cast<int>(argv.size()), argv.data(), cbc, no_callback, data);
 
   const double* solution = cbc.bestSolution();
   if (solution != nullptr) {
@@ -373,6 +381,7 @@ MilpOutcome solve_milp(const PlanningProblem& problem, const Reachability& reach
     PhaseRequest prize_request;
     prize_request.prize_cap = prize_cap;
     prize_request.seconds = params.time_limit_s;
+    prize_request.max_nodes = params.max_nodes;
     prize_request.relative_gap = params.relative_gap;
     prize_request.log = params.log;
     out.prize_phase = run_phase(problem, model, start, prize_request);
@@ -394,6 +403,7 @@ MilpOutcome solve_milp(const PlanningProblem& problem, const Reachability& reach
   travel_request.travel_objective = true;
   travel_request.prize_floor = best_prize - kPrizeFloorRelativeSlack * std::max(1.0, best_prize);
   travel_request.seconds = params.time_limit_s - out.prize_phase.seconds;
+  travel_request.max_nodes = params.max_nodes;
   travel_request.relative_gap = params.relative_gap;
   travel_request.log = params.log;
   MilpPhaseOutcome travel = run_phase(problem, model, out.tour, travel_request);

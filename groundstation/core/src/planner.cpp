@@ -21,6 +21,7 @@ namespace {
 constexpr double kMaxTimeLimitS = 24.0 * 3600.0;  // one day [s]
 constexpr int kMaxHeuristicIterations = 10'000'000;
 constexpr int kMaxPoiThreshold = 1'000'000;
+constexpr int kMaxMilpNodes = 100'000'000;  // hours of branch and bound [-]
 
 PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
   PlanResult r;
@@ -62,6 +63,7 @@ const char* planning_method_name(PlanningMethod method) {
 
 void PlannerParams::load(const ConfigNode& node) {
   node.read("time_limit_s", time_limit_s, Bounds<double>{0.0, kMaxTimeLimitS});
+  node.read("milp_max_nodes", milp_max_nodes, Bounds<int>{0, kMaxMilpNodes});
   node.read("relative_gap", relative_gap, Bounds<double>{0.0, 1.0});
   node.read("minimize_travel_time", minimize_travel_time);
   node.read("solver_log", solver_log);
@@ -93,6 +95,7 @@ void PlannerParams::validate() const {
   if (heuristic.max_no_improvement < 1) {
     throw ConfigError("planner: heuristic.max_no_improvement must be at least 1");
   }
+  if (milp_max_nodes < 0) throw ConfigError("planner: milp_max_nodes must be non-negative");
   if (hierarchical_threshold_pois < 0) {
     throw ConfigError("planner: hierarchical_threshold_pois must be non-negative");
   }
@@ -149,6 +152,7 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
 
   MilpParams milp;
   milp.time_limit_s = std::max(0.0, params.time_limit_s - heuristic_s);
+  milp.max_nodes = params.milp_max_nodes;
   milp.relative_gap = params.relative_gap;
   milp.minimize_travel_time = params.minimize_travel_time;
   milp.log = params.solver_log;

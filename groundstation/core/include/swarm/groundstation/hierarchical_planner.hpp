@@ -8,7 +8,8 @@
 //     over subsets for up to kMaxExactClusterRoute clusters, else by window
 //     centre);
 //  3. solve within each cluster, in that order, with the exact planner
-//     (reachability, ILS, DSSR, MILP; a time limit per sub-problem). The
+//     (reachability, ILS, DSSR, MILP; a CBC node budget per sub-problem,
+//     so that the plan does not depend on the machine's speed). The
 //     sub-problem starts where the tour so far ends, at its departure time,
 //     and ends anywhere ("free end"); each POI's window is closed early
 //     enough to still reach home by the deadline, so the concatenation is
@@ -48,8 +49,18 @@ struct HierarchicalParams {
   // Seconds of going back in time (window centres) charged like one second
   // of flight when routing the clusters [-].
   double time_order_weight = 1.0;
-  double subproblem_time_limit_s = 10.0;  // per cluster sub-problem [s]
-  bool use_lp_bound = true;               // LP relaxation of the full MILP as a bound
+  // CBC branch-and-bound nodes per MILP phase of a cluster sub-problem [-].
+  // The sub-problems' budget: ILS iterations and DSSR labels are counts
+  // too, so the tour is the same on every machine as long as no wall limit
+  // is reached. 2000 is far above what the 25-POI sub-problems of the random
+  // test instances need with the DSSR bound on (20 nodes prove all of them),
+  // so it ends only unusually hard sub-problems, which keep their ILS/DSSR
+  // incumbent or CBC's best tour so far.
+  int subproblem_max_nodes = 2'000;
+  // Wall-clock guard per cluster sub-problem, never reached when the node
+  // budget ends the search first [s].
+  double subproblem_time_limit_s = 10.0;
+  bool use_lp_bound = true;  // LP relaxation of the full MILP as a bound
   // DSSR on the full problem: a smaller label budget than the exact
   // method's, since large instances with wide windows rarely complete a pass
   // and a pass that does not complete proves nothing.
@@ -61,7 +72,7 @@ struct HierarchicalParams {
   ImprovementParams improvement;
 
   // Keys: max_cluster_pois, window_weight, time_order_weight,
-  // subproblem_time_limit_s, use_lp_bound, bound_labels_per_pass,
+  // subproblem_max_nodes, subproblem_time_limit_s, use_lp_bound, bound_labels_per_pass,
   // bound_max_passes, subproblem_labels_per_pass, subproblem_max_passes, seed,
   // improvement_rounds, ils_iterations, ils_max_no_improvement.
   void load(const ConfigNode& node);
@@ -73,8 +84,10 @@ std::vector<int> route_clusters(const PlanningProblem& problem, const Reachabili
                                 const std::vector<std::vector<int>>& clusters,
                                 const HierarchicalParams& params);
 
-// Steps 1-5 under params.time_limit_s (a soft limit: a sub-problem already
-// started runs to its own limit). Uses params.hierarchical, and
+// Steps 1-5. params.time_limit_s is a last guard: near it the sub-problems'
+// wall limits shrink to the time left (at least half a second each);
+// a sub-problem already started runs to its own limit. Uses
+// params.hierarchical, and
 // params.heuristic for the sub-problems;
 // params.minimize_travel_time applies to the sub-problems.
 PlanResult plan_hierarchical(const PlanningProblem& problem, const PlannerParams& params);

@@ -30,7 +30,11 @@
 namespace swarm::groundstation {
 
 struct MilpParams {
-  double time_limit_s = 60.0;        // both phases together [s]
+  double time_limit_s = 60.0;  // both phases together [s]
+  // CBC's branch-and-bound node limit per phase (its maxNodes; 0: none) [-].
+  // Unlike the time limit it ends the search at the same point on every
+  // machine.
+  int max_nodes = 0;
   double relative_gap = 0.0;         // CBC's allowed relative gap [-]
   bool minimize_travel_time = true;  // run phase 2
   bool log = false;                  // CBC's own log on stdout

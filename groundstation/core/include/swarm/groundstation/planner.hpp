@@ -31,7 +31,9 @@ PlanningMethod parse_planning_method(const std::string& name, const std::string&
 const char* planning_method_name(PlanningMethod method);
 
 struct PlannerParams {
-  double time_limit_s = 60.0;        // whole solve [s]
+  double time_limit_s = 60.0;  // whole solve [s]
+  // CBC's node limit per MILP phase (MilpParams::max_nodes; 0: none) [-].
+  int milp_max_nodes = 0;
   double relative_gap = 0.0;         // accepted relative prize gap [-]
   bool minimize_travel_time = true;  // lexicographic second objective
   bool solver_log = false;           // CBC's log on stdout
@@ -44,7 +46,7 @@ struct PlannerParams {
   DssrParams dssr;
   HierarchicalParams hierarchical;
 
-  // Keys: time_limit_s, relative_gap, minimize_travel_time, solver_log,
+  // Keys: time_limit_s, milp_max_nodes, relative_gap, minimize_travel_time, solver_log,
   // use_dssr_bound, method, hierarchical_threshold_pois, progress_log,
   // heuristic {iterations, max_no_improvement, seed}, hierarchical {...}.
   void load(const ConfigNode& node);
