@@ -12,10 +12,12 @@ target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/inclu
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
 swarm_target_settings(swarm_common)
 
-# Formation similarity metric (normalized Laplacian, paper Eq. 1).
+# Formation shapes and the similarity metric (normalized Laplacian, paper Eq. 1).
 add_subdirectory(formation)
 # Ground-truth log format shared by simworld (writer) and evaluation (reader).
 add_subdirectory(truthlog)
+# The world file shared by simworld (simulates it) and evaluation (draws it).
+add_subdirectory(world)
 
 # swarm_dds: RAII types over the Cyclone C API, QoS profiles, sample
 # validation, conversions between the generated message types and the C++

@@ -17,19 +17,19 @@ namespace {
 constexpr std::chrono::milliseconds kMaxWaitSlice{100};
 
 // The shape's index in idl/gs.idl FormationShape (MissionPlan::shape).
-int shape_index(agent::FormationShape s) {
+int shape_index(formation::FormationShape s) {
   switch (s) {
-    case agent::FormationShape::kPolygon:
+    case formation::FormationShape::kPolygon:
       return swarm_msgs_SHAPE_POLYGON;
-    case agent::FormationShape::kLine:
+    case formation::FormationShape::kLine:
       return swarm_msgs_SHAPE_LINE;
-    case agent::FormationShape::kWedge:
+    case formation::FormationShape::kWedge:
       return swarm_msgs_SHAPE_WEDGE;
-    case agent::FormationShape::kTetrahedron:
+    case formation::FormationShape::kTetrahedron:
       return swarm_msgs_SHAPE_TETRAHEDRON;
-    case agent::FormationShape::kPrism:
+    case formation::FormationShape::kPrism:
       return swarm_msgs_SHAPE_PRISM;
-    case agent::FormationShape::kCustom:
+    case formation::FormationShape::kCustom:
       return swarm_msgs_SHAPE_CUSTOM;
   }
   return swarm_msgs_SHAPE_CUSTOM;
@@ -76,7 +76,7 @@ MissionPlan mission_plan(const MissionConfig& mission, const Scenario& scenario,
 
   const uint16_t central = scenario.swarm().central_id;
   const std::map<uint16_t, Eigen::Vector3d> slots =
-      agent::assign_formation_slots(ids, central, agent::formation_offsets(mission.formation));
+      formation::assign_formation_slots(ids, central, formation::formation_offsets(mission.formation));
   plan.slots.push_back({central, slots.at(central)});
   for (const auto& [id, offset] : slots) {
     if (id != central) plan.slots.push_back({id, offset});

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/common/config.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/groundstation/planner.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 
@@ -40,8 +40,8 @@ struct MissionConfig {
   // min-snap reference (which must accelerate and brake at every stop) can
   // still meet the windows the planner promises.
   double planning_speed_fraction = 0.8;
-  agent::FormationSpec formation;  // shape and edge length; uav_count = swarm size
-  std::string poi_file;            // absolute; empty: use `waypoints`
+  formation::FormationSpec formation;  // shape and edge length; uav_count = swarm size
+  std::string poi_file;                // absolute; empty: use `waypoints`
   PlannerParams planner;
   std::vector<RouteWaypoint> waypoints;  // hand-written route, home excluded
 

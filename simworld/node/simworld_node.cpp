@@ -6,10 +6,10 @@
 #include <cmath>
 #include <thread>
 
-#include "swarm/agent/formation_shape.hpp"
 #include "swarm/dds/convert.hpp"
 #include "swarm/dds/convert/depth.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/formation/formation_shape.hpp"
 #include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
 
@@ -30,11 +30,11 @@ constexpr std::chrono::milliseconds kMaxWaitSlice{50};
 // a warning, rather than stopping the simulator.
 std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
   try {
-    agent::FormationSpec formation;
-    formation.uav_count = scenario.swarm().count;
-    if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
-    return agent::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
-                                         agent::formation_offsets(formation));
+    formation::FormationSpec spec;
+    spec.uav_count = scenario.swarm().count;
+    if (auto f = scenario.section("mission").optional_child("formation")) spec.load(*f);
+    return formation::assign_formation_slots(scenario.swarm().ids(), scenario.swarm().central_id,
+                                             formation::formation_offsets(spec));
   } catch (const ConfigError& e) {
     spdlog::warn("simworld: spawn ring in id order, not by formation slot: {}", e.what());
     return {};
@@ -42,7 +42,7 @@ std::map<uint16_t, Eigen::Vector3d> mission_slots(const Scenario& scenario) {
 }
 
 Simulation make_simulation(const Scenario& scenario, const SimulationParams& params) {
-  WorldSpec world = WorldSpec::load_file(scenario.world_file());
+  world::WorldSpec world = world::WorldSpec::load_file(scenario.world_file());
   std::vector<Spawn> spawns;
   for (const SpawnPose& p :
        ring_spawn_layout(scenario.swarm(), world.home, mission_slots(scenario))) {

@@ -28,9 +28,9 @@ struct Surface {
 
 // Exact distance from p (outside every obstacle) to the nearest cylinder
 // surface (side or top) or the ground, and that surface point.
-Surface nearest_surface(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
+Surface nearest_surface(const world::WorldSpec& w, const Eigen::Vector3d& p) {
   Surface best{p.z() - w.ground_height_m, Eigen::Vector3d(p.x(), p.y(), w.ground_height_m)};
-  for (const simworld::Cylinder& c : w.cylinders) {
+  for (const world::Cylinder& c : w.cylinders) {
     const Eigen::Vector2d d(p.x() - c.x, p.y() - c.y);
     const double r = d.norm();
     const Eigen::Vector2d dir = r > 1e-12 ? Eigen::Vector2d(d / r) : Eigen::Vector2d(1, 0);
@@ -44,9 +44,9 @@ Surface nearest_surface(const simworld::WorldSpec& w, const Eigen::Vector3d& p) 
   return best;
 }
 
-bool inside_obstacle(const simworld::WorldSpec& w, const Eigen::Vector3d& p) {
+bool inside_obstacle(const world::WorldSpec& w, const Eigen::Vector3d& p) {
   if (p.z() <= w.ground_height_m) return true;
-  for (const simworld::Cylinder& c : w.cylinders) {
+  for (const world::Cylinder& c : w.cylinders) {
     if (std::hypot(p.x() - c.x, p.y() - c.y) <= c.radius && p.z() >= c.base_z &&
         p.z() <= c.top_z()) {
       return true;
@@ -77,8 +77,8 @@ bool seen_in(const DepthImage& f, const Eigen::Vector3d& q, double max_range, do
 }
 
 TEST(PaperWorldEsdf, MatchesAnalyticDistanceAfterLookingAround) {
-  const simworld::WorldSpec world =
-      simworld::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
+  const world::WorldSpec world =
+      world::WorldSpec::load_file(SWARM_SOURCE_DIR "/config/worlds/paper_forest.yaml");
   ASSERT_EQ(world.cylinders.size(), 110u);
   // A viewpoint in the middle of the forest, at least 1 m from every trunk.
   Eigen::Vector3d centre(30.0, 12.5, kAltitude);

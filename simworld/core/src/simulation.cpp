@@ -38,7 +38,7 @@ std::string format_detail(const char* label, double value, const char* unit) {
 
 }  // namespace
 
-Simulation::Simulation(SimulationParams params, WorldSpec world, VehicleParams vehicle,
+Simulation::Simulation(SimulationParams params, world::WorldSpec world, VehicleParams vehicle,
                        std::vector<Spawn> spawns)
     : params_((params.validate(), std::move(params))),
       world_((world.validate(), std::move(world))),
