@@ -1,15 +1,11 @@
+# The test tree mirrors the source tree: tests/<process or common>/<library>/
+# holds the unit tests of that library. The process-level suites (launch,
+# faults, networks, containers) and the benchmarks have their own folders.
 add_subdirectory(common)
-add_subdirectory(protocol)
 add_subdirectory(simworld)
 add_subdirectory(agent)
-add_subdirectory(runtime)
-add_subdirectory(perception)
 add_subdirectory(groundstation)
-add_subdirectory(planner)
 add_subdirectory(integration)
 add_subdirectory(bench)
-add_subdirectory(monitor)
 add_subdirectory(net)
-add_subdirectory(metrics)
-add_subdirectory(eval)
 add_subdirectory(fault)

@@ -22,13 +22,3 @@ add_executable(swarm-eval app/eval_main.cpp app/child_process.cpp)
 target_link_libraries(swarm-eval PRIVATE swarm_eval_core swarm_common CLI11::CLI11)
 target_compile_definitions(swarm-eval PRIVATE SWARM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 swarm_target_settings(swarm-eval)
-
-# Stand-alone development of the evaluation without the tests/ entries:
-# -DSWARM_EVAL_STANDALONE_TESTS=ON adds tests/metrics and tests/eval from
-# here. Leave it OFF once tests/CMakeLists.txt adds them (it would define the
-# targets twice).
-option(SWARM_EVAL_STANDALONE_TESTS "Add tests/metrics and tests/eval from groundstation/eval" OFF)
-if(SWARM_EVAL_STANDALONE_TESTS)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/metrics ${PROJECT_BINARY_DIR}/tests/metrics)
-  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/eval ${PROJECT_BINARY_DIR}/tests/eval)
-endif()

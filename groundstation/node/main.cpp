@@ -9,9 +9,9 @@
 
 #include "command_cli.hpp"
 #include "dispatch_node.hpp"
+#include "swarm/commands/commands.hpp"
 #include "swarm/common/logging.hpp"
 #include "swarm/exploredmap/merge.hpp"
-#include "swarm/groundstation/commands.hpp"
 
 int main(int argc, char** argv) {
   // First, before any thread exists (see shutdown.hpp).

@@ -17,10 +17,10 @@
 #include "swarm/common/stage_clock.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/dds/status_listener.hpp"
-#include "swarm/simworld/lockstep.hpp"
+#include "swarm/lockstep/lockstep.hpp"
+#include "swarm/lockstep/writer_liveliness.hpp"
 #include "swarm/simworld/simulation.hpp"
 #include "swarm/simworld/tick_walls.hpp"
-#include "swarm/simworld/writer_liveliness.hpp"
 
 namespace swarm::truthlog {
 class TruthLogWriter;

@@ -1,25 +1,3 @@
-# Unit tests of simworld_core, swarm_vehicle and swarm_truthlog.
-set(SIMWORLD_TEST_DEFS SWARM_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
-
-swarm_add_test(NAME test_vehicle_params SOURCES test_vehicle_params.cpp
-  LIBS swarm_vehicle LABELS unit)
-target_compile_definitions(test_vehicle_params PRIVATE ${SIMWORLD_TEST_DEFS})
-
-swarm_add_test(NAME test_truthlog SOURCES test_truthlog.cpp
-  LIBS swarm_truthlog LABELS unit)
-
-swarm_add_test(NAME test_simworld_dynamics SOURCES test_dynamics.cpp
-  LIBS simworld_core LABELS unit)
-
-swarm_add_test(NAME test_simworld_world SOURCES test_world.cpp
-  LIBS simworld_core LABELS unit)
-target_compile_definitions(test_simworld_world PRIVATE ${SIMWORLD_TEST_DEFS})
-
-swarm_add_test(NAME test_simworld_depth SOURCES test_depth.cpp
-  LIBS simworld_core LABELS unit)
-
-swarm_add_test(NAME test_simworld_collisions SOURCES test_collisions.cpp
-  LIBS simworld_core LABELS unit)
-
-swarm_add_test(NAME test_simworld_tick_walls SOURCES test_tick_walls.cpp
-  LIBS simworld_core LABELS unit)
+# Unit tests of simworld's libraries.
+add_subdirectory(core)
+add_subdirectory(lockstep)

@@ -1,10 +1,10 @@
-#include "swarm/agent/flight_manager.hpp"
+#include "swarm/flight/flight_manager.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "swarm/agent/late_takeoff.hpp"
+#include "swarm/flight/late_takeoff.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 #include "swarm/planner/executed_reference.hpp"
 

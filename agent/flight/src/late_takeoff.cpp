@@ -1,4 +1,4 @@
-#include "swarm/agent/late_takeoff.hpp"
+#include "swarm/flight/late_takeoff.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "swarm/agent/yaw_steering.hpp"
+#include "swarm/flight/yaw_steering.hpp"
 
 #include <algorithm>
 #include <cmath>

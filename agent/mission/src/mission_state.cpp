@@ -1,29 +1,43 @@
-#include "swarm/agent/mission_state.hpp"
+#include "swarm/mission/mission_state.hpp"
 
 namespace swarm::agent {
 
 const char* to_string(MissionState s) {
   switch (s) {
-    case MissionState::kBoot: return "BOOT";
-    case MissionState::kReady: return "READY";
-    case MissionState::kMissionReceived: return "MISSION_RECEIVED";
-    case MissionState::kTakeoff: return "TAKEOFF";
-    case MissionState::kExecuting: return "EXECUTING";
-    case MissionState::kReturnHome: return "RETURN_HOME";
-    case MissionState::kLanding: return "LANDING";
-    case MissionState::kLanded: return "LANDED";
-    case MissionState::kFailsafe: return "FAILSAFE";
-    case MissionState::kAborted: return "ABORTED";
+    case MissionState::kBoot:
+      return "BOOT";
+    case MissionState::kReady:
+      return "READY";
+    case MissionState::kMissionReceived:
+      return "MISSION_RECEIVED";
+    case MissionState::kTakeoff:
+      return "TAKEOFF";
+    case MissionState::kExecuting:
+      return "EXECUTING";
+    case MissionState::kReturnHome:
+      return "RETURN_HOME";
+    case MissionState::kLanding:
+      return "LANDING";
+    case MissionState::kLanded:
+      return "LANDED";
+    case MissionState::kFailsafe:
+      return "FAILSAFE";
+    case MissionState::kAborted:
+      return "ABORTED";
   }
   return "UNKNOWN";
 }
 
 const char* to_string(MissionCommand c) {
   switch (c) {
-    case MissionCommand::kExecute: return "EXECUTE";
-    case MissionCommand::kAbort: return "ABORT";
-    case MissionCommand::kReturnHome: return "RETURN_HOME";
-    case MissionCommand::kLand: return "LAND";
+    case MissionCommand::kExecute:
+      return "EXECUTE";
+    case MissionCommand::kAbort:
+      return "ABORT";
+    case MissionCommand::kReturnHome:
+      return "RETURN_HOME";
+    case MissionCommand::kLand:
+      return "LAND";
   }
   return "UNKNOWN";
 }
@@ -66,7 +80,8 @@ bool MissionStateMachine::on_command(uint32_t mission_id, MissionCommand command
       if (state_ == MissionState::kMissionReceived) return go(MissionState::kTakeoff, why);
       return false;
     case MissionCommand::kAbort:
-      if (airborne_state() && state_ != MissionState::kLanding) return go(MissionState::kAborted, why);
+      if (airborne_state() && state_ != MissionState::kLanding)
+        return go(MissionState::kAborted, why);
       if (state_ == MissionState::kMissionReceived) return go(MissionState::kReady, why);
       return false;
     case MissionCommand::kReturnHome:

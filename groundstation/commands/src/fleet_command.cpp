@@ -1,9 +1,9 @@
-#include "swarm/groundstation/fleet_command.hpp"
+#include "swarm/commands/fleet_command.hpp"
 
 #include <iostream>
 #include <memory>
 
-#include "swarm/groundstation/commands.hpp"
+#include "swarm/commands/commands.hpp"
 #include "swarm/groundstation/fleet_database.hpp"
 #include "swarm/groundstation/swarm_selection.hpp"
 

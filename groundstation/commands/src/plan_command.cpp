@@ -4,9 +4,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "swarm/commands/commands.hpp"
 #include "swarm/common/logging.hpp"
 #include "swarm/groundstation/benchmark_io.hpp"
-#include "swarm/groundstation/commands.hpp"
 #include "swarm/groundstation/cost_tables.hpp"
 #include "swarm/groundstation/fleet_database.hpp"
 #include "swarm/groundstation/poi_io.hpp"

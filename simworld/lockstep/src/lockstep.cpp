@@ -1,4 +1,4 @@
-#include "swarm/simworld/lockstep.hpp"
+#include "swarm/lockstep/lockstep.hpp"
 
 #include <algorithm>
 

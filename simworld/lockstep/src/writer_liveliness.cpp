@@ -1,4 +1,4 @@
-#include "swarm/simworld/writer_liveliness.hpp"
+#include "swarm/lockstep/writer_liveliness.hpp"
 
 namespace swarm::simworld {
 

@@ -4,7 +4,7 @@
 // Scene: the 4 m square + central UAV flying at 2 m/s through a seeded
 // cylinder field (paper-like density, radius 0.5-0.8 m), the obstacles given
 // to the planner through the perception ESDF (0.1 m voxels). The closed loop
-// is run once at set-up (ideal tracking, as in tests/planner) and every
+// is run once at set-up (ideal tracking, as in tests/agent/planner) and every
 // replan of a corner UAV is recorded; the benchmark then replays those
 // replans (its own state, the peers' broadcasts of that tick) cyclically and
 // times each one, so the median and p99 cover free flight, obstacle

@@ -23,15 +23,15 @@
 #include <variant>
 #include <vector>
 
-#include "swarm/agent/flight_manager.hpp"
-#include "swarm/agent/mission_state.hpp"
 #include "swarm/bspline/uniform_bspline.hpp"
 #include "swarm/common/clock.hpp"
 #include "swarm/common/mission.hpp"
 #include "swarm/common/sim_event.hpp"
 #include "swarm/exploredmap/background_inserter.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/flight/flight_manager.hpp"
 #include "swarm/membership/swarm_membership.hpp"
+#include "swarm/mission/mission_state.hpp"
 #include "swarm/perception/depth_image.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"

@@ -2,10 +2,10 @@
 // read and checked at start-up.
 #pragma once
 
-#include "swarm/agent/flight_manager.hpp"
 #include "swarm/agent/flight_params.hpp"
 #include "swarm/common/config.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
+#include "swarm/flight/flight_manager.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/planner_params.hpp"

@@ -8,10 +8,10 @@
 #include <span>
 #include <vector>
 
-#include "swarm/agent/mission_state.hpp"
 #include "swarm/bspline/uniform_bspline.hpp"
 #include "swarm/common/mission.hpp"
 #include "swarm/membership/swarm_membership.hpp"
+#include "swarm/mission/mission_state.hpp"
 #include "swarm/perception/depth_image.hpp"
 #include "swarm/planner/peer_prediction.hpp"
 

@@ -1,0 +1,23 @@
+# Unit tests of groundstation/core (groundstation_core): the PC-TSP-TW MILP
+# against brute force, POI input, fleet selection, the hierarchical planner,
+# the mission tracker.
+swarm_add_test(NAME test_gs_milp_brute_force
+  SOURCES test_milp_brute_force.cpp
+  LIBS groundstation_core
+  LABELS unit)
+swarm_add_test(NAME test_gs_poi_io
+  SOURCES test_poi_io.cpp
+  LIBS groundstation_core
+  LABELS unit)
+swarm_add_test(NAME test_gs_fleet_selection
+  SOURCES test_fleet_selection.cpp
+  LIBS groundstation_core
+  LABELS unit)
+swarm_add_test(NAME test_gs_hierarchical
+  SOURCES test_hierarchical.cpp
+  LIBS groundstation_core
+  LABELS unit)
+swarm_add_test(NAME test_gs_mission_tracker
+  SOURCES test_mission_tracker.cpp
+  LIBS groundstation_core
+  LABELS unit)
