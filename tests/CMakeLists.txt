@@ -1,6 +1,7 @@
 # The test tree mirrors the source tree: tests/<process or common>/<library>/
 # holds the unit tests of that library. The process-level suites (launch,
 # faults, networks, containers) and the benchmarks have their own folders.
+add_subdirectory(support)
 add_subdirectory(common)
 add_subdirectory(simworld)
 add_subdirectory(agent)

@@ -252,8 +252,8 @@ void FlightManager::steer_camera(double t, double dt, ControlReference& ref) {
   if (direction.head<2>().norm() < params_.yaw.min_speed_mps && end > t) {
     // A plan that starts slowly but goes somewhere: the planner's visibility
     // cone keeps the start slow where the camera has not looked, so waiting
-    // for speed before turning would hold both (a UAV hovered 100 s that
-    // way). Turn toward where the plan ends, at its mean velocity.
+    // for speed before turning would hold both, and the UAV would never
+    // leave. Turn toward where the plan ends, at its mean velocity.
     direction = (executing_.evaluate(end, 0) - executing_.evaluate(t, 0)) / (end - t);
   }
   const YawCommand yaw = steer_yaw(yaw_command_, direction, dt, params_.yaw);

@@ -13,7 +13,7 @@ constexpr const char* kExecutingState = "EXECUTING";
 
 // States in which an agent runs its control loop and so publishes odometry
 // every tick; before EXECUTE (lockstep waits for it) and after landing it
-// only publishes now and then (1 Hz was seen in MISSION_RECEIVED).
+// only publishes now and then (about 1 Hz in MISSION_RECEIVED).
 bool flying(const std::string& state) {
   return state == "TAKEOFF" || state == kExecutingState || state == "RETURN_HOME" ||
          state == "LANDING";

@@ -7,6 +7,7 @@
 
 #include "swarm/flight/flight_manager.hpp"
 #include "swarm/flight/late_takeoff.hpp"
+#include "swarm/testing/missions.hpp"
 
 namespace swarm::agent {
 namespace {
@@ -63,21 +64,7 @@ TEST(LateTakeoff, LongSpanStaysWithinTheMessageBound) {
   EXPECT_NEAR(s.evaluate(50.0).x(), 50.0, 1e-6);              // linear paths are exact
 }
 
-MissionPlan square_mission() {
-  MissionPlan p;
-  p.mission_id = 9;
-  p.waypoints = {{0, {0, 0, 0}, 0, 0, 0, 0},
-                 {1, {14, 0, 2}, 0, 0, 1e4, 1.0},
-                 {2, {14, 10, 2}, 0, 0, 1e4, 1.0},
-                 {0, {0, 0, 0}, 0, 0, 0, 0}};
-  p.slots = {{1, {0, 0, 0}}, {2, {-2, 2, 0}}};
-  p.central_uav_id = 1;
-  p.cruise_speed = 2.0;
-  p.flight_time_budget = 1200.0;
-  p.takeoff_duration = 8.0;
-  p.cruise_altitude = 2.0;
-  return p;
-}
+MissionPlan square_mission() { return swarm::testing::two_uav_square_mission(); }
 
 ControllerState resting_at(const Eigen::Vector3d& p) {
   ControllerState s;

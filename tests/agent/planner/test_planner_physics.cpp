@@ -18,7 +18,7 @@ namespace {
 
 constexpr double kUavRadius = 0.3;      // m, DESIGN.md
 constexpr double kAltitude = 1.5;       // m
-constexpr double kReplanPeriodS = 0.1;  // s, 10 Hz replanning (issue 6)
+constexpr double kReplanPeriodS = 0.1;  // s, 10 Hz replanning (the paper)
 
 struct PhysicsAgent {
   std::uint16_t id = 0;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "swarm/runtime/agent_core.hpp"
+#include "swarm/testing/missions.hpp"
 
 namespace swarm::agent::test {
 
@@ -70,21 +71,7 @@ inline perception::DepthImage frame_at(double stamp, const Eigen::Vector3d& came
 }
 
 // UAV 1 central at home, UAV 2 beside it; a short square route.
-inline MissionPlan two_uav_mission() {
-  MissionPlan p;
-  p.mission_id = 9;
-  p.waypoints = {{0, {0, 0, 0}, 0, 0, 0, 0},
-                 {1, {14, 0, 2}, 0, 0, 1e4, 1.0},
-                 {2, {14, 10, 2}, 0, 0, 1e4, 1.0},
-                 {0, {0, 0, 0}, 0, 0, 0, 0}};
-  p.slots = {{1, {0, 0, 0}}, {2, {-2, 2, 0}}};
-  p.central_uav_id = 1;
-  p.cruise_speed = 2.0;
-  p.flight_time_budget = 1200.0;
-  p.takeoff_duration = 8.0;
-  p.cruise_altitude = 2.0;
-  return p;
-}
+inline MissionPlan two_uav_mission() { return swarm::testing::two_uav_square_mission(); }
 
 // Drives one core through ticks with an increasing wall time.
 class CoreDriver {

@@ -1,4 +1,4 @@
-// Goals (issue 3): one 160x120 depth frame in the paper world <= 0.5 ms
+// Goals: one 160x120 depth frame in the paper world <= 0.5 ms
 // median; one UAV physics control tick <= 20 us.
 #include <benchmark/benchmark.h>
 

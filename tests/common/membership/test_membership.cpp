@@ -1,4 +1,4 @@
-// Swarm membership (issue 9): peers lost from the lockstep live list (the
+// Swarm membership: peers lost from the lockstep live list (the
 // same view on every agent) or, in real time, from heartbeat age, DDS
 // liveliness and missed deadlines; deterministic election of a new central
 // (capability, then lowest id); rejoin in real time.

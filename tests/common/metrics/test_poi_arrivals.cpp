@@ -16,8 +16,8 @@ PoiTarget at(double x, double open = 0.0, double close = kAlways) {
 }
 
 TEST(PoiArrivals, AMissedPoiDoesNotBlockTheLaterOnes) {
-  // Seed 20250108 of the paper run: the central passed POI 0 1.5 m away and
-  // flew through the others; it used to collect nothing after the miss.
+  // The central passes POI 0 1.5 m away and flies through the others: a
+  // missed POI must not keep the later ones from being collected.
   PoiArrivals arrivals({at(0.0), at(10.0), at(20.0)});
   EXPECT_TRUE(arrivals.observe({0.0, 1.5, 2.5}, kRadius_m, 5.0).empty());
   EXPECT_EQ(arrivals.observe({10.0, 0.5, 2.5}, kRadius_m, 10.0), std::vector<std::size_t>{1});

@@ -156,7 +156,7 @@ constexpr int kSmallInstances = 12;
 constexpr std::uint64_t kSmallSeedBase = 7'800;
 // The decomposition alone (no DSSR, which would find the optimum itself)
 // must reach this share of the proven optimum on every small instance, and
-// kMeanShareOfOptimum on average. Measured: see the report of issue 7.
+// kMeanShareOfOptimum on average.
 constexpr double kMinShareOfOptimum = 0.85;
 constexpr double kMeanShareOfOptimum = 0.95;
 

@@ -15,7 +15,7 @@ set_tests_properties(eval.default_two_runs PROPERTIES
   LABELS integration TIMEOUT 600
   ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
 
-# The paper's forest end to end, zero collisions (issue 6): one lockstep run
+# The paper's forest end to end, zero collisions: one lockstep run
 # of the paper scenario, about 2 min wall on 2 cores, domain 162.
 add_test(NAME eval.paper_zero_collisions
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_eval_paper.py

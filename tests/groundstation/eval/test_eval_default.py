@@ -43,6 +43,10 @@ def usage_topics(path):
     return rows
 
 
+# s (wall): simworld republishes the clock of a tick that waits this often
+# (simworld.lockstep.keepalive_period_s in config/scenarios/default.yaml).
+KEEPALIVE_PERIOD_S = 0.1
+
 def check_process_loads(k, run, run_dir):
     """Every process reported its CPU time and DDS samples; each agent received
     only its own UAV's simulator state (one sample per tick, not one per UAV)."""
@@ -55,12 +59,16 @@ def check_process_loads(k, run, run_dir):
     ticks_per_s = run["ticks_per_sim_s"]
     assert is_number(ticks_per_s) and ticks_per_s > 0.0, run["ticks_per_sim_s"]
     sim_ticks = usage_topics(os.path.join(run_dir, "usage-simworld.yaml"))["sim/clock"]["out"]
+    # The clock samples count a waiting tick's republished clock too (one per
+    # keepalive period of wall time at most), which a loaded machine adds.
+    republished_max = run["wall_time_s"] / KEEPALIVE_PERIOD_S
     for i in range(1, 6):
         topics = usage_topics(os.path.join(run_dir, f"usage-agent-{i}.yaml"))
         states = topics["sim/state"]["in"]
         # Start-up states (tick 0, repeated until every agent is there) come on
         # top of one per tick; another UAV's state would be 5x as many.
-        assert sim_ticks <= states <= 1.5 * sim_ticks, f"run {k} agent {i}: {states} states, {sim_ticks} ticks"
+        assert sim_ticks - republished_max <= states <= 1.5 * sim_ticks, (
+            f"run {k} agent {i}: {states} states, {sim_ticks} clock samples")
         frames = topics["sim/depth"]["in"]
         assert 0 < frames <= 0.2 * sim_ticks, f"run {k} agent {i}: {frames} depth frames, {sim_ticks} ticks"
 

@@ -6,8 +6,8 @@
 # already have gone FAILSAFE and landed, ending the run before the monitor
 # could be checked. Here simworld decides first and the survivors fly on.
 name: monitor_hover
-world: ../../../config/worlds/empty.yaml
-vehicle: ../../../config/vehicles/hummingbird.yaml
+world: ../../../../config/worlds/empty.yaml
+vehicle: ../../../../config/vehicles/hummingbird.yaml
 swarm: {count: 5, central_id: 1}
 simworld:
   max_duration_s: 3000.0

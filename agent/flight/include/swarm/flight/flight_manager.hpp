@@ -140,7 +140,7 @@ class FlightManager {
   FlightOutput step(MissionState state, double t, double dt, const ControllerState& estimate,
                     bool landed, FlightProgress& progress, const FlightWorld& world = {});
 
-  // Ground spots this UAV must not land on (lost UAVs' bodies, issue 9):
+  // Ground spots this UAV must not land on (lost UAVs' bodies):
   // the home slot moves horizontally to clearance_m from any spot closer
   // than that (docs/resilience.md). Applies from the next RETURN_HOME, or at
   // once when already returning with the local planner.

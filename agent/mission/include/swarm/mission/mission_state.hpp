@@ -1,4 +1,4 @@
-// The agent's mission state machine (issue 4):
+// The agent's mission state machine:
 //
 //   BOOT -> READY -> MISSION_RECEIVED -> TAKEOFF -> EXECUTING -> RETURN_HOME
 //        -> LANDING -> LANDED

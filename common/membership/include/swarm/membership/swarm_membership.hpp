@@ -1,4 +1,4 @@
-// Who is still in the swarm, and who is the central UAV (issue 9), without
+// Who is still in the swarm, and who is the central UAV, without
 // DDS. The node feeds it what it hears; every agent that is fed the same
 // inputs reaches the same view.
 //
@@ -62,7 +62,7 @@ struct MembershipParams {
   double body_descent_speed_mps = 0.4;  // m/s
   // m: survivors land at least this far (horizontally, centre to centre)
   // from where a lost body comes to rest: two radii (0.6 m) plus margin for
-  // the error of the predicted resting spot (0.2 m seen in the fault suite).
+  // the error of the predicted resting spot (up to about 0.2 m).
   double body_landing_clearance_m = 1.2;
   // m: a rejoined member counts in the formation term again from the first
   // tick at which its announced plan is this close to its slot reference

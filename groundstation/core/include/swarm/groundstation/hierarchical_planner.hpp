@@ -1,7 +1,6 @@
 // Hierarchical decomposition for POI sets too large for the exact MILP
-// (issue 7: "for larger sets a hierarchical decomposition (cluster, route
-// the clusters, solve within) plus improvement, reporting the gap to the
-// best bound"):
+// (cluster, route the clusters, solve within, then improve; the report
+// gives the gap to the best bound):
 //  1. cluster the POIs in space and time (clustering.hpp);
 //  2. route the clusters: the order of least medoid-to-medoid flight time
 //     plus a penalty for going back in time (exact by dynamic programming
