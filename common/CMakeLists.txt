@@ -7,6 +7,7 @@ add_library(swarm_common STATIC
   src/process_usage.cpp
   src/stage_clock.cpp
   src/sim_event.cpp
+  src/swarm_link.cpp
 )
 target_include_directories(swarm_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(swarm_common PUBLIC Eigen3::Eigen yaml-cpp spdlog::spdlog Threads::Threads)
@@ -25,7 +26,10 @@ add_subdirectory(world)
 add_library(swarm_dds STATIC dds/src/entities.cpp dds/src/qos.cpp dds/src/traffic.cpp
                              dds/src/validate.cpp dds/src/convert/mission.cpp
                              dds/src/convert/trajectory.cpp dds/src/convert/depth.cpp
-                             dds/src/convert/command.cpp dds/src/convert/sim_event.cpp)
+                             dds/src/convert/command.cpp dds/src/convert/sim_event.cpp
+                             dds/src/convert/clock.cpp dds/src/convert/sim_state.cpp
+                             dds/src/convert/actuators.cpp dds/src/convert/heartbeat.cpp
+                             dds/src/convert/odometry.cpp)
 target_include_directories(swarm_dds PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/dds/include)
 target_link_libraries(swarm_dds PUBLIC swarm_idl swarm_common swarm_bspline CycloneDDS::ddsc)
 swarm_target_settings(swarm_dds)

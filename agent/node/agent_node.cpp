@@ -2,13 +2,20 @@
 
 #include <spdlog/spdlog.h>
 
+#include <optional>
 #include <string>
+#include <utility>
 
 #include "swarm/bspline/trajectory_message.hpp"
-#include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/actuators.hpp"
+#include "swarm/dds/convert/clock.hpp"
+#include "swarm/dds/convert/command.hpp"
 #include "swarm/dds/convert/depth.hpp"
+#include "swarm/dds/convert/heartbeat.hpp"
 #include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/dds/convert/sim_state.hpp"
 #include "swarm/dds/convert/trajectory.hpp"
 
 namespace swarm::agent {
@@ -21,50 +28,7 @@ using dds::to_msg;
 // when nothing arrives.
 constexpr std::chrono::milliseconds kMaxWaitSlice{50};
 
-swarm_msgs_AgentState to_msg(MissionState s) {
-  return static_cast<swarm_msgs_AgentState>(static_cast<int>(s));
-}
-
-std::optional<MissionCommand> command_from_msg(swarm_msgs_CommandKind k) {
-  switch (k) {
-    case swarm_msgs_CMD_EXECUTE:
-      return MissionCommand::kExecute;
-    case swarm_msgs_CMD_ABORT:
-      return MissionCommand::kAbort;
-    case swarm_msgs_CMD_RETURN_HOME:
-      return MissionCommand::kReturnHome;
-    case swarm_msgs_CMD_LAND:
-      return MissionCommand::kLand;
-  }
-  return std::nullopt;
-}
-
-OwnState state_from_msg(const swarm_msgs_SimState& s) {
-  OwnState own;
-  own.tick = s.tick;
-  own.stamp = s.stamp;
-  own.position = from_msg(s.position);
-  own.velocity = from_msg(s.velocity);
-  own.orientation_wxyz = {s.orientation.w, s.orientation.x, s.orientation.y, s.orientation.z};
-  own.angular_velocity = from_msg(s.angular_velocity);
-  own.landed = (s.flags & swarm_msgs_SIM_FLAG_LANDED) != 0;
-  own.depth_seq = s.depth_seq;
-  own.specific_force = from_msg(s.specific_force);
-  return own;
-}
-
-ClockTick clock_from_msg(const swarm_msgs_Clock& c) {
-  ClockTick t{c.tick, c.sim_time, c.dt, static_cast<bool>(c.lockstep), {}};
-  for (uint32_t i = 0; i < c.live._length; ++i)
-    t.live.emplace_back(c.live._buffer[i].uav_id, c.live._buffer[i].seq);
-  return t;
-}
-
 }  // namespace
-
-// The agent state enumerators must line up with the IDL's.
-static_assert(static_cast<int>(MissionState::kAborted) == swarm_msgs_AGENT_ABORTED);
-static_assert(static_cast<int>(MissionState::kReady) == swarm_msgs_AGENT_READY);
 
 AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentParams params, bool lockstep,
                      uint32_t domain_id, ShutdownSignal& shutdown, AgentOutputFiles files)
@@ -160,7 +124,7 @@ double AgentNode::wall_now() const {
 
 void AgentNode::take_inputs() {
   state_reader_.take([&](const swarm_msgs_SimState& s, const dds_sample_info_t&) {
-    if (s.uav_id == id_) core_.accept_state(state_from_msg(s), wall_now());
+    if (s.uav_id == id_) core_.accept_state(from_msg(s), wall_now());
   });
   depth_reader_.take([&](const swarm_msgs_DepthImage& d, const dds_sample_info_t&) {
     if (d.uav_id == id_) core_.accept_depth(from_msg(d), d.seq);
@@ -183,11 +147,10 @@ void AgentNode::take_inputs() {
   });
   if (auto hb = core_.poll_mission_preparation(wall_now())) publish_heartbeat(*hb);
   command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
-    if (const auto cmd = command_from_msg(c.kind))
-      core_.accept_command({c.mission_id, *cmd, c.effective_time, c.seq});
+    if (const std::optional<CommandSample> command = from_msg(c)) core_.accept_command(*command);
   });
   clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
-    core_.accept_clock(clock_from_msg(c), wall_now());
+    core_.accept_clock(from_msg(c), wall_now());
   });
   take_heartbeats();
 }
@@ -226,15 +189,9 @@ void AgentNode::run_tick() {
   for (const Heartbeat& hb : out.heartbeats) publish_heartbeat(hb);
   if (out.odometry) publish_odometry(*out.odometry);
   if (!out.answer) return;
-  swarm_msgs_Actuators a{};
-  a.uav_id = id_;
-  a.tick = out.tick;
-  a.trajectory_seq = out.trajectory_seq;
-  a.rotor_speeds._buffer = out.rotor_speeds.data();
-  a.rotor_speeds._length = static_cast<uint32_t>(out.rotor_speeds.size());
-  a.rotor_speeds._maximum = a.rotor_speeds._length;
-  a.rotor_speeds._release = false;
-  if (const dds_return_t rc = actuators_writer_.write(a); rc < 0) {
+  const ActuatorCommand answer{id_, out.tick, out.trajectory_seq, std::move(out.rotor_speeds)};
+  // The sample borrows answer's rotor speeds (swarm/dds/convert/actuators.hpp).
+  if (const dds_return_t rc = actuators_writer_.write(to_msg(answer)); rc < 0) {
     spdlog::error("agent {}: writing sim/actuators failed: {}", id_, dds::retcode_text(rc));
   }
 }
@@ -268,31 +225,13 @@ void AgentNode::publish_trajectory(const PlanBroadcast& plan) {
 }
 
 void AgentNode::publish_odometry(const Odometry& odometry) {
-  // The state estimate (EKF or direct), as the controller uses it.
-  const ControllerState& e = odometry.estimate;
-  swarm_msgs_Odometry o{};
-  o.uav_id = id_;
-  o.stamp = odometry.stamp;
-  o.position = to_msg(e.position);
-  o.velocity = to_msg(e.velocity);
-  o.orientation = to_msg(e.orientation.normalized());
-  o.angular_velocity = to_msg(e.angular_velocity_body);
-  if (const dds_return_t rc = odometry_writer_.write(o); rc < 0) {
+  if (const dds_return_t rc = odometry_writer_.write(to_msg(odometry)); rc < 0) {
     spdlog::error("agent {}: writing swarm/odometry failed: {}", id_, dds::retcode_text(rc));
   }
 }
 
 void AgentNode::publish_heartbeat(const Heartbeat& heartbeat) {
-  swarm_msgs_Heartbeat hb{};
-  hb.uav_id = id_;
-  hb.seq = heartbeat.seq;
-  hb.stamp = heartbeat.stamp;
-  hb.state = to_msg(heartbeat.state);
-  hb.is_central = heartbeat.is_central;
-  hb.mission_id = heartbeat.mission_id;
-  hb.flight_time_left = heartbeat.flight_time_left;
-  hb.last_tick = heartbeat.last_tick;
-  if (const dds_return_t rc = heartbeat_writer_.write(hb); rc < 0) {
+  if (const dds_return_t rc = heartbeat_writer_.write(to_msg(heartbeat)); rc < 0) {
     spdlog::error("agent {}: writing swarm/heartbeat failed: {}", id_, dds::retcode_text(rc));
   }
 }

@@ -7,8 +7,11 @@
 #include <limits>
 #include <sstream>
 
-#include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/clock.hpp"
+#include "swarm/dds/convert/command.hpp"
+#include "swarm/dds/convert/heartbeat.hpp"
 #include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
 
 namespace swarm::groundstation {
@@ -75,8 +78,8 @@ MissionPlan mission_plan(const MissionConfig& mission, const Scenario& scenario,
               mission.cruise_speed_mps;
 
   const uint16_t central = scenario.swarm().central_id;
-  const std::map<uint16_t, Eigen::Vector3d> slots =
-      formation::assign_formation_slots(ids, central, formation::formation_offsets(mission.formation));
+  const std::map<uint16_t, Eigen::Vector3d> slots = formation::assign_formation_slots(
+      ids, central, formation::formation_offsets(mission.formation));
   plan.slots.push_back({central, slots.at(central)});
   for (const auto& [id, offset] : slots) {
     if (id != central) plan.slots.push_back({id, offset});
@@ -151,10 +154,11 @@ double DispatchNode::wall_now() const {
 
 void DispatchNode::take_inputs() {
   const double wall = wall_now();
-  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t&) {
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& msg, const dds_sample_info_t&) {
+    const Heartbeat hb = dds::from_msg(msg);
     AgentStatus& a = agents_[hb.uav_id];
     if (a.state != hb.state) {
-      spdlog::info("groundstation: agent {} is {}", hb.uav_id, dds::agent_state_name(hb.state));
+      spdlog::info("groundstation: agent {} is {}", hb.uav_id, to_string(hb.state));
     }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
@@ -165,11 +169,12 @@ void DispatchNode::take_inputs() {
     a.is_central = hb.is_central;
     tracker_.on_heartbeat(hb.uav_id, wall);
   });
-  clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+  clock_reader_.take([&](const swarm_msgs_Clock& msg, const dds_sample_info_t&) {
+    const ClockTick c = dds::from_msg(msg);
     sim_time_ = std::max(sim_time_, c.sim_time);
     have_clock_ = true;
     std::vector<uint16_t> live;
-    for (uint32_t i = 0; i < c.live._length; ++i) live.push_back(c.live._buffer[i].uav_id);
+    for (const auto& [id, seq] : c.live) live.push_back(id);
     log_membership(tracker_.on_clock(c.lockstep, live));
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& msg, const dds_sample_info_t&) {
@@ -195,8 +200,9 @@ void DispatchNode::take_inputs() {
         break;
     }
   });
-  odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
-    for (const std::size_t i : tracker_.on_odometry(o.uav_id, o.stamp, dds::from_msg(o.position))) {
+  odometry_reader_.take([&](const swarm_msgs_Odometry& msg, const dds_sample_info_t&) {
+    const Odometry o = dds::from_msg(msg);
+    for (const std::size_t i : tracker_.on_odometry(o.uav_id, o.stamp, o.position)) {
       const RouteWaypoint& w = route_[i];
       const TrackedPoi& p = tracker_.pois()[i];
       if (tracker_.restarted()) {
@@ -241,12 +247,12 @@ bool DispatchNode::mission_in_progress() const {
   for (const auto& [id, a] : agents_) {
     if (tracker_.is_lost(id) || a.mission_id != mission_.mission_id) continue;
     switch (a.state) {
-      case swarm_msgs_AGENT_TAKEOFF:
-      case swarm_msgs_AGENT_EXECUTING:
-      case swarm_msgs_AGENT_RETURN_HOME:
-      case swarm_msgs_AGENT_LANDING:
-      case swarm_msgs_AGENT_FAILSAFE:
-      case swarm_msgs_AGENT_ABORTED:
+      case MissionState::kTakeoff:
+      case MissionState::kExecuting:
+      case MissionState::kReturnHome:
+      case MissionState::kLanding:
+      case MissionState::kFailsafe:
+      case MissionState::kAborted:
         return true;
       default:
         break;
@@ -258,7 +264,7 @@ bool DispatchNode::mission_in_progress() const {
 bool DispatchNode::all_have_mission() const {
   for (const auto& [id, a] : agents_) {
     if (tracker_.is_lost(id)) continue;
-    if (a.mission_id != mission_.mission_id || a.state != swarm_msgs_AGENT_MISSION_RECEIVED)
+    if (a.mission_id != mission_.mission_id || a.state != MissionState::kMissionReceived)
       return false;
   }
   return true;
@@ -269,23 +275,23 @@ bool DispatchNode::all_done() const {
   for (const auto& [id, a] : agents_) {
     if (tracker_.is_lost(id)) continue;
     any_alive = true;
-    if (a.state != swarm_msgs_AGENT_LANDED) return false;
+    if (a.state != MissionState::kLanded) return false;
   }
   return any_alive;
 }
 
-void DispatchNode::send_command(swarm_msgs_CommandKind kind) {
-  swarm_msgs_Command c{};
+void DispatchNode::send_command(MissionCommand command) {
+  CommandSample c;
   c.mission_id = mission_.mission_id;
-  c.kind = kind;
+  c.command = command;
   // Before the clock runs (lockstep waits for EXECUTE) time 0 is next.
   c.issue_time = have_clock_ ? sim_time_ : 0.0;
   c.effective_time = c.issue_time + params_.execute_margin_s;
   c.seq = ++command_seq_;
-  if (const dds_return_t rc = command_writer_.write(c); rc < 0) {
+  if (const dds_return_t rc = command_writer_.write(dds::to_msg(c)); rc < 0) {
     spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
   }
-  if (kind == swarm_msgs_CMD_EXECUTE) {
+  if (command == MissionCommand::kExecute) {
     execute_sim_time_ = c.effective_time;
     tracker_.on_execute(execute_sim_time_);
   }
@@ -303,7 +309,7 @@ void DispatchNode::print_progress() {
   std::ostringstream s;
   for (const auto& [id, a] : agents_) {
     s << " " << id << (a.is_central ? "*" : "") << ":"
-      << (tracker_.is_lost(id) ? "LOST" : dds::agent_state_name(a.state));
+      << (tracker_.is_lost(id) ? "LOST" : to_string(a.state));
   }
   const double mission_time = execute_sim_time_ >= 0 ? sim_time_ - execute_sim_time_ : 0.0;
   spdlog::info(
@@ -339,7 +345,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
               "groundstation: not every agent reported the mission within {} s; executing with "
               "those that did",
               params_.ready_timeout_s);
-        send_command(swarm_msgs_CMD_EXECUTE);
+        send_command(MissionCommand::kExecute);
         spdlog::info("groundstation: EXECUTE sent, effective at t={:.2f} s", execute_sim_time_);
       }
     } else if (all_done()) {
@@ -394,7 +400,7 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "| UAV | role | final state |\n|---|---|---|\n";
   for (const auto& [id, a] : agents_) {
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
-        << (tracker_.is_lost(id) ? "LOST" : dds::agent_state_name(a.state)) << " |\n";
+        << (tracker_.is_lost(id) ? "LOST" : to_string(a.state)) << " |\n";
   }
   out << "\n## POIs (mission time, s; arrival of the central UAV within "
       << params_.arrival_radius_m << " m)\n\n";

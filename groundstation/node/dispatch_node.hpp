@@ -13,6 +13,7 @@
 #include "swarm/common/mission.hpp"
 #include "swarm/common/scenario.hpp"
 #include "swarm/common/shutdown.hpp"
+#include "swarm/common/swarm_link.hpp"
 #include "swarm/dds/convert/mission.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/groundstation/mission_tracker.hpp"
@@ -23,7 +24,7 @@ enum class MissionOutcome { kCompleted, kIncomplete, kInterrupted, kNotStarted }
 const char* to_string(MissionOutcome o);
 
 struct AgentStatus {
-  swarm_msgs_AgentState state = swarm_msgs_AGENT_BOOT;
+  MissionState state = MissionState::kBoot;
   uint32_t mission_id = 0;
   bool is_central = false;
 };
@@ -47,7 +48,7 @@ class DispatchNode {
   // sending EXECUTE again (docs/resilience.md).
   bool mission_in_progress() const;
   bool following() const { return tracker_.following(); }
-  void send_command(swarm_msgs_CommandKind kind);
+  void send_command(MissionCommand command);
   void print_progress();
   double prize_collected() const;
   void write_report(const std::string& path, MissionOutcome outcome) const;

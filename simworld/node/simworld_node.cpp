@@ -7,8 +7,12 @@
 #include <thread>
 
 #include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/actuators.hpp"
+#include "swarm/dds/convert/clock.hpp"
+#include "swarm/dds/convert/command.hpp"
 #include "swarm/dds/convert/depth.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/dds/convert/sim_state.hpp"
 #include "swarm/formation/formation_shape.hpp"
 #include "swarm/simworld/truth_records.hpp"
 #include "swarm/truthlog/truth_log.hpp"
@@ -157,7 +161,7 @@ void SimworldNode::wait_for_agents() {
     });
     apply_liveliness();
     command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
-      execute_seen = execute_seen || c.kind == swarm_msgs_CMD_EXECUTE;
+      execute_seen = execute_seen || from_msg(c.kind) == MissionCommand::kExecute;
     });
     actuators_reader_.take([](const swarm_msgs_Actuators&, const dds_sample_info_t&) {});
   }
@@ -219,18 +223,11 @@ int SimworldNode::publish_tick_outputs() {
     ++frames;
   }
   publish_states();
-  uint32_t n = 0;
-  for (uint16_t id : lockstep_.live()) clock_marks_[n++] = {id, lockstep_.trajectory_seq(id)};
-  swarm_msgs_Clock& c = clock_sample_;
-  c = swarm_msgs_Clock{};
-  c.tick = tick_;
-  c.sim_time = sim_.time();
-  c.dt = sim_.control_dt();
-  c.lockstep = params_.mode == ClockMode::kLockstep;
-  c.live._buffer = clock_marks_;
-  c.live._length = n;
-  c.live._maximum = n;
-  c.live._release = false;
+  ClockTick clock{tick_, sim_.time(), sim_.control_dt(), params_.mode == ClockMode::kLockstep, {}};
+  for (uint16_t id : lockstep_.live()) clock.live.emplace_back(id, lockstep_.trajectory_seq(id));
+  // The sample borrows clock_marks_ until the next tick replaces it: the
+  // keep-alive writes it again (swarm/dds/convert/clock.hpp).
+  clock_sample_ = to_msg(clock, clock_marks_);
   publish_clock();
   return frames;
 }
@@ -248,20 +245,21 @@ void SimworldNode::publish_states() {
     // Before tick 1 the truth is published: measured() draws noise, and the
     // number of start-up repetitions must not change the noise streams.
     const UavState s = tick_ == 0 ? sim_.truth(id) : sim_.measured(id);
-    swarm_msgs_SimState m{};
+    OwnState m;
     m.uav_id = id;
     m.tick = tick_;
     m.stamp = s.time;
-    m.position = to_msg(s.position);
-    m.velocity = to_msg(s.velocity);
-    m.orientation = to_msg(s.orientation);
-    m.angular_velocity = to_msg(s.angular_velocity_body);
-    m.specific_force = to_msg(s.specific_force_body);
-    m.flags = (s.landed ? swarm_msgs_SIM_FLAG_LANDED : 0) |
-              (s.crashed ? swarm_msgs_SIM_FLAG_CRASHED : 0) |
-              (s.failsafe ? swarm_msgs_SIM_FLAG_FAILSAFE : 0);
+    m.position = s.position;
+    m.velocity = s.velocity;
+    m.orientation_wxyz = {s.orientation.w(), s.orientation.x(), s.orientation.y(),
+                          s.orientation.z()};
+    m.angular_velocity = s.angular_velocity_body;
+    m.specific_force = s.specific_force_body;
+    m.landed = s.landed;
+    m.crashed = s.crashed;
+    m.failsafe = s.failsafe;
     m.depth_seq = depth_seq_[i];
-    if (const dds_return_t rc = state_writers_[i].write(m); rc < 0) {
+    if (const dds_return_t rc = state_writers_[i].write(to_msg(m)); rc < 0) {
       spdlog::error("simworld: writing sim/state for {} failed: {}", id, dds::retcode_text(rc));
     }
   }
@@ -271,15 +269,14 @@ void SimworldNode::collect_answers_lockstep() {
   lockstep_.begin_tick(tick_, wall_now());
   while (!shutdown_.requested()) {
     drain_heartbeats();
-    actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
+    actuators_reader_.take([&](const swarm_msgs_Actuators& msg, const dds_sample_info_t&) {
+      const ActuatorCommand a = from_msg(msg);
       const AnswerStatus st =
           lockstep_.record_answer(a.uav_id, a.tick, a.trajectory_seq, wall_now());
       if (st == AnswerStatus::kAccepted) {
-        rotor_buffer_.assign(a.rotor_speeds._buffer,
-                             a.rotor_speeds._buffer + a.rotor_speeds._length);
-        if (!sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_)) {
+        if (!sim_.set_rotor_speed_command(a.uav_id, a.rotor_speeds)) {
           spdlog::warn("simworld: agent {} sent an unusable command ({} rotor speeds)", a.uav_id,
-                       a.rotor_speeds._length);
+                       a.rotor_speeds.size());
         }
       } else if (st != AnswerStatus::kStale && st != AnswerStatus::kFailedAgent) {
         spdlog::warn("simworld: answer of agent {} to tick {} ignored: {}", a.uav_id, a.tick,
@@ -334,10 +331,10 @@ void SimworldNode::drain_heartbeats() {
 
 void SimworldNode::collect_commands_realtime(double wall) {
   drain_heartbeats();
-  actuators_reader_.take([&](const swarm_msgs_Actuators& a, const dds_sample_info_t&) {
-    if (!lockstep_.live().count(a.uav_id)) return;
-    rotor_buffer_.assign(a.rotor_speeds._buffer, a.rotor_speeds._buffer + a.rotor_speeds._length);
-    if (sim_.set_rotor_speed_command(a.uav_id, rotor_buffer_))
+  actuators_reader_.take([&](const swarm_msgs_Actuators& msg, const dds_sample_info_t&) {
+    if (!lockstep_.live().count(msg.uav_id)) return;
+    const ActuatorCommand a = from_msg(msg);
+    if (sim_.set_rotor_speed_command(a.uav_id, a.rotor_speeds))
       last_command_wall_[a.uav_id - 1] = wall;
   });
   std::vector<uint16_t> silent;

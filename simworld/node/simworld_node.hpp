@@ -163,7 +163,6 @@ class SimworldNode {
   bool all_landed_ended_ = false;
   std::vector<uint32_t> depth_seq_;        // per UAV index
   std::vector<double> last_command_wall_;  // per UAV index, real-time mode
-  std::vector<double> rotor_buffer_;
   // The agents' heartbeat writers (publication handles) and whether they
   // count as alive. A restarted agent has a new writer while the old one's
   // reports may still come in, so an agent is alive when any of its writers
@@ -174,7 +173,7 @@ class SimworldNode {
   // The current tick's sim/clock sample, republished unchanged while
   // simworld waits for answers (lockstep.keepalive_period_s).
   swarm_msgs_Clock clock_sample_{};
-  swarm_msgs_TrajectoryMark clock_marks_[swarm_msgs_MAX_UAVS] = {};
+  std::vector<swarm_msgs_TrajectoryMark> clock_marks_;  // the live list clock_sample_ borrows
   double last_clock_wall_ = 0.0;
   double last_tick_wall_ = 0.0;  // when the previous tick was published (lockstep pacing)
 };

@@ -150,6 +150,7 @@ std::optional<Heartbeat> AgentCore::poll_mission_preparation(double wall) {
 
 Heartbeat AgentCore::heartbeat(double wall) {
   Heartbeat hb;
+  hb.uav_id = id_;
   hb.seq = ++heartbeat_seq_;
   hb.stamp = clock_.valid() ? clock_.now() : 0.0;
   hb.state = fsm_.state();

@@ -221,7 +221,16 @@ TickOutputs AgentCore::step(double wall, TickStageListener* stages) {
   }
   if (fsm_.airborne_state()) airborne_time_s_ += tick.dt;
   o.trajectory_seq = trajectory_seq_;
-  if (odometry_grid_.due(tick.sim_time)) o.odometry = Odometry{own_.stamp, est};
+  if (odometry_grid_.due(tick.sim_time)) {
+    // The estimate the controller used, with the unit orientation the wire
+    // carries.
+    o.odometry = Odometry{id_,
+                          own_.stamp,
+                          est.position,
+                          est.velocity,
+                          est.orientation.normalized(),
+                          est.angular_velocity_body};
+  }
   // Out of the swarm (dropped, or a late joiner not yet readmitted), the
   // agent does not answer: simworld ignores a failed agent's answers, and
   // a tick that still lists its id is its dead predecessor's.

@@ -1,10 +1,13 @@
 #include "monitor_node.hpp"
 
 #include <algorithm>
+#include <optional>
 
-#include "swarm/dds/convert.hpp"
+#include "swarm/dds/convert/clock.hpp"
 #include "swarm/dds/convert/command.hpp"
+#include "swarm/dds/convert/heartbeat.hpp"
 #include "swarm/dds/convert/mission.hpp"
+#include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
 
 namespace swarm::monitor {
@@ -82,12 +85,13 @@ void MonitorNode::take_all() {
   const double now = now_s();
   // Loop-time calls: a failed take (negative code) skips this round; the
   // next iteration tries again.
-  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& hb, const dds_sample_info_t& info) {
+  heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& msg, const dds_sample_info_t& info) {
+    const Heartbeat hb = dds::from_msg(msg);
     HeartbeatInput in;
     in.uav_id = hb.uav_id;
     in.seq = hb.seq;
     in.stamp = hb.stamp;
-    in.state = dds::agent_state_name(hb.state);
+    in.state = to_string(hb.state);
     in.is_central = hb.is_central;
     in.mission_id = hb.mission_id;
     in.flight_time_left_s = hb.flight_time_left;
@@ -97,8 +101,7 @@ void MonitorNode::take_all() {
     view_.on_heartbeat(in, now);
   });
   odometry_reader_.take([&](const swarm_msgs_Odometry& o, const dds_sample_info_t&) {
-    view_.on_odometry({o.uav_id, o.stamp, dds::from_msg(o.position), dds::from_msg(o.velocity)},
-                      now);
+    view_.on_odometry(dds::from_msg(o), now);
   });
   trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
     view_.on_trajectory({t.uav_id, t.seq, t.start_time}, now);
@@ -106,11 +109,15 @@ void MonitorNode::take_all() {
   mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
     view_.on_mission(dds::from_msg(m));
   });
-  command_reader_.take([&](const swarm_msgs_Command& c, const dds_sample_info_t&) {
-    view_.on_command(
-        {c.mission_id, dds::command_name(c.kind), c.issue_time, c.effective_time, c.seq});
+  command_reader_.take([&](const swarm_msgs_Command& msg, const dds_sample_info_t&) {
+    // The readers' validation rejects kinds outside the enum.
+    if (const std::optional<CommandSample> c = dds::from_msg(msg)) {
+      view_.on_command(
+          {c->mission_id, to_string(c->command), c->issue_time, c->effective_time, c->seq});
+    }
   });
-  clock_reader_.take([&](const swarm_msgs_Clock& c, const dds_sample_info_t&) {
+  clock_reader_.take([&](const swarm_msgs_Clock& msg, const dds_sample_info_t&) {
+    const ClockTick c = dds::from_msg(msg);
     view_.on_clock({c.tick, c.sim_time, c.lockstep});
   });
   events_reader_.take([&](const swarm_msgs_SimEvent& e, const dds_sample_info_t&) {

@@ -60,7 +60,7 @@ void SwarmView::on_heartbeat(const HeartbeatInput& hb, double now_s) {
   instance_uav_[hb.instance_handle] = hb.uav_id;
 }
 
-void SwarmView::on_odometry(const OdometryInput& odom, double now_s) {
+void SwarmView::on_odometry(const Odometry& odom, double now_s) {
   Uav& u = uav(odom.uav_id);
   u.odometry = odom;
   u.odometry_rate.record(now_s);

@@ -106,7 +106,8 @@ TEST(Odometry, CarriesTheStampOfTheStateAndTheEstimate) {
   const TickOutputs out = d.tick(1, {{1, 0}}, {1.5, -2.0, 0.08});
   ASSERT_TRUE(out.odometry);
   EXPECT_EQ(out.odometry->stamp, state_at(1).stamp);
-  EXPECT_EQ(out.odometry->estimate.position, Eigen::Vector3d(1.5, -2.0, 0.08));
+  EXPECT_EQ(out.odometry->position, Eigen::Vector3d(1.5, -2.0, 0.08));
+  EXPECT_EQ(out.odometry->uav_id, 1);
 }
 
 TEST(Supervision, PeriodicHeartbeatOnThePassedWallTime) {

@@ -79,7 +79,7 @@ class MonitorSwarmView : public ::testing::Test {
         auto silent = silent_after.find(s.uav_id);
         if (silent != silent_after.end() && t > silent->second) continue;
         if (k % 2 == 0 && (k / 2) % odom_every == 0) {  // 50 Hz / odom_every
-          OdometryInput o;
+          Odometry o;
           o.uav_id = s.uav_id;
           o.stamp = t;
           o.position = s.offset + centre_;

@@ -13,26 +13,12 @@
 #include <optional>
 #include <string>
 
+#include "swarm/common/swarm_link.hpp"
+
 namespace swarm::agent {
 
-enum class MissionState : uint8_t {
-  kBoot,
-  kReady,
-  kMissionReceived,
-  kTakeoff,
-  kExecuting,
-  kReturnHome,
-  kLanding,
-  kLanded,
-  kFailsafe,
-  kAborted,
-};
-
-const char* to_string(MissionState s);
-
-enum class MissionCommand : uint8_t { kExecute, kAbort, kReturnHome, kLand };
-
-const char* to_string(MissionCommand c);
+// MissionState and MissionCommand are swarm/common/swarm_link.hpp's: the
+// heartbeat and gs/command carry them to the other processes.
 
 // What the flight code reports back each tick.
 struct FlightProgress {

@@ -27,6 +27,7 @@
 #include "swarm/common/clock.hpp"
 #include "swarm/common/mission.hpp"
 #include "swarm/common/sim_event.hpp"
+#include "swarm/common/swarm_link.hpp"
 #include "swarm/exploredmap/background_inserter.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/flight/flight_manager.hpp"
@@ -36,48 +37,14 @@
 #include "swarm/perception/local_map.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
 #include "swarm/runtime/agent_params.hpp"
-#include "swarm/runtime/own_state.hpp"
 #include "swarm/runtime/state_estimator.hpp"
 #include "swarm/runtime/tick_rules.hpp"
 #include "swarm/vehicle/vehicle_params.hpp"
 
 namespace swarm::agent {
 
-// One sim/clock sample.
-struct ClockTick {
-  uint64_t tick = 0;
-  double sim_time = 0.0;  // s
-  double dt = 0.0;        // s since the previous tick
-  bool lockstep = true;
-  // The UAVs simworld runs at this tick, each with the trajectory seq it
-  // answered the previous tick with.
-  std::vector<std::pair<uint16_t, uint32_t>> live;
-};
-
-// One gs/command sample.
-struct CommandSample {
-  uint32_t mission_id = 0;
-  MissionCommand command = MissionCommand::kExecute;
-  double effective_time = 0.0;  // s, simulation time
-  uint32_t seq = 0;
-};
-
-// swarm/heartbeat content.
-struct Heartbeat {
-  uint32_t seq = 0;
-  double stamp = 0.0;  // s, simulation time (0 before the first clock)
-  MissionState state = MissionState::kBoot;
-  bool is_central = false;
-  uint32_t mission_id = 0;
-  double flight_time_left = 0.0;  // s
-  uint64_t last_tick = 0;         // the newest tick answered
-};
-
-// swarm/odometry content: the estimate the controller used.
-struct Odometry {
-  double stamp = 0.0;  // s, of the own state
-  ControllerState estimate;
-};
+// The link types (ClockTick, OwnState, CommandSample, Heartbeat, Odometry)
+// are swarm/common/swarm_link.hpp's.
 
 // A new local plan for swarm/trajectory.
 struct PlanBroadcast {

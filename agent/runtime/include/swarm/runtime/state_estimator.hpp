@@ -6,7 +6,7 @@
 
 #include "swarm/agent/geometric_controller.hpp"
 #include "swarm/agent/navigation_ekf.hpp"
-#include "swarm/runtime/own_state.hpp"
+#include "swarm/common/swarm_link.hpp"
 
 namespace swarm::agent {
 

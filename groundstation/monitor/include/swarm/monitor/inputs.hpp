@@ -3,7 +3,8 @@
 // tested on synthetic data. Times named *_s without "stamp" are the
 // monitor's own monotonic clock (s since it started); stamps are the
 // senders' (simulation or mission) time. The mission is handed over as the
-// swarm::MissionPlan every process keeps (swarm/common/mission.hpp).
+// swarm::MissionPlan every process keeps (swarm/common/mission.hpp), the
+// odometry as swarm::Odometry (swarm/common/swarm_link.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -14,6 +15,7 @@
 
 #include "swarm/common/mission.hpp"
 #include "swarm/common/sim_event.hpp"
+#include "swarm/common/swarm_link.hpp"
 
 namespace swarm::monitor {
 
@@ -28,13 +30,6 @@ struct HeartbeatInput {
   uint64_t last_tick = 0;
   uint64_t writer_handle = 0;    // the sending writer (to map liveliness changes to a UAV)
   uint64_t instance_handle = 0;  // the UAV's instance (to map deadline misses to a UAV)
-};
-
-struct OdometryInput {
-  uint16_t uav_id = 0;
-  double stamp = 0.0;                                  // s, time of the estimate
-  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  // m/s, world
 };
 
 struct TrajectoryInput {

@@ -30,7 +30,7 @@ class SwarmView {
   SwarmView(const MonitorParams& params, uint32_t domain_id, double start_s);
 
   void on_heartbeat(const HeartbeatInput& hb, double now_s);
-  void on_odometry(const OdometryInput& odom, double now_s);
+  void on_odometry(const Odometry& odom, double now_s);
   void on_trajectory(const TrajectoryInput& traj, double now_s);
   void on_mission(const MissionPlan& mission);
   void on_command(const CommandInput& command);
@@ -58,7 +58,7 @@ class SwarmView {
     std::optional<HeartbeatInput> heartbeat;
     double first_heartbeat_s = 0.0;
     double state_since_s = 0.0;  // monitor time of the last state change
-    std::optional<OdometryInput> odometry;
+    std::optional<Odometry> odometry;
     std::optional<TrajectoryInput> trajectory;
     SlidingRate heartbeat_rate;
     SlidingRate odometry_rate;
