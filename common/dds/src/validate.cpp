@@ -97,15 +97,6 @@ SampleLimits swarm_limits(int count) {
   return l;
 }
 
-const char* agent_state_name(int state) {
-  // Same order as enum AgentState in idl/swarm.idl.
-  constexpr const char* kNames[] = {"BOOT",      "READY",       "MISSION_RECEIVED", "TAKEOFF",
-                                    "EXECUTING", "RETURN_HOME", "LANDING",          "LANDED",
-                                    "FAILSAFE",  "ABORTED"};
-  static_assert(sizeof(kNames) / sizeof(kNames[0]) == swarm_msgs_AGENT_ABORTED + 1);
-  return state >= 0 && state <= swarm_msgs_AGENT_ABORTED ? kNames[state] : "UNKNOWN";
-}
-
 std::optional<std::string> validate_sample(const swarm_msgs_Odometry& s, const SampleLimits& l) {
   Check c(l);
   c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp).position("position", s.position);

@@ -36,9 +36,6 @@ struct SampleLimits {
 // The limits of a swarm of `count` UAVs (ids 1..count), other fields default.
 SampleLimits swarm_limits(int count);
 
-// Name of a swarm/heartbeat state ("READY", ...), "UNKNOWN" outside the enum.
-const char* agent_state_name(int state);
-
 // nullopt when the sample is valid, else the reason (names the field).
 std::optional<std::string> validate_sample(const swarm_msgs_Odometry& s, const SampleLimits& l);
 std::optional<std::string> validate_sample(const swarm_msgs_Trajectory& s, const SampleLimits& l);
