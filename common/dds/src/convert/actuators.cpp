@@ -1,5 +1,7 @@
 #include "swarm/dds/convert/actuators.hpp"
 
+#include "borrowed_sequence.hpp"
+
 namespace swarm::dds {
 
 swarm_msgs_Actuators to_msg(const ActuatorCommand& command) {
@@ -7,12 +9,7 @@ swarm_msgs_Actuators to_msg(const ActuatorCommand& command) {
   a.uav_id = command.uav_id;
   a.tick = command.tick;
   a.trajectory_seq = command.trajectory_seq;
-  // The generated sequence type has a non-const buffer; with _release false
-  // the writer only reads it.
-  a.rotor_speeds._buffer = const_cast<double*>(command.rotor_speeds.data());
-  a.rotor_speeds._length = static_cast<uint32_t>(command.rotor_speeds.size());
-  a.rotor_speeds._maximum = a.rotor_speeds._length;
-  a.rotor_speeds._release = false;
+  borrow(a.rotor_speeds, command.rotor_speeds);
   return a;
 }
 

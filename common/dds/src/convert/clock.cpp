@@ -1,5 +1,7 @@
 #include "swarm/dds/convert/clock.hpp"
 
+#include "borrowed_sequence.hpp"
+
 namespace swarm::dds {
 
 swarm_msgs_Clock to_msg(const ClockTick& tick, std::vector<swarm_msgs_TrajectoryMark>& storage) {
@@ -10,8 +12,7 @@ swarm_msgs_Clock to_msg(const ClockTick& tick, std::vector<swarm_msgs_Trajectory
   c.sim_time = tick.sim_time;
   c.dt = tick.dt;
   c.lockstep = tick.lockstep;
-  c.live = {static_cast<uint32_t>(storage.size()), static_cast<uint32_t>(storage.size()),
-            storage.data(), false};
+  borrow(c.live, storage);
   return c;
 }
 

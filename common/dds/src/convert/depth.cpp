@@ -1,5 +1,6 @@
 #include "swarm/dds/convert/depth.hpp"
 
+#include "borrowed_sequence.hpp"
 #include "swarm/dds/convert.hpp"
 
 namespace swarm::dds {
@@ -17,12 +18,7 @@ swarm_msgs_DepthImage to_msg(const DepthImage& image, uint16_t uav_id, uint32_t 
   m.cy = image.cy;
   m.camera_position = to_msg(image.camera_position);
   m.camera_orientation = to_msg(image.camera_orientation);
-  // The generated sequence type has a non-const buffer; with _release false
-  // the writer only reads it.
-  m.depth_mm._buffer = const_cast<uint16_t*>(image.depth_mm.data());
-  m.depth_mm._length = static_cast<uint32_t>(image.depth_mm.size());
-  m.depth_mm._maximum = m.depth_mm._length;
-  m.depth_mm._release = false;
+  borrow(m.depth_mm, image.depth_mm);
   return m;
 }
 

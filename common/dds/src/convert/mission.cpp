@@ -2,6 +2,7 @@
 
 #include <iterator>
 
+#include "borrowed_sequence.hpp"
 #include "swarm/dds/convert.hpp"
 
 namespace swarm::dds {
@@ -23,12 +24,10 @@ swarm_msgs_Mission to_msg(const MissionPlan& plan, MissionStorage& storage) {
   swarm_msgs_Mission m{};
   m.mission_id = plan.mission_id;
   m.start_time = plan.start_time;
-  m.waypoints = {static_cast<uint32_t>(storage.waypoints.size()),
-                 static_cast<uint32_t>(storage.waypoints.size()), storage.waypoints.data(), false};
+  borrow(m.waypoints, storage.waypoints);
   m.formation.shape = static_cast<swarm_msgs_FormationShape>(plan.shape);
   m.formation.scale = plan.scale;
-  m.formation.slots = {static_cast<uint32_t>(storage.slots.size()),
-                       static_cast<uint32_t>(storage.slots.size()), storage.slots.data(), false};
+  borrow(m.formation.slots, storage.slots);
   m.central_uav_id = plan.central_uav_id;
   m.cruise_speed = plan.cruise_speed;
   m.flight_time_budget = plan.flight_time_budget;

@@ -1,5 +1,6 @@
 #include "swarm/dds/convert/trajectory.hpp"
 
+#include "borrowed_sequence.hpp"
 #include "swarm/dds/convert.hpp"
 
 namespace swarm::dds {
@@ -14,8 +15,7 @@ swarm_msgs_Trajectory to_msg(const bspline::TrajectoryMessage& message,
   t.start_time = message.start_time_s;
   t.knot_interval = message.knot_interval_s;
   t.degree = message.degree;
-  t.control_points = {static_cast<uint32_t>(storage.size()), static_cast<uint32_t>(storage.size()),
-                      storage.data(), false};
+  borrow(t.control_points, storage);
   return t;
 }
 
