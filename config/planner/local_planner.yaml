@@ -8,7 +8,7 @@ spline:
   samples_per_segment: 4     # midpoint quadrature samples per segment (L_c, L_s, L_fa, smoothness)
 collision:                   # L_c = lambda_c * integral of (d - tau)^2 where d < tau (Eq. 2)
   weight: 80.0               # lambda_c [1/(m^2 s)]
-  clearance_m: 1.0           # tau [m]
+  clearance_m: 0.6           # tau [m]: a trunk on the path costs a swerve of radius + tau
 endpoint:                    # L_ep (Eq. 3) against the global reference at t_f
   position_weight: 4.0       # lambda_p [1/m^2]
   velocity_weight: 1.0       # lambda_v [s^2/m^2]
@@ -34,7 +34,7 @@ altitude:                    # lambda_alt * integral of the squared excess outsi
   min_altitude_m: 1.0        # and never below this above the ground z = 0 [m]
   hold_weight: 0.0           # lambda_hold [1/(m^2 s)]: integral of (z - z_ref)^2 inside the band too
 tracking:                    # L_tr = lambda_tr * integral of s |p - p_glob(t)|^2 over the horizon (not in Eq. 1)
-  weight: 0.0                # lambda_tr [1/(m^2 s)]; 0 = off
+  weight: 2.0                # lambda_tr [1/(m^2 s)]; 0 = off
   clear_ramp_m: 0.5          # s = 0 where p_glob(t) is within tau of an obstacle, 1 beyond tau + this [m]
   engage_gap_m: 1.0          # full pull while the UAV is this close to its reference at t0 [m]
   release_gap_m: 2.0         # no pull from this far [m]
@@ -52,6 +52,7 @@ optimizer:                   # L-BFGS with strong-Wolfe line search
   gradient_tolerance: 1.0e-5 # |grad|_inf to stop [cost/m]
   relative_decrease_tolerance: 1.0e-7
   stall_speed_mps: 0.3       # warm plan slower than this at its first knot, goal far: compare all guesses [m/s]
+  compare_guesses: true      # fly the cheapest passing guess, not the first that passes
   rescue_hop_m: 2.0          # every guess failed, guide exists: try this far along the guide, no formation term [m] (0: off)
 guide:                       # A* initial guess around obstacles when the straight way is blocked
   enabled: true
@@ -60,6 +61,12 @@ guide:                       # A* initial guess around obstacles when the straig
   margin_m: 3.0              # grid beyond start and goal [m]
   max_expansions: 20000      # A* node budget
   min_progress_m: 1.0        # goal blocked/unreachable: end at the nearest reachable cell if this much nearer [m]
+recovery:                    # replans failing in a row: a wider A* search, then the rescue hop along it
+  after_failures: 3          # failed replans in a row before the search [-] (0: off)
+  margin_m: 8.0              # grid beyond start and goal [m] (>= guide.margin_m)
+  clearance_m: 0.45          # free cells keep this distance [m] (>= check.min_obstacle_distance_m)
+  max_expansions: 200000     # A* node budget
+  min_progress_m: 0.5        # blocked goal: end at the nearest reachable cell if this much nearer [m]
 check:                       # an optimized plan is used only if it passes these
   min_obstacle_distance_m: 0.4  # centre to obstacle surface [m] (UAV radius 0.3 + margin)
   min_peer_distance_m: 0.7      # centre to centre [m] (2 x radius 0.3 + margin)
@@ -70,11 +77,12 @@ check:                       # an optimized plan is used only if it passes these
   emergency_limit_factor: 2.0      # braking would collide: fly a collision-free plan up to this excess [-]
   samples_per_segment: 10
 trigger:                     # immediate replan when the executed trajectory comes this close
-  obstacle_distance_m: 0.7   # [m], <= tau
+  obstacle_distance_m: 0.6   # [m], <= tau
   peer_distance_m: 1.0       # [m], <= D_r
   clearance_drop_m: 0.1      # beyond near_horizon_s: a plan accepted closer than obstacle_distance_m
                              # triggers once this much closer than accepted [m]
-  near_horizon_s: 1.2        # within it obstacle_distance_m always holds (about braking time at 3 m/s) [s]
+  near_horizon_s: 1.2        # within it the drop below is near_clearance_drop_m (about braking time at 3 m/s) [s]
+  near_clearance_drop_m: 0.02  # [m] (<= clearance_drop_m)
 peers:                       # stale-peer rule (peer_prediction.hpp)
   stale_age_s: 0.5           # older (or heartbeat lost): held at its current position [s]
   drop_age_s: 3.0            # older: ignored [s]

@@ -27,21 +27,23 @@ PASS_DISTANCE_M = 2.5   # a cylinder counts as passed when a UAV flew this close
 MIN_OCCUPIED_FRACTION = 0.8
 PROBES = 9  # query points per cylinder
 
-# Figures of seed 20250101 reached at 4692c80 (swarm-eval --scenario paper
-# --runs 1): per UAV (formation mean, formation max, trajectory mean,
-# trajectory max) in metres. Lower them when a change flies better.
+# Figures of seed 20250101 reached with the planner defaults of
+# docs/flight-quality.md "Tighter clearance, tracking, cheapest guess"
+# (swarm-eval --scenario paper --runs 1): per UAV (formation mean, formation
+# max, trajectory mean, trajectory max) in metres. Lower them when a change
+# flies better.
 REACHED = {
-    1: (0.000, 0.000, 0.513, 4.497),
-    2: (0.397, 6.444, 0.616, 5.153),
-    3: (0.372, 3.247, 0.708, 4.851),
-    4: (0.397, 3.750, 0.655, 4.586),
-    5: (0.410, 4.047, 0.659, 4.419),
+    1: (0.000, 0.000, 0.133, 1.894),
+    2: (0.112, 1.364, 0.169, 1.812),
+    3: (0.108, 0.908, 0.213, 3.438),
+    4: (0.143, 2.421, 0.162, 2.020),
+    5: (0.150, 2.068, 0.149, 1.425),
 }
-REACHED_COVERAGE = 0.979
+REACHED_COVERAGE = 0.977
 REACHED_COMPLETION_S = 198.6
 MEAN_MARGIN = (1.05, 0.01)  # a mean may grow to reached * 1.05 + 0.01 m
 MAX_MARGIN = (1.10, 0.10)   # a maximum to reached * 1.10 + 0.10 m
-MIN_CLEARANCE_M = 0.10      # the flight-quality floor (reached: 0.104)
+MIN_CLEARANCE_M = 0.10      # the flight-quality floor (reached: 0.141)
 COVERAGE_MARGIN = 0.005
 COMPLETION_MARGIN_S = 2.0
 POIS = 6

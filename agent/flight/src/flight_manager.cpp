@@ -300,6 +300,10 @@ ControlReference FlightManager::plan_and_follow(double t, const ControllerState&
         out.plan_attempts += planner::to_string(r.attempt_failures[i]);
       }
       if (r.guided) out.plan_attempts += " (guided)";
+      if (r.recovery_tried) {
+        out.plan_attempts += r.recovery_guide ? " (recovery guide failed the check)"
+                                              : " (recovery search found no way)";
+      }
     }
     if (!r.trajectory.empty()) {
       executing_ = std::move(r.trajectory);

@@ -190,19 +190,51 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     result.trajectory = std::move(chosen->trajectory);
     result.cost = chosen->cost;
     result.check = chosen->check;
+    failed_replans_ = 0;
     return result;
   }
-  if (!guesses.guide_polyline.empty() && params_.optimizer.rescue_hop_m > 0.0 &&
-      !stop_requested(inputs)) {
-    if (auto rescue = rescue_along_guide(guesses.guide_polyline, inputs, peers, result)) {
+  const bool rescue = params_.optimizer.rescue_hop_m > 0.0;
+  if (!guesses.guide_polyline.empty() && rescue && !stop_requested(inputs)) {
+    if (auto hop = rescue_along_guide(guesses.guide_polyline, inputs, peers, result)) {
       result.status = PlanStatus::kOptimized;
       result.rescued = true;
-      result.trajectory = std::move(*rescue);
+      result.trajectory = std::move(*hop);
+      failed_replans_ = 0;
+      return result;
+    }
+  }
+  ++failed_replans_;
+  const int after = params_.recovery.after_failures;
+  if (rescue && after > 0 && failed_replans_ >= after && inputs.field && !stop_requested(inputs)) {
+    if (auto hop = recover(start->orders[0], inputs, peers, result)) {
+      result.status = PlanStatus::kOptimized;
+      result.rescued = true;
+      result.recovered = true;
+      result.trajectory = std::move(*hop);
+      failed_replans_ = 0;
       return result;
     }
   }
   fall_back(*start, inputs, peers, std::move(emergency), result);
   return result;
+}
+
+std::optional<bspline::UniformBSpline> LocalPlanner::recover(const Eigen::Vector3d& position,
+                                                             const PlannerInputs& inputs,
+                                                             std::span<const PeerPrediction> peers,
+                                                             PlanResult& result) {
+  const RecoveryParams& rec = params_.recovery;
+  GuideParams wide = params_.guide;
+  wide.margin_m = rec.margin_m;
+  wide.clearance_m = rec.clearance_m;
+  wide.max_expansions = rec.max_expansions;
+  wide.min_progress_m = rec.min_progress_m;
+  const std::optional<std::vector<Eigen::Vector3d>> guide =
+      find_guide_path(*inputs.field, position, cost_.problem().goal.position, wide);
+  result.recovery_tried = true;
+  result.recovery_guide = guide.has_value();
+  if (!guide) return std::nullopt;
+  return rescue_along_guide(*guide, inputs, peers, result);
 }
 
 std::optional<LocalPlanner::StartState> LocalPlanner::start_state(
@@ -285,13 +317,12 @@ void LocalPlanner::add_reference_samples(const PlannerInputs& inputs,
     problem.altitude_low[k] = std::max(z - alt.max_deviation_m, alt.min_altitude_m);
     problem.altitude_target[k] = std::max(z, alt.min_altitude_m);
     if (!tracking) continue;
+    const double tau = params_.collision.clearance_m;
     problem.track_target.col(k) = target;
     // Off where the reference passes within tau of an obstacle.
     const double clearance = inputs.field ? inputs.field->query(target).distance
                                           : std::numeric_limits<double>::infinity();
-    problem.track_scale[k] =
-        engaged *
-        std::clamp((clearance - params_.collision.clearance_m) / tr.clear_ramp_m, 0.0, 1.0);
+    problem.track_scale[k] = engaged * std::clamp((clearance - tau) / tr.clear_ramp_m, 0.0, 1.0);
   }
 }
 
@@ -323,12 +354,20 @@ LocalPlanner::Guesses LocalPlanner::initial_guesses(const PlannerInputs& inputs,
         },
         t0));
   }
-  // Guided: around the obstacles between here and the goal (guide_path.hpp),
-  // only when the straight way is blocked.
+  // Guided: around the obstacles between here and the goal (guide_path.hpp)
+  // when the straight way is blocked; direct: straight to the goal when it
+  // is clear (the reference-shaped guesses can bend into a trunk beside it).
   const Eigen::Vector3d goal_position = cost_.problem().goal.position;
-  if (params_.guide.enabled && inputs.field &&
-      !segment_clear(*inputs.field, position, goal_position, params_.guide.clearance_m,
-                     params_.guide.resolution_m)) {
+  const bool straight_clear =
+      !inputs.field || segment_clear(*inputs.field, position, goal_position,
+                                     params_.guide.clearance_m, params_.guide.resolution_m);
+  if (params_.guide.enabled && straight_clear) {
+    guesses.variables.push_back(initial_guess(
+        [&](double t) {
+          return Eigen::Vector3d(position + (goal_position - position) * ((t - t0) / horizon));
+        },
+        t0));
+  } else if (params_.guide.enabled) {
     if (auto guide = find_guide_path(*inputs.field, position, goal_position, params_.guide)) {
       result.guided = true;
       guesses.guide_polyline = std::move(*guide);
@@ -377,7 +416,7 @@ std::optional<LocalPlanner::Accepted> LocalPlanner::choose_plan(
   // on every passing plan is compared by its cost at the configured weights
   // and the cheapest wins.
   std::optional<Accepted> best;
-  bool comparing = false;
+  bool comparing = params_.optimizer.compare_guesses;
   for (std::size_t g = 0; g < guesses.variables.size(); ++g) {
     std::optional<Candidate> passed =
         penalty_rounds(guesses.variables[g], inputs, peers, result, &emergency);

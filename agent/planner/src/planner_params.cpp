@@ -90,6 +90,15 @@ void VisibilityParams::load(const ConfigNode& node) {
   node.reject_unknown_keys();
 }
 
+void RecoveryParams::load(const ConfigNode& node) {
+  node.read("after_failures", after_failures, Bounds<int>{0, 1000});
+  node.read("margin_m", margin_m, Bounds<double>{0.0, 50.0});
+  node.read("clearance_m", clearance_m, Bounds<double>{0.0, 10.0});
+  node.read("max_expansions", max_expansions, Bounds<int>{1, 10000000});
+  node.read("min_progress_m", min_progress_m, Bounds<double>{0.0, 100.0});
+  node.reject_unknown_keys();
+}
+
 void OptimizerParams::load(const ConfigNode& node) {
   node.read("penalty_rounds", penalty_rounds, Bounds<int>{0, 10});
   node.read("penalty_growth", penalty_growth, Bounds<double>{1.0, 100.0});
@@ -99,6 +108,7 @@ void OptimizerParams::load(const ConfigNode& node) {
   node.read("gradient_tolerance", gradient_tolerance, Bounds<double>{0.0, 1e3});
   node.read("relative_decrease_tolerance", relative_decrease_tolerance, Bounds<double>{0.0, 1.0});
   node.read("stall_speed_mps", stall_speed_mps, Bounds<double>{0.0, 100.0});
+  node.read("compare_guesses", compare_guesses);
   node.read("rescue_hop_m", rescue_hop_m, Bounds<double>{0.0, 50.0});
   node.reject_unknown_keys();
 }
@@ -120,6 +130,7 @@ void TriggerParams::load(const ConfigNode& node) {
   node.read("peer_distance_m", peer_distance_m, Bounds<double>{0.0, 100.0});
   node.read("clearance_drop_m", clearance_drop_m, Bounds<double>{0.0, 10.0});
   node.read("near_horizon_s", near_horizon_s, Bounds<double>{0.0, 100.0});
+  node.read("near_clearance_drop_m", near_clearance_drop_m, Bounds<double>{0.0, 10.0});
   node.reject_unknown_keys();
 }
 
@@ -147,6 +158,7 @@ void PlannerParams::load(const ConfigNode& node) {
   load_child(node, "visibility", visibility);
   load_child(node, "optimizer", optimizer);
   load_child(node, "guide", guide);
+  load_child(node, "recovery", recovery);
   load_child(node, "check", check);
   load_child(node, "trigger", trigger);
   load_child(node, "peers", peers);
@@ -180,6 +192,9 @@ void PlannerParams::validate() const {
       trigger.peer_distance_m < check.min_peer_distance_m) {
     fail("trigger distances must be >= the check distances (replan before the check fails)");
   }
+  if (trigger.near_clearance_drop_m > trigger.clearance_drop_m) {
+    fail("trigger.near_clearance_drop_m must be <= trigger.clearance_drop_m");
+  }
   if (check.floor_obstacle_distance_m > check.min_obstacle_distance_m ||
       check.floor_peer_distance_m > check.min_peer_distance_m) {
     fail("check floors must be <= the check distances (min_obstacle/min_peer_distance_m)");
@@ -192,6 +207,10 @@ void PlannerParams::validate() const {
         "guide.clearance_m must be >= check.min_obstacle_distance_m (the guess must pass the "
         "check)");
   }
+  if (recovery.clearance_m < check.min_obstacle_distance_m) {
+    fail("recovery.clearance_m must be >= check.min_obstacle_distance_m");
+  }
+  if (recovery.margin_m < guide.margin_m) fail("recovery.margin_m must be >= guide.margin_m");
   if (check.min_altitude_m > altitude.min_altitude_m) {
     fail("check.min_altitude_m must be <= altitude.min_altitude_m (the cost's floor)");
   }

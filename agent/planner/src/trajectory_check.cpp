@@ -40,8 +40,11 @@ const char* to_string(ReplanTrigger trigger) {
 namespace {
 
 // How much closer than its starting distance a recovering plan may get [m]:
-// room for the sampling of a plan that moves away tangentially.
-constexpr double kRecoveryTolerance = 0.02;
+// room for the distance field's interpolation along a plan that moves away
+// tangentially. Every replan may come this much closer, and a UAV inside
+// the margin replans every tick, so it is kept to millimetres: 2 cm let
+// plans creep to the floor within half a second.
+constexpr double kRecoveryTolerance = 0.005;
 // Below the floor a plan may not get closer at all, up to rounding [m].
 constexpr double kStrictTolerance = 1e-3;
 
@@ -157,10 +160,11 @@ CheckReport check_trajectory(const bspline::UniformBSpline& spline, double from_
   return report;
 }
 
-double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params) {
-  const double lowered = accepted_clearance_m - params.trigger.clearance_drop_m;
+double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params,
+                                 bool near) {
+  const double drop = near ? params.trigger.near_clearance_drop_m : params.trigger.clearance_drop_m;
   return std::min(params.trigger.obstacle_distance_m,
-                  std::max(lowered, params.check.min_obstacle_distance_m));
+                  std::max(accepted_clearance_m - drop, params.check.min_obstacle_distance_m));
 }
 
 ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, double now_s,
@@ -169,6 +173,8 @@ ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, doubl
                                    const PlannerParams& params, double accepted_clearance_m) {
   if (current.empty()) return ReplanTrigger::kNone;
   const double far_obstacle_distance = obstacle_trigger_distance(accepted_clearance_m, params);
+  const double near_obstacle_distance =
+      obstacle_trigger_distance(accepted_clearance_m, params, /*near=*/true);
   std::vector<PeerPrediction> predictions = predict_peers(peers, now_s, params.peers);
   // A B-spline stays inside the box of its control points (its basis is a
   // partition of unity with non-negative weights, and evaluation clamps to
@@ -184,9 +190,8 @@ ReplanTrigger check_replan_trigger(const bspline::UniformBSpline& current, doubl
   // The check's density is enough: a trigger is a coarser question.
   for_each_sample(current, now_s, params.check.samples_per_segment, [&](double t) {
     const Eigen::Vector3d p = current.evaluate(t, 0);
-    const double obstacle_distance = t - now_s <= params.trigger.near_horizon_s
-                                         ? params.trigger.obstacle_distance_m
-                                         : far_obstacle_distance;
+    const double obstacle_distance =
+        t - now_s <= params.trigger.near_horizon_s ? near_obstacle_distance : far_obstacle_distance;
     if (field && field->query(p).distance < obstacle_distance) {
       trigger = ReplanTrigger::kObstacle;
       return false;

@@ -17,3 +17,7 @@ swarm_add_test(NAME planner_physics_test SOURCES test_planner_physics.cpp
   LIBS agent_planner agent_core simworld_core LABELS unit)
 target_compile_definitions(planner_physics_test PRIVATE
   SWARM_PLANNER_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config/planner")
+swarm_add_test(NAME planner_recovery_test SOURCES test_planner_recovery.cpp
+  LIBS agent_planner LABELS unit)
+target_compile_definitions(planner_recovery_test PRIVATE
+  SWARM_PLANNER_CONFIG_DIR="${CMAKE_SOURCE_DIR}/config/planner")

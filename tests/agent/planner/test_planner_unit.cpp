@@ -47,6 +47,13 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.tracking.engage_gap_m, compiled.tracking.engage_gap_m);
   EXPECT_EQ(file.tracking.release_gap_m, compiled.tracking.release_gap_m);
   EXPECT_EQ(file.altitude.hold_weight, compiled.altitude.hold_weight);
+  EXPECT_EQ(file.optimizer.compare_guesses, compiled.optimizer.compare_guesses);
+  EXPECT_EQ(file.trigger.obstacle_distance_m, compiled.trigger.obstacle_distance_m);
+  EXPECT_EQ(file.recovery.after_failures, compiled.recovery.after_failures);
+  EXPECT_EQ(file.recovery.margin_m, compiled.recovery.margin_m);
+  EXPECT_EQ(file.recovery.clearance_m, compiled.recovery.clearance_m);
+  EXPECT_EQ(file.recovery.max_expansions, compiled.recovery.max_expansions);
+  EXPECT_EQ(file.recovery.min_progress_m, compiled.recovery.min_progress_m);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
 
@@ -475,6 +482,10 @@ TEST_F(PlannerTest, FliesACollisionFreePlanOverTheLimitsWhenBrakingWouldCollide)
   // (2 x 2.5) does.
   PlannerParams params = params_;
   params.limits.max_acceleration_mps2 = 2.5;
+  // A 1 m clearance makes the optimizer's swerves wide enough to clear the
+  // trunk (over the limits); with a tighter tau every swerve of this scene
+  // fails the obstacle check first and there is no emergency candidate.
+  params.collision.clearance_m = 1.0;
   const AnalyticDistanceField trunk({{Eigen::Vector2d(2.4, 0.3), 0.3, 0.0, 8.0}}, {});
   const testing::LineReference fast(Eigen::Vector3d(0, 0, 1.5), Eigen::Vector3d(30, 0, 1.5), 3.0,
                                     0.01);
@@ -540,11 +551,18 @@ TEST_F(PlannerTest, RescueHopLeavesAPocketOfTrunksWhenTheSlotIsFarAhead) {
   in.reference = &slot;
   in.field = &field;
   in.peers = peers;
-  PlannerParams no_rescue = params_;
+  // The planner of the run: a 1 m clearance, the first passing guess flown,
+  // no tracking pull (the current defaults get past this pocket without the
+  // hop; the test is about the hop).
+  PlannerParams params = params_;
+  params.collision.clearance_m = 1.0;
+  params.optimizer.compare_guesses = false;
+  params.tracking.weight = 0.0;
+  PlannerParams no_rescue = params;
   no_rescue.optimizer.rescue_hop_m = 0.0;
   LocalPlanner plain(no_rescue, FormationSpec{5, ids, offsets});
   const PlanResult stuck = plain.replan(in);
-  LocalPlanner planner(params_, FormationSpec{5, ids, offsets});
+  LocalPlanner planner(params, FormationSpec{5, ids, offsets});
   const PlanResult r = planner.replan(in);
   // Without the hop the regular guesses fail here as in the run.
   EXPECT_NE(stuck.status, PlanStatus::kOptimized);

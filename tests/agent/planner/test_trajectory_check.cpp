@@ -89,9 +89,11 @@ TEST(ReplanTrigger, FiresForObstaclesAndPeersOnly) {
 // closer than it was accepted with, by more than clearance_drop_m, or closer
 // than the check allows.
 TEST(ReplanTrigger, PlanAcceptedCloseTriggersOnlyWhenItsClearanceDrops) {
-  const PlannerParams params;
-  ASSERT_DOUBLE_EQ(params.trigger.obstacle_distance_m, 0.7);
-  ASSERT_DOUBLE_EQ(params.trigger.clearance_drop_m, 0.1);
+  PlannerParams params;
+  params.collision.clearance_m = 1.0;
+  params.trigger.obstacle_distance_m = 0.7;
+  params.trigger.clearance_drop_m = 0.1;
+  params.trigger.near_clearance_drop_m = 0.02;
   ASSERT_DOUBLE_EQ(params.check.min_obstacle_distance_m, 0.4);
   const auto line = straight_spline(Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(2, 0, 0), 0.0);
   // Trunks of radius 0.5 m beside the path at x = 4 m (reached at t = 2 s,
@@ -117,15 +119,20 @@ TEST(ReplanTrigger, PlanAcceptedCloseTriggersOnlyWhenItsClearanceDrops) {
   EXPECT_DOUBLE_EQ(obstacle_trigger_distance(0.3, params), 0.4);
   EXPECT_DOUBLE_EQ(obstacle_trigger_distance(5.0, params), 0.7);
   EXPECT_DOUBLE_EQ(obstacle_trigger_distance(std::numeric_limits<double>::infinity(), params), 0.7);
-  // Within near_horizon_s (1.2 s, here 2.4 m) of now the full trigger
-  // distance holds: the same trunk 1 m ahead triggers.
+  // Within near_horizon_s (1.2 s, here 2.4 m) of now the smaller drop
+  // holds: the pass it was accepted with does not trigger there, 5 cm less
+  // does (which beyond the near horizon does not).
   ASSERT_DOUBLE_EQ(params.trigger.near_horizon_s, 1.2);
-  const AnalyticDistanceField ahead({{Eigen::Vector2d(1.0, 1.1), 0.5, 0, 5}}, {});
+  EXPECT_NEAR(obstacle_trigger_distance(clearance, params, /*near=*/true), 0.58, 0.01);
+  EXPECT_EQ(check_replan_trigger(line, 1.0, &accepted_with, {}, params, clearance),
+            ReplanTrigger::kNone);
+  EXPECT_EQ(check_replan_trigger(line, 1.0, &slightly_closer, {}, params, clearance),
+            ReplanTrigger::kObstacle);
+  const AnalyticDistanceField ahead({{Eigen::Vector2d(1.0, 1.05), 0.5, 0, 5}}, {});
   EXPECT_EQ(check_replan_trigger(line, 0.0, &ahead, {}, params, clearance),
             ReplanTrigger::kObstacle);
-  // The trunk of accepted_with comes within the near horizon later on.
-  EXPECT_EQ(check_replan_trigger(line, 1.0, &accepted_with, {}, params, clearance),
-            ReplanTrigger::kObstacle);
+  // A fallback (clearance unknown): the full trigger distance near and far.
+  EXPECT_EQ(check_replan_trigger(line, 1.0, &accepted_with, {}, params), ReplanTrigger::kObstacle);
   // A plan accepted at 0.45 m (a recovery): below 0.4 m it triggers.
   const AnalyticDistanceField below_check({{Eigen::Vector2d(4, 0.85), 0.5, 0, 5}}, {});
   EXPECT_EQ(check_replan_trigger(line, 0.0, &much_closer, {}, params, 0.45), ReplanTrigger::kNone);

@@ -23,3 +23,9 @@ add_test(NAME eval.paper_zero_collisions
 set_tests_properties(eval.paper_zero_collisions PROPERTIES
   LABELS integration TIMEOUT 1000
   ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
+
+# The Table II floor tool (groundstation/eval/tools/deviation_floor.py) on
+# an analytic case.
+add_test(NAME eval.deviation_floor_tool
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_deviation_floor.py)
+set_tests_properties(eval.deviation_floor_tool PROPERTIES LABELS unit TIMEOUT 60)

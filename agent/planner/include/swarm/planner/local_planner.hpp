@@ -87,7 +87,10 @@ struct PlanResult {
   bool warm_started = false;           // the accepted plan came from the warm start
   int attempts = 0;                    // optimizations run (guesses x penalty rounds)
   bool guided = false;                 // an A* guide guess was tried (guide_path.hpp)
-  bool rescued = false;  // the plan is the rescue hop along the guide (OptimizerParams)
+  bool rescued = false;         // the plan is the rescue hop along the guide (OptimizerParams)
+  bool recovered = false;       // ... along the recovery search's guide (RecoveryParams)
+  bool recovery_tried = false;  // the recovery search ran (RecoveryParams)
+  bool recovery_guide = false;  // ... and found a guide
   std::vector<CheckFailure> attempt_failures;  // check outcome of each attempt, in order
   LbfgsResult optimizer;                       // of the last attempt
   CostBreakdown cost;                          // of the last optimized candidate
@@ -192,6 +195,12 @@ class LocalPlanner {
   std::optional<bspline::UniformBSpline> rescue_along_guide(
       const std::vector<Eigen::Vector3d>& polyline, const PlannerInputs& inputs,
       std::span<const PeerPrediction> peers, PlanResult& result);
+  // After recovery.after_failures failed replans: the wider A* search from
+  // `position` to the goal, and the rescue hop along its guide.
+  std::optional<bspline::UniformBSpline> recover(const Eigen::Vector3d& position,
+                                                 const PlannerInputs& inputs,
+                                                 std::span<const PeerPrediction> peers,
+                                                 PlanResult& result);
   // No plan passed: brake to hover along the current path, or fly the
   // emergency plan when braking would hit an obstacle or a peer.
   void fall_back(const StartState& start, const PlannerInputs& inputs,
@@ -216,6 +225,7 @@ class LocalPlanner {
   // Metrics per set of present members (bit i = member_ids[i]), built on
   // first use: a lost peer changes the set, and the metric allocates.
   std::map<std::uint64_t, formation::LaplacianSimilarity> metrics_;
+  int failed_replans_ = 0;  // replans in a row without an optimized plan (RecoveryParams)
 };
 
 }  // namespace swarm::planner

@@ -20,7 +20,7 @@ struct SplineParams {
 
 struct CollisionParams {
   double weight = 80.0;      // lambda_c [1/(m^2 s)]
-  double clearance_m = 1.0;  // tau: distances below it are penalized [m]
+  double clearance_m = 0.6;  // tau: distances below it are penalized [m]
   void load(const ConfigNode& node);
 };
 
@@ -111,7 +111,7 @@ struct AltitudeParams {
 // from the reference at t0 beyond engage_gap_m it fades, and beyond
 // release_gap_m it is off, leaving L_ep to lead the way back. 0 turns it off.
 struct TrackingParams {
-  double weight = 0.0;         // lambda_tr [1/(m^2 s)]
+  double weight = 2.0;         // lambda_tr [1/(m^2 s)] (0: off)
   double clear_ramp_m = 0.5;   // reference clearance beyond tau over which the pull grows [m]
   double engage_gap_m = 1.0;   // full pull while the UAV is this close to its reference [m]
   double release_gap_m = 2.0;  // no pull from this far (> engage_gap_m) [m]
@@ -154,6 +154,9 @@ struct OptimizerParams {
   // the goal farther than this speed covers in a horizon, is compared with
   // the other guesses; the cheapest passing plan is used [m/s].
   double stall_speed_mps = 0.3;
+  // Compare every guess (warm, guided, cold) by its cost and fly the
+  // cheapest passing plan, instead of the first that passes [-].
+  bool compare_guesses = true;
   // Rescue: when every guess fails and an A* guide exists, one more attempt
   // flies this far along the guide and stops there, without the formation
   // term [m] (0: off). A UAV behind trunks, its slot far ahead, otherwise
@@ -190,7 +193,7 @@ struct TriggerParams {
   // issue names tau and D_r; the optimum of the soft costs may rest slightly
   // inside them, so triggering at tau / D_r themselves would replan on every
   // tick. These defaults sit inside (<= tau, <= D_r; validate() checks).
-  double obstacle_distance_m = 0.7;  // [m]
+  double obstacle_distance_m = 0.6;  // [m]
   double peer_distance_m = 1.0;      // [m]
   // Beyond near_horizon_s from now, a plan the optimizer accepted closer
   // than obstacle_distance_m (the soft collision cost's optimum in a dense
@@ -200,11 +203,14 @@ struct TriggerParams {
   // accepted with asks the same question again, and the periodic replan
   // revisits that part anyway. One ESDF voxel (0.1 m) of slack absorbs the
   // map's refinement as voxels are seen. Within near_horizon_s (about the
-  // time to brake from the speed limit, 3 m/s at 2.5 m/s^2) every sample
-  // keeps obstacle_distance_m, so a close pass is replanned from the state
-  // actually flown on every tick.
-  double clearance_drop_m = 0.1;  // [m]
-  double near_horizon_s = 1.2;    // [s]
+  // time to brake from the speed limit, 3 m/s at 2.5 m/s^2) the same rule
+  // holds with near_clearance_drop_m: a close pass is replanned as soon as
+  // the map or the flight takes a little of its clearance, but not on every
+  // tick for the clearance it was accepted with (a recovery hop accepted at
+  // 0.45 m would be replaced, and braked, on the tick after it was found).
+  double clearance_drop_m = 0.1;        // [m]
+  double near_horizon_s = 1.2;          // [s]
+  double near_clearance_drop_m = 0.02;  // [m] (<= clearance_drop_m)
   void load(const ConfigNode& node);
 };
 
@@ -212,6 +218,22 @@ struct PeerParams {
   // Age = now - the peer trajectory's start time (its replan time).
   double stale_age_s = 0.5;  // older: no longer trusted to move, held in place [s]
   double drop_age_s = 3.0;   // older: ignored altogether [s]
+  void load(const ConfigNode& node);
+};
+
+// Recovery (not in the paper): after `after_failures` replans in a row
+// without an optimized plan, a wider A* search (larger grid and budget, the
+// clearance lowered toward the check's distance) looks for a way round the
+// blockage, and the rescue hop (optimizer.rescue_hop_m) flies along it. A
+// UAV that braked into a pocket is otherwise asked the same question every
+// tick: the regular guide's grid and clearance can see no way out, and every
+// guess falls into the same local minimum against the trunk.
+struct RecoveryParams {
+  int after_failures = 3;       // consecutive failed replans before the search [-] (0: off)
+  double margin_m = 8.0;        // grid beyond start and goal [m] (>= guide.margin_m)
+  double clearance_m = 0.45;    // free cells keep this distance [m] (>= check distance)
+  int max_expansions = 200000;  // A* node budget (a 30 m x 30 m grid has 22 500 cells)
+  double min_progress_m = 0.5;  // a blocked goal: end nearer by at least this much [m]
   void load(const ConfigNode& node);
 };
 
@@ -233,6 +255,7 @@ struct PlannerParams {
   VisibilityParams visibility;
   OptimizerParams optimizer;
   GuideParams guide;  // A* initial guess around obstacles (guide_path.hpp)
+  RecoveryParams recovery;
   CheckParams check;
   TriggerParams trigger;
   PeerParams peers;

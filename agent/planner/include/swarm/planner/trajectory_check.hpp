@@ -47,9 +47,9 @@ enum class ReplanTrigger { kNone, kObstacle, kPeer };
 const char* to_string(ReplanTrigger trigger);
 
 // Whether the trajectory being executed needs an immediate replan: some
-// sample of [now_s, end] comes within trigger.obstacle_distance_m of an
-// obstacle (beyond now_s + trigger.near_horizon_s: within
-// obstacle_trigger_distance()) or within trigger.peer_distance_m of a
+// sample of [now_s, end] comes within obstacle_trigger_distance() of an
+// obstacle (within now_s + trigger.near_horizon_s: its near form) or
+// within trigger.peer_distance_m of a
 // non-dropped peer's predicted position at the same time.
 // `accepted_clearance_m` is the plan's obstacle clearance when it was
 // accepted (check_trajectory's min_obstacle_distance_m; infinity when
@@ -61,8 +61,10 @@ ReplanTrigger check_replan_trigger(
 
 // The obstacle distance below which a plan accepted with
 // `accepted_clearance_m` triggers: trigger.obstacle_distance_m, lowered to
-// accepted_clearance_m - trigger.clearance_drop_m for a plan accepted closer,
-// never below check.min_obstacle_distance_m.
-double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params);
+// accepted_clearance_m - trigger.clearance_drop_m for a plan accepted closer
+// (near: - trigger.near_clearance_drop_m), never below
+// check.min_obstacle_distance_m.
+double obstacle_trigger_distance(double accepted_clearance_m, const PlannerParams& params,
+                                 bool near = false);
 
 }  // namespace swarm::planner
