@@ -1,8 +1,11 @@
 #include "swarm/groundstation/dssr_bound.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bitset>
+#include <limits>
 #include <queue>
+#include <utility>
 
 #include "swarm/groundstation/tour_evaluation.hpp"
 
@@ -13,27 +16,66 @@ using NodeSet = std::bitset<kDssrMaxNodes>;
 // Prize and time comparisons in dominance tolerate this round-off.
 constexpr double kPrizeEpsilon = 1e-9;
 constexpr double kTimeEpsilonS = 1e-9;
+constexpr double kNoCompletion = -std::numeric_limits<double>::infinity();
 
 struct Label {
   double time_s = 0.0;  // start of service at `node`
-  double prize = 0.0;
-  NodeSet visited;  // critical nodes on the path
+  double prize = 0.0;   // collected so far, `node` included
+  NodeSet visited;      // critical nodes on the path
   int node = 0;
   int parent = -1;  // index into the label store
   bool dominated = false;
 };
 
+// What one node's surviving labels say about paths ending there: sorted by
+// service start, with the best prize among labels starting no later.
+struct NodeFront {
+  std::vector<double> time_s;
+  std::vector<double> best_prize;
+};
+using Fronts = std::vector<NodeFront>;
+
 struct PassResult {
   bool complete = false;
   double best_prize = 0.0;
-  std::vector<int> best_path;  // may repeat non-critical nodes
+  std::vector<int> best_path;  // may repeat non-critical nodes; direction of the pass
+  Fronts fronts;               // per node, when complete
+  std::size_t labels = 0;
 };
 
+// The time-reversed problem: a path home -> v_m -> ... -> v_1 -> home in it
+// is the tour v_1 ... v_m of the original, read backwards. With the horizon
+// H = start + deadline, a service start T_i of the original maps to
+// T'_i = H - T_i - s_i, so the leg i -> j (T_j >= T_i + s_i + t_ij) becomes
+// j -> i with T'_i >= T'_j + s_j + t_ij and the window [o, c] becomes
+// [H - c - s, H - o - s]. Start time and deadline stay the same.
+PlanningProblem reversed_problem(const PlanningProblem& p) {
+  PlanningProblem r = p;
+  const double horizon = p.start_time_s + p.deadline_s;
+  r.travel_s = p.travel_s.transpose();
+  for (int i = 1; i < p.node_count(); ++i) {
+    r.open_s[i] = horizon - p.close_s[i] - p.service_s[i];
+    r.close_s[i] = horizon - p.open_s[i] - p.service_s[i];
+  }
+  return r;
+}
+
+// One label-setting pass of the relaxation with critical set `critical` on
+// `p` (the original or the reversed problem). Labels that cannot beat
+// `incumbent` are pruned, with completion bounds from the other direction's
+// fronts when given (the bounded bidirectional scheme of Righini & Salani)
+// and from the prizes still reachable in time otherwise.
 class LabelingPass {
  public:
   LabelingPass(const PlanningProblem& p, const Reachability& r, const NodeSet& critical,
-               double incumbent, std::size_t max_labels)
-      : p_(p), r_(r), critical_(critical), incumbent_(incumbent), max_labels_(max_labels) {}
+               double incumbent, std::size_t max_labels, const Fronts* other)
+      : p_(p),
+        r_(r),
+        critical_(critical),
+        incumbent_(incumbent),
+        max_labels_(max_labels),
+        other_(other),
+        horizon_s_(p.start_time_s + p.deadline_s) {}
 
   PassResult run() {
     const int n = p_.node_count();
@@ -49,7 +91,10 @@ class LabelingPass {
       queue_.pop();
       if (store_[index].dominated) continue;
       const Label label = store_[index];
-      if (label.prize > out.best_prize + kPrizeEpsilon) {
+      // Only a label that can fly home directly is a complete tour.
+      if (label.prize > out.best_prize + kPrizeEpsilon && label.node != 0 &&
+          label.time_s + Reachability::leg_cost(p_, label.node, 0) <=
+              p_.deadline_s + kScheduleToleranceS) {
         out.best_prize = label.prize;
         best_label = index;
       }
@@ -69,19 +114,34 @@ class LabelingPass {
         next.node = j;
         next.parent = index;
         if (!insert(next)) continue;
-        if (store_.size() > max_labels_) return out;  // incomplete: no valid bound
+        if (store_.size() > max_labels_) {
+          out.labels = store_.size();
+          return out;  // incomplete: no valid bound
+        }
       }
     }
     out.complete = true;
+    out.labels = store_.size();
     for (int l = best_label; l > 0; l = store_[l].parent) out.best_path.push_back(store_[l].node);
     std::reverse(out.best_path.begin(), out.best_path.end());
+    out.fronts = fronts();
     return out;
   }
 
  private:
   // Optimistic prize still collectable after starting service at j at time
-  // t: every node that could still be reached in time, once.
+  // t (j's own prize excluded).
   double completion_bound(int j, double t) const {
+    if (other_ != nullptr) {
+      // A path of the other direction ending at j with reversed start T'
+      // continues this one iff T' <= H - t - s_j; both count p_j.
+      const NodeFront& f = (*other_)[j];
+      const double limit = horizon_s_ - t - p_.service_s[j] + kScheduleToleranceS;
+      const auto it = std::upper_bound(f.time_s.begin(), f.time_s.end(), limit);
+      if (it == f.time_s.begin()) return kNoCompletion;
+      return f.best_prize[static_cast<std::size_t>(it - f.time_s.begin()) - 1] - p_.prize[j];
+    }
+    // Every node that could still be reached in time, once.
     double sum = 0.0;
     for (int k = 1; k < p_.node_count(); ++k) {
       if (k != j && t + r_.min_delay_s(j, k) <= r_.latest_s[k] + kScheduleToleranceS) {
@@ -97,7 +157,6 @@ class LabelingPass {
     std::vector<int>& bucket = at_node_[next.node];
     for (int e : bucket) {
       const Label& old = store_[e];
-      if (old.dominated) continue;
       if (old.time_s <= next.time_s + kTimeEpsilonS && old.prize >= next.prize - kPrizeEpsilon &&
           (old.visited & ~next.visited).none()) {
         return false;
@@ -106,7 +165,6 @@ class LabelingPass {
     std::size_t kept = 0;
     for (int e : bucket) {
       Label& old = store_[e];
-      if (old.dominated) continue;
       if (next.time_s <= old.time_s + kTimeEpsilonS && next.prize >= old.prize - kPrizeEpsilon &&
           (next.visited & ~old.visited).none()) {
         old.dominated = true;
@@ -122,11 +180,33 @@ class LabelingPass {
     return true;
   }
 
+  // The surviving labels per node as (start, best prize so far) fronts.
+  // Pruned labels are missing, which keeps the fronts valid as completion
+  // bounds against any incumbent at least as good as this pass's.
+  Fronts fronts() const {
+    Fronts out(p_.node_count());
+    std::vector<std::pair<double, double>> entries;
+    for (int v = 1; v < p_.node_count(); ++v) {
+      entries.clear();
+      for (int e : at_node_[v]) entries.emplace_back(store_[e].time_s, store_[e].prize);
+      std::sort(entries.begin(), entries.end());
+      double best = kNoCompletion;
+      for (const auto& [time, prize] : entries) {
+        best = std::max(best, prize);
+        out[v].time_s.push_back(time);
+        out[v].best_prize.push_back(best);
+      }
+    }
+    return out;
+  }
+
   const PlanningProblem& p_;
   const Reachability& r_;
   const NodeSet critical_;
   const double incumbent_;
   const std::size_t max_labels_;
+  const Fronts* other_;
+  const double horizon_s_;
   std::vector<Label> store_;
   std::vector<std::vector<int>> at_node_;
   using Entry = std::pair<double, int>;
@@ -146,36 +226,68 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
   double total_prize = 0.0;
   for (int i = 1; i < p.node_count(); ++i) total_prize += r.reachable[i] ? p.prize[i] : 0.0;
   out.upper_bound = total_prize;
+  if (out.best_prize >= total_prize - kPrizeEpsilon) {
+    out.proven_optimal = true;
+    out.upper_bound = out.best_prize;
+    return out;
+  }
+  // Direction 0 is the original problem, 1 the reversed one; each pass
+  // bounds its completions with the fronts of the last pass in the other
+  // direction (every front is a relaxation of the elementary problem, so
+  // one from a smaller critical set stays valid).
+  const PlanningProblem reversed = reversed_problem(p);
+  const Reachability reversed_reach = analyse_reachability(reversed);
+  const std::array<const PlanningProblem*, 2> problems{&p, &reversed};
+  const std::array<const Reachability*, 2> reaches{&r, &reversed_reach};
+  std::array<Fronts, 2> fronts;
+  std::array<bool, 2> have_fronts{false, false};
   NodeSet critical;
+  std::size_t labels_used = 0;
+  int direction = 0;
   for (int pass = 0; pass < params.max_passes; ++pass) {
-    LabelingPass labeling(p, r, critical, out.best_prize, params.max_labels_per_pass);
-    const PassResult result = labeling.run();
+    if (labels_used >= params.max_total_labels) break;
+    const std::size_t budget =
+        std::min(params.max_labels_per_pass, params.max_total_labels - labels_used);
+    const int other = 1 - direction;
+    const bool bidirectional = params.bidirectional && have_fronts[other];
+    LabelingPass labeling(*problems[direction], *reaches[direction], critical, out.best_prize,
+                          budget, bidirectional ? &fronts[other] : nullptr);
+    PassResult result = labeling.run();
+    labels_used += result.labels;
     out.passes = pass + 1;
+    out.labels = labels_used;
     if (!result.complete) break;
     out.upper_bound = std::min(out.upper_bound, std::max(out.best_prize, result.best_prize));
-    std::vector<int> count(p.node_count(), 0);
-    bool elementary = true;
-    for (int v : result.best_path) elementary = (++count[v] == 1) && elementary;
     if (result.best_prize <= out.best_prize + kPrizeEpsilon) {
       // Nothing beats the incumbent: it is optimal.
       out.proven_optimal = true;
       out.upper_bound = out.best_prize;
       break;
     }
+    std::vector<int> count(p.node_count(), 0);
+    bool elementary = true;
+    for (int v : result.best_path) elementary = (++count[v] == 1) && elementary;
     if (elementary) {
-      const TourEvaluation eval = evaluate_tour(p, result.best_path);
+      std::vector<int> tour = result.best_path;
+      if (direction == 1) std::reverse(tour.begin(), tour.end());
+      const TourEvaluation eval = evaluate_tour(p, tour);
       if (eval.feasible) {
-        out.best_tour = result.best_path;
+        out.best_tour = tour;
         out.best_prize = eval.prize;
         out.proven_optimal = true;
         out.upper_bound = eval.prize;
         break;
       }
+      // Round-off between the two schedules; no node to add, so stop.
+      break;
     }
     for (int v = 1; v < p.node_count(); ++v) {
       if (count[v] > 1) critical.set(v);
     }
     out.critical_set_size = critical.count();
+    fronts[direction] = std::move(result.fronts);
+    have_fronts[direction] = true;
+    if (params.bidirectional) direction = other;
   }
   return out;
 }

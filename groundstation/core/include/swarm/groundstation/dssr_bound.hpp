@@ -5,14 +5,17 @@
 // applied to the OPTW in Computers & OR 36(4), 2009).
 //
 // Labels (node, service start, prize, visited subset of the critical set Θ)
-// are extended forward in time order with Pareto dominance. Nodes outside Θ
-// may repeat, so each completed pass yields a valid upper bound; nodes that
-// the best path repeats join Θ and the pass is redone, until the best path
-// is elementary (then it is optimal) or the label budget runs out. Labels
-// whose prize plus an optimistic completion cannot beat the incumbent are
-// pruned, which keeps the bound valid: max(incumbent, best surviving path).
-// The label budget (not a clock) bounds the work, so results are
-// reproducible.
+// are extended in time order with Pareto dominance. Nodes outside Θ may
+// repeat, so each completed pass yields a valid upper bound; nodes that the
+// best path repeats join Θ and the pass is redone, until the best path is
+// elementary (then it is optimal) or the label budget runs out. Labels whose
+// prize plus an optimistic completion cannot beat the incumbent are pruned,
+// which keeps the bound valid: max(incumbent, best surviving path).
+// Bounded bidirectional search: passes alternate between the problem and its
+// time reversal (paths from home backwards); each pass takes its completion
+// bounds from the surviving labels of the last pass in the other direction,
+// which tightens with every pass. The label budgets (not a clock) bound the
+// work, so results are reproducible.
 #pragma once
 
 #include <cstddef>
@@ -28,7 +31,13 @@ inline constexpr int kDssrMaxNodes = 128;
 
 struct DssrParams {
   std::size_t max_labels_per_pass = 1'500'000;  // memory bound, ~60 B per label [-]
-  int max_passes = 40;                          // critical-set growth steps [-]
+  int max_passes = 40;                          // passes, both directions counted [-]
+  // All passes together; bounds the work (about 1 s per 2 million labels
+  // on one core of the reference machine) [-].
+  std::size_t max_total_labels = 30'000'000;
+  // Alternate directions with completion bounds from the other one; false:
+  // forward passes with the reachable-prize bound only.
+  bool bidirectional = true;
 };
 
 struct DssrOutcome {
@@ -39,6 +48,7 @@ struct DssrOutcome {
   double best_prize = 0.0;
   int passes = 0;
   std::size_t critical_set_size = 0;
+  std::size_t labels = 0;  // labels created over all passes
 };
 
 // `incumbent` must be feasible (may be empty).
