@@ -83,6 +83,17 @@ void print_text(const PlanResult& r, std::ostream& out) {
                 r.prize, r.travel_time_s, r.return_time_s, r.prize_bound, 100.0 * r.relative_gap,
                 r.optimal ? "yes" : (r.prize_optimal ? "prize only" : "no"), r.seconds);
   out << buf << "method: " << r.method << "\n";
+  // One sentence for the operator: is the prize proven maximal, and if not,
+  // how far it may be from the best possible.
+  if (r.prize_optimal) {
+    out << "result: prize proven optimal"
+        << (r.optimal ? "" : " (travel time among max-prize tours not proven minimal)") << "\n";
+  } else {
+    std::snprintf(buf, sizeof buf,
+                  "result: not proven optimal; the prize is within %.4g %% of the bound %.6g\n",
+                  100.0 * r.relative_gap, r.prize_bound);
+    out << buf;
+  }
 }
 
 }  // namespace
@@ -95,8 +106,9 @@ std::string plan_result_json(const PlanResult& r) {
     s << (i ? ", " : "") << r.tour_poi_ids[i];
   }
   s << "], \"optimal\": " << (r.optimal ? "true" : "false")
-    << ", \"bound\": " << json_number(r.prize_bound) << ", \"seconds\": " << json_number(r.seconds)
-    << "}";
+    << ", \"prize_optimal\": " << (r.prize_optimal ? "true" : "false")
+    << ", \"bound\": " << json_number(r.prize_bound) << ", \"gap\": " << json_number(r.relative_gap)
+    << ", \"seconds\": " << json_number(r.seconds) << "}";
   return s.str();
 }
 
@@ -117,7 +129,7 @@ int run_plan(const PlanCommandOptions& o, std::ostream& out, std::ostream& err) 
     params.relative_gap = o.relative_gap;
     params.minimize_travel_time = !o.prize_only;
     params.method = parse_planning_method(o.method, "--method");
-    params.hierarchical_threshold_pois = o.hierarchical_threshold_pois;
+    params.exact_threshold_pois = o.exact_threshold_pois;
     params.validate();
     const PlanningProblem problem = load_problem(o, format, out);
     const PlanResult result = plan_tour(problem, params);
@@ -144,10 +156,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   plan->add_flag("--tables", options->print_tables, "print the two cost tables");
   plan->add_flag("--prize-only", options->prize_only, "skip travel-time minimization");
   plan->add_option("--method", options->method,
-                   "auto|exact|hierarchical (auto: hierarchical above --threshold POIs)")
+                   "auto|exact|heuristic|hierarchical (auto: heuristic above --threshold POIs)")
       ->capture_default_str();
-  plan->add_option("--threshold", options->hierarchical_threshold_pois,
-                   "POI count above which auto uses the hierarchical method")
+  plan->add_option("--threshold", options->exact_threshold_pois,
+                   "POI count above which auto uses the heuristic method")
       ->capture_default_str();
   auto log_level = std::make_shared<std::string>("info");
   plan->add_option("--log-level", *log_level,

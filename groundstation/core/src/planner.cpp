@@ -13,6 +13,7 @@
 #include "swarm/groundstation/milp_solver.hpp"
 #include "swarm/groundstation/reachability.hpp"
 #include "swarm/groundstation/tour_evaluation.hpp"
+#include "swarm/groundstation/tour_improvement.hpp"
 
 namespace swarm::groundstation {
 namespace {
@@ -22,6 +23,24 @@ constexpr double kMaxTimeLimitS = 24.0 * 3600.0;  // one day [s]
 constexpr int kMaxHeuristicIterations = 10'000'000;
 constexpr int kMaxPoiThreshold = 1'000'000;
 constexpr int kMaxMilpNodes = 100'000'000;  // hours of branch and bound [-]
+constexpr int kMaxRestarts = 10'000;
+constexpr int kMaxRounds = 1'000'000;
+constexpr int kMaxPasses = 10'000;
+// Labels are about 60 B each: 2^31 labels would be far beyond any memory.
+constexpr int kMaxLabels = 2'000'000'000;
+// Prize differences below this are ties [-].
+constexpr double kPrizeTolerance = 1e-9;
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Reads a label count (YAML ints are 32-bit here) into a size_t.
+void read_labels(const ConfigNode& node, const std::string& key, std::size_t& value) {
+  int labels = static_cast<int>(std::min<std::size_t>(value, kMaxLabels));
+  node.read(key, labels, Bounds<int>{1, kMaxLabels});
+  value = static_cast<std::size_t>(labels);
+}
 
 PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
   PlanResult r;
@@ -45,8 +64,10 @@ double relative_prize_gap(double prize, double bound) {
 PlanningMethod parse_planning_method(const std::string& name, const std::string& what) {
   if (name == "auto") return PlanningMethod::kAuto;
   if (name == "exact") return PlanningMethod::kExact;
+  if (name == "heuristic") return PlanningMethod::kHeuristic;
   if (name == "hierarchical") return PlanningMethod::kHierarchical;
-  throw ConfigError(what + ": unknown planning method '" + name + "' (auto, exact, hierarchical)");
+  throw ConfigError(what + ": unknown planning method '" + name +
+                    "' (auto, exact, heuristic, hierarchical)");
 }
 
 const char* planning_method_name(PlanningMethod method) {
@@ -55,6 +76,8 @@ const char* planning_method_name(PlanningMethod method) {
       return "auto";
     case PlanningMethod::kExact:
       return "exact";
+    case PlanningMethod::kHeuristic:
+      return "heuristic";
     case PlanningMethod::kHierarchical:
       return "hierarchical";
   }
@@ -72,9 +95,9 @@ void PlannerParams::load(const ConfigNode& node) {
       "method", method,
       std::map<std::string, PlanningMethod>{{"auto", PlanningMethod::kAuto},
                                             {"exact", PlanningMethod::kExact},
+                                            {"heuristic", PlanningMethod::kHeuristic},
                                             {"hierarchical", PlanningMethod::kHierarchical}});
-  node.read("hierarchical_threshold_pois", hierarchical_threshold_pois,
-            Bounds<int>{0, kMaxPoiThreshold});
+  node.read("exact_threshold_pois", exact_threshold_pois, Bounds<int>{0, kMaxPoiThreshold});
   node.read("progress_log", progress_log);
   if (auto h = node.optional_child("heuristic")) {
     h->read("iterations", heuristic.iterations, Bounds<int>{0, kMaxHeuristicIterations});
@@ -83,7 +106,18 @@ void PlannerParams::load(const ConfigNode& node) {
     unsigned seed = static_cast<unsigned>(heuristic.seed);
     h->read("seed", seed);
     heuristic.seed = seed;
+    h->read("restarts", heuristic_method.restarts, Bounds<int>{1, kMaxRestarts});
+    h->read("improvement_rounds", heuristic_method.improvement_rounds,
+            Bounds<int>{0, kMaxRounds});
+    read_labels(*h, "bound_labels_per_pass", heuristic_method.bound_dssr.max_labels_per_pass);
+    read_labels(*h, "bound_max_labels", heuristic_method.bound_dssr.max_total_labels);
     h->reject_unknown_keys();
+  }
+  if (auto d = node.optional_child("dssr")) {
+    read_labels(*d, "labels_per_pass", dssr.max_labels_per_pass);
+    d->read("max_passes", dssr.max_passes, Bounds<int>{1, kMaxPasses});
+    read_labels(*d, "max_labels", dssr.max_total_labels);
+    d->reject_unknown_keys();
   }
   if (auto h = node.optional_child("hierarchical")) hierarchical.load(*h);
   node.reject_unknown_keys();
@@ -96,23 +130,87 @@ void PlannerParams::validate() const {
     throw ConfigError("planner: heuristic.max_no_improvement must be at least 1");
   }
   if (milp_max_nodes < 0) throw ConfigError("planner: milp_max_nodes must be non-negative");
-  if (hierarchical_threshold_pois < 0) {
-    throw ConfigError("planner: hierarchical_threshold_pois must be non-negative");
+  if (exact_threshold_pois < 0) {
+    throw ConfigError("planner: exact_threshold_pois must be non-negative");
+  }
+  if (heuristic_method.restarts < 1) {
+    throw ConfigError("planner: heuristic.restarts must be at least 1");
   }
   hierarchical.validate();
 }
 
 PlanningMethod resolve_method(const PlanningProblem& problem, const PlannerParams& params) {
   if (params.method != PlanningMethod::kAuto) return params.method;
-  return problem.node_count() - 1 > params.hierarchical_threshold_pois
-             ? PlanningMethod::kHierarchical
-             : PlanningMethod::kExact;
+  return problem.node_count() - 1 > params.exact_threshold_pois ? PlanningMethod::kHeuristic
+                                                                : PlanningMethod::kExact;
 }
 
 PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params) {
-  return resolve_method(problem, params) == PlanningMethod::kHierarchical
-             ? plan_hierarchical(problem, params)
-             : plan_exact(problem, params);
+  switch (resolve_method(problem, params)) {
+    case PlanningMethod::kHierarchical:
+      return plan_hierarchical(problem, params);
+    case PlanningMethod::kHeuristic:
+      return plan_heuristic(problem, params);
+    default:
+      return plan_exact(problem, params);
+  }
+}
+
+PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  problem.check_consistent();
+  const HeuristicMethodParams& hp = params.heuristic_method;
+  if (params.progress_log) {
+    spdlog::info("planner: heuristic method on {} POIs ({} restarts)", problem.node_count() - 1,
+                 hp.restarts);
+  }
+  const Reachability reach = analyse_reachability(problem);
+  std::vector<int> best;
+  TourEvaluation best_eval = evaluate_tour(problem, best);
+  for (int run = 0; run < hp.restarts; ++run) {
+    HeuristicParams search = params.heuristic;
+    search.seed = params.heuristic.seed + static_cast<std::uint64_t>(run);
+    std::vector<int> tour = iterated_local_search(problem, reach, search);
+    tour = local_search(problem, reach, std::move(tour), hp.improvement_rounds);
+    const TourEvaluation eval = evaluate_tour(problem, tour);
+    if (eval.feasible && lexicographically_better(eval.prize, eval.travel_time_s, best_eval.prize,
+                                                  best_eval.travel_time_s)) {
+      best = std::move(tour);
+      best_eval = eval;
+    }
+  }
+  const double search_s = seconds_since(t0);
+  double bound = 0.0;
+  for (int i = 1; i < problem.node_count(); ++i) bound += reach.reachable[i] ? problem.prize[i] : 0;
+  char dssr_text[160] = "no dssr";
+  if (params.use_dssr_bound && bound > best_eval.prize + kPrizeTolerance) {
+    const auto dssr_t0 = std::chrono::steady_clock::now();
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, best, hp.bound_dssr);
+    if (dssr.ran) {
+      bound = std::min(bound, dssr.upper_bound);
+      const TourEvaluation e = evaluate_tour(problem, dssr.best_tour);
+      if (e.feasible && e.prize > best_eval.prize + kPrizeTolerance) {
+        best = local_search(problem, reach, dssr.best_tour, hp.improvement_rounds);
+        best_eval = evaluate_tour(problem, best);
+      }
+      std::snprintf(dssr_text, sizeof dssr_text,
+                    "dssr(bound %.6g, %s, %d passes, %zu labels, %.2f s)", dssr.upper_bound,
+                    dssr.proven_optimal ? "proven" : "open", dssr.passes, dssr.labels,
+                    seconds_since(dssr_t0));
+    }
+  }
+  PlanResult result = fill_result(problem, best);
+  result.prize_bound = std::max(bound, result.prize);
+  result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
+  result.prize_optimal = result.prize >= result.prize_bound - kPrizeTolerance;
+  // The travel time of a heuristic tour is not proven minimal.
+  result.optimal = result.prize_optimal && (!params.minimize_travel_time || best.empty());
+  char text[160];
+  std::snprintf(text, sizeof text, "heuristic: ils x%d (prize %.6g, %.2f s) + ", hp.restarts,
+                result.prize, search_s);
+  result.method = text + std::string(dssr_text);
+  result.seconds = seconds_since(t0);
+  return result;
 }
 
 PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& params) {

@@ -92,7 +92,7 @@ TEST(PlanCommand, SolvesTheBenchmarkFormatsToTheirKnownOptima) {
   PlanCommandOptions o;
   o.json = true;
   o.time_limit_s = 120;
-  o.file = kData + "/50_r101.txt";
+  o.file = kData + "/optw/50_r101.txt";
   const CommandRun optw = plan(o);
   ASSERT_EQ(optw.code, 0) << optw.err;
   EXPECT_NE(optw.out.find("\"prize\": 126,"), std::string::npos) << optw.out;
@@ -189,10 +189,14 @@ TEST(PlanCommand, MethodOptionForcesTheHierarchicalPath) {
   r = cli({"plan", file, "--method", "exact", "--json", "--log-level", "warn"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("\"optimal\": true"), std::string::npos) << r.out;
-  // auto with a threshold below the POI count decomposes.
+  EXPECT_NE(r.out.find("\"prize_optimal\": true"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("\"gap\": 0"), std::string::npos) << r.out;
+  // auto with a threshold below the POI count takes the heuristic, which
+  // says whether its prize is proven and how far from the bound it may be.
   r = cli({"plan", file, "--threshold", "2", "--log-level", "warn"});
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_NE(r.out.find("method: hierarchical"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("method: heuristic"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("result: "), std::string::npos) << r.out;
   // Progress goes to stderr through spdlog, never into the JSON on stdout.
   r = cli({"plan", file, "--method", "hierarchical", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;

@@ -21,3 +21,11 @@ swarm_add_test(NAME test_gs_mission_tracker
   SOURCES test_mission_tracker.cpp
   LIBS groundstation_core
   LABELS unit)
+# The exact method (bidirectional DSSR) and the heuristic method against
+# brute force, and the exact method against published benchmark optima.
+swarm_add_test(NAME test_gs_optw_exact
+  SOURCES test_optw_exact.cpp
+  LIBS groundstation_core
+  LABELS unit)
+target_compile_definitions(test_gs_optw_exact PRIVATE
+  GS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/groundstation")

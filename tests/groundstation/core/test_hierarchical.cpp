@@ -104,7 +104,7 @@ TEST(HierarchicalPlanner, LargeRandomInstancesAreFeasibleAndBounded) {
     // travel phase per sub-problem).
     PlannerParams params = hierarchical_params();
     params.minimize_travel_time = k == 0;
-    ASSERT_GT(p.node_count() - 1, params.hierarchical_threshold_pois);
+    ASSERT_GT(p.node_count() - 1, params.exact_threshold_pois);
     const PlanResult r = plan_tour(p, params);
     expect_valid_plan(p, r);
     EXPECT_GT(r.prize, 0.0);
@@ -124,14 +124,16 @@ TEST(HierarchicalPlanner, AutoPicksTheMethodByPoiCount) {
   const PlanningProblem big = random_instance(1, spec);
   spec.min_pois = spec.max_pois = 10;
   const PlanningProblem small = random_instance(1, spec);
-  EXPECT_EQ(resolve_method(big, params), PlanningMethod::kHierarchical);
+  EXPECT_EQ(resolve_method(big, params), PlanningMethod::kHeuristic);
   EXPECT_EQ(resolve_method(small, params), PlanningMethod::kExact);
-  params.hierarchical_threshold_pois = big.node_count() - 1;
+  params.exact_threshold_pois = big.node_count() - 1;
   EXPECT_EQ(resolve_method(big, params), PlanningMethod::kExact);
   params.method = PlanningMethod::kHierarchical;
   EXPECT_EQ(resolve_method(small, params), PlanningMethod::kHierarchical);
+  params.method = PlanningMethod::kHeuristic;
+  EXPECT_EQ(resolve_method(small, params), PlanningMethod::kHeuristic);
   params.method = PlanningMethod::kExact;
-  params.hierarchical_threshold_pois = 0;
+  params.exact_threshold_pois = 0;
   EXPECT_EQ(resolve_method(big, params), PlanningMethod::kExact);
 }
 
@@ -448,11 +450,11 @@ TEST(GlobalBound, LpBoundIsAtLeastTheBruteForceOptimum) {
 TEST(PlannerParams, MethodAndHierarchicalKeysFromYaml) {
   PlannerParams params;
   params.load(
-      ConfigNode::from_string("method: hierarchical\nhierarchical_threshold_pois: 12\n"
+      ConfigNode::from_string("method: hierarchical\nexact_threshold_pois: 12\n"
                               "hierarchical: {max_cluster_pois: 9, window_weight: 0.5, seed: 4}\n",
                               "planner.yaml"));
   EXPECT_EQ(params.method, PlanningMethod::kHierarchical);
-  EXPECT_EQ(params.hierarchical_threshold_pois, 12);
+  EXPECT_EQ(params.exact_threshold_pois, 12);
   EXPECT_EQ(params.hierarchical.clustering.max_cluster_pois, 9);
   EXPECT_DOUBLE_EQ(params.hierarchical.clustering.window_weight, 0.5);
   EXPECT_EQ(params.hierarchical.clustering.seed, 4u);

@@ -1,7 +1,7 @@
 // CLI11 subcommands of the `groundstation` executable that need no DDS:
 //   groundstation plan FILE [--format csv|yaml|toptw|tsptw-dzn] [--time-limit S]
 //                          [--gap G] [--json] [--tables] [--prize-only]
-//                          [--method auto|exact|hierarchical] [--threshold N]
+//                          [--method auto|exact|heuristic|hierarchical] [--threshold N]
 //                          [--log-level L]
 //                          [--cruise-speed V --budget S | --fleet-db DB
 //                           --formation-size N --sensors a,b]
@@ -47,8 +47,8 @@ struct PlanCommandOptions {
   bool json = false;
   bool print_tables = false;
   bool prize_only = false;
-  std::string method = "auto";  // auto | exact | hierarchical
-  int hierarchical_threshold_pois = PlannerParams{}.hierarchical_threshold_pois;
+  std::string method = "auto";  // auto | exact | heuristic | hierarchical
+  int exact_threshold_pois = PlannerParams{}.exact_threshold_pois;
   // Flight envelope for csv/yaml files: given directly, or selected from the
   // fleet database. Defaults suit a small multirotor swarm.
   double cruise_speed_m_s = 2.0;         // [m/s]

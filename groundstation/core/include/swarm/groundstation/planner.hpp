@@ -5,12 +5,17 @@
 // proves the optimum), then the MILP through CBC with that incumbent and
 // bound, all under the time limit; the result's prize_bound states the gap
 // when optimality is not proven.
+// Heuristic method: iterated local search from several seeds, each polished
+// by local search, then the DSSR relaxation under a small label budget as
+// the bound (its best elementary tour replaces ours when better, and it
+// often proves the optimum). Every budget is a count, so the tour does not
+// depend on the machine's load.
 // Hierarchical method (hierarchical_planner.hpp): clusters, routes the
 // clusters, solves each with the exact method, improves the whole tour and
 // reports the gap to the best global bound.
-// `auto` (the default) takes the exact method up to
-// hierarchical_threshold_pois POIs and the hierarchical one above. Every
-// returned tour is re-checked by evaluate_tour.
+// `auto` (the default) takes the exact method up to exact_threshold_pois
+// POIs and the heuristic one above. Every returned tour is re-checked by
+// evaluate_tour.
 #pragma once
 
 #include <string>
@@ -24,11 +29,21 @@
 
 namespace swarm::groundstation {
 
-enum class PlanningMethod { kAuto, kExact, kHierarchical };
+enum class PlanningMethod { kAuto, kExact, kHeuristic, kHierarchical };
 
-// "auto", "exact", "hierarchical"; throws ConfigError naming `what` otherwise.
+// "auto", "exact", "heuristic", "hierarchical"; throws ConfigError naming
+// `what` otherwise.
 PlanningMethod parse_planning_method(const std::string& name, const std::string& what);
 const char* planning_method_name(PlanningMethod method);
+
+// Budgets of the heuristic method.
+struct HeuristicMethodParams {
+  int restarts = 4;             // ILS runs, seeds seed, seed+1, ... [-]
+  int improvement_rounds = 50;  // local-search rounds after each run [-]
+  // The bound: a few hundred thousand labels complete the relaxation's
+  // passes on the 100-POI benchmark instances in well under a second.
+  DssrParams bound_dssr{400'000, 40, 3'000'000, true};
+};
 
 struct PlannerParams {
   double time_limit_s = 60.0;  // whole solve [s]
@@ -39,16 +54,22 @@ struct PlannerParams {
   bool solver_log = false;           // CBC's log on stdout
   bool use_dssr_bound = true;        // DSSR prize bound + incumbent before CBC
   PlanningMethod method = PlanningMethod::kAuto;
-  // Issue 7: exact for up to 50 POIs, hierarchical above (auto only) [-].
-  int hierarchical_threshold_pois = 50;
+  // auto: exact for up to this many POIs, heuristic above [-]. The exact
+  // method proves all 29 Solomon 50-customer instances within seconds
+  // (groundstation/README.md) and most 100-customer ones, but not all
+  // within a minute.
+  int exact_threshold_pois = 50;
   bool progress_log = true;  // phase summaries through spdlog (info)
   HeuristicParams heuristic;
+  HeuristicMethodParams heuristic_method;
   DssrParams dssr;
   HierarchicalParams hierarchical;
 
   // Keys: time_limit_s, milp_max_nodes, relative_gap, minimize_travel_time, solver_log,
-  // use_dssr_bound, method, hierarchical_threshold_pois, progress_log,
-  // heuristic {iterations, max_no_improvement, seed}, hierarchical {...}.
+  // use_dssr_bound, method, exact_threshold_pois, progress_log,
+  // heuristic {iterations, max_no_improvement, seed, restarts,
+  // improvement_rounds, bound_labels_per_pass, bound_max_labels},
+  // dssr {labels_per_pass, max_passes, max_labels}, hierarchical {...}.
   void load(const ConfigNode& node);
   void validate() const;
 };
@@ -64,5 +85,8 @@ PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params
 
 // The exact method, whatever params.method says.
 PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& params);
+
+// The heuristic method, whatever params.method says.
+PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params);
 
 }  // namespace swarm::groundstation
