@@ -41,6 +41,7 @@ struct PassResult {
   std::vector<int> best_path;  // may repeat non-critical nodes; direction of the pass
   Fronts fronts;               // per node, when complete
   std::size_t labels = 0;
+  std::size_t work = 0;  // label comparisons and insertions
 };
 
 // The time-reversed problem: a path home -> v_m -> ... -> v_1 -> home in it
@@ -68,14 +69,17 @@ PlanningProblem reversed_problem(const PlanningProblem& p) {
 class LabelingPass {
  public:
   LabelingPass(const PlanningProblem& p, const Reachability& r, const NodeSet& critical,
-               double incumbent, std::size_t max_labels, const Fronts* other)
+               double incumbent, std::size_t max_labels, std::size_t max_work, const Fronts* other,
+               std::size_t beam_width = 0)
       : p_(p),
         r_(r),
         critical_(critical),
         incumbent_(incumbent),
         max_labels_(max_labels),
+        max_work_(max_work),
         other_(other),
-        horizon_s_(p.start_time_s + p.deadline_s) {}
+        horizon_s_(p.start_time_s + p.deadline_s),
+        beam_width_(beam_width) {}
 
   PassResult run() {
     const int n = p_.node_count();
@@ -114,14 +118,16 @@ class LabelingPass {
         next.node = j;
         next.parent = index;
         if (!insert(next)) continue;
-        if (store_.size() > max_labels_) {
+        if (store_.size() > max_labels_ || work_ > max_work_) {
           out.labels = store_.size();
+          out.work = work_;
           return out;  // incomplete: no valid bound
         }
       }
     }
     out.complete = true;
     out.labels = store_.size();
+    out.work = work_;
     for (int l = best_label; l > 0; l = store_[l].parent) out.best_path.push_back(store_[l].node);
     std::reverse(out.best_path.begin(), out.best_path.end());
     out.fronts = fronts();
@@ -152,30 +158,41 @@ class LabelingPass {
   }
 
   // Adds `next` unless an existing label at its node dominates it; marks the
-  // labels it dominates. Returns whether it was added.
+  // labels it dominates. Returns whether it was added. The buckets hold
+  // copies of the compared fields, contiguous, because this scan is where
+  // the pass spends its time.
   bool insert(const Label& next) {
-    std::vector<int>& bucket = at_node_[next.node];
-    for (int e : bucket) {
-      const Label& old = store_[e];
+    std::vector<Entry>& bucket = at_node_[next.node];
+    work_ += 2 * bucket.size() + 1;
+    for (const Entry& old : bucket) {
       if (old.time_s <= next.time_s + kTimeEpsilonS && old.prize >= next.prize - kPrizeEpsilon &&
           (old.visited & ~next.visited).none()) {
         return false;
       }
     }
+    const int index = static_cast<int>(store_.size());
     std::size_t kept = 0;
-    for (int e : bucket) {
-      Label& old = store_[e];
+    for (std::size_t e = 0; e < bucket.size(); ++e) {
+      const Entry& old = bucket[e];
       if (next.time_s <= old.time_s + kTimeEpsilonS && next.prize >= old.prize - kPrizeEpsilon &&
           (next.visited & ~old.visited).none()) {
-        old.dominated = true;
+        store_[old.index].dominated = true;
       } else {
-        bucket[kept++] = e;
+        bucket[kept++] = old;
       }
     }
     bucket.resize(kept);
-    const int index = static_cast<int>(store_.size());
+    if (beam_width_ > 0 && bucket.size() >= beam_width_) {
+      std::size_t worst = 0;
+      for (std::size_t e = 1; e < bucket.size(); ++e) {
+        if (bucket[e].prize < bucket[worst].prize) worst = e;
+      }
+      if (bucket[worst].prize >= next.prize) return false;
+      store_[bucket[worst].index].dominated = true;
+      bucket.erase(bucket.begin() + static_cast<std::ptrdiff_t>(worst));
+    }
     store_.push_back(next);
-    bucket.push_back(index);
+    bucket.push_back({next.time_s, next.prize, next.visited, index});
     queue_.push({next.time_s, index});
     return true;
   }
@@ -188,7 +205,7 @@ class LabelingPass {
     std::vector<std::pair<double, double>> entries;
     for (int v = 1; v < p_.node_count(); ++v) {
       entries.clear();
-      for (int e : at_node_[v]) entries.emplace_back(store_[e].time_s, store_[e].prize);
+      for (const Entry& e : at_node_[v]) entries.emplace_back(e.time_s, e.prize);
       std::sort(entries.begin(), entries.end());
       double best = kNoCompletion;
       for (const auto& [time, prize] : entries) {
@@ -205,13 +222,47 @@ class LabelingPass {
   const NodeSet critical_;
   const double incumbent_;
   const std::size_t max_labels_;
+  const std::size_t max_work_;
   const Fronts* other_;
   const double horizon_s_;
+  // 0: exact dominance only; else at most this many labels per node, the
+  // lowest-prize one evicted (a heuristic: such a pass proves nothing).
+  const std::size_t beam_width_;
+  struct Entry {
+    double time_s;
+    double prize;
+    NodeSet visited;
+    int index;  // into store_
+  };
   std::vector<Label> store_;
-  std::vector<std::vector<int>> at_node_;
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
+  std::vector<std::vector<Entry>> at_node_;  // non-dominated labels per node
+  using QueueEntry = std::pair<double, int>;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
+  std::size_t work_ = 0;
 };
+
+// An elementary tour from a relaxed path that repeats nodes: each node kept
+// at its first (or, failing that, its last) occurrence. The relaxed optimum
+// is often a few repeats away from a very good tour, and a better incumbent
+// prunes the following passes harder. Empty when neither is feasible.
+std::vector<int> repaired_tour(const PlanningProblem& p, const std::vector<int>& path) {
+  for (bool keep_first : {true, false}) {
+    std::vector<char> seen(p.node_count(), 0);
+    std::vector<int> tour;
+    const auto keep = [&](int v) {
+      if (!seen[v]) tour.push_back(v);
+      seen[v] = 1;
+    };
+    if (keep_first) {
+      for (int v : path) keep(v);
+    } else {
+      for (auto it = path.rbegin(); it != path.rend(); ++it) keep(*it);
+      std::reverse(tour.begin(), tour.end());
+    }
+    if (evaluate_tour(p, tour).feasible) return tour;
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -243,19 +294,23 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
   std::array<bool, 2> have_fronts{false, false};
   NodeSet critical;
   std::size_t labels_used = 0;
+  std::size_t work_done = 0;
   int direction = 0;
   for (int pass = 0; pass < params.max_passes; ++pass) {
-    if (labels_used >= params.max_total_labels) break;
+    if (labels_used >= params.max_total_labels || work_done >= params.max_work) break;
     const std::size_t budget =
         std::min(params.max_labels_per_pass, params.max_total_labels - labels_used);
     const int other = 1 - direction;
     const bool bidirectional = params.bidirectional && have_fronts[other];
     LabelingPass labeling(*problems[direction], *reaches[direction], critical, out.best_prize,
-                          budget, bidirectional ? &fronts[other] : nullptr);
+                          budget, params.max_work - work_done,
+                          bidirectional ? &fronts[other] : nullptr);
     PassResult result = labeling.run();
     labels_used += result.labels;
+    work_done += result.work;
     out.passes = pass + 1;
     out.labels = labels_used;
+    out.work = work_done;
     if (!result.complete) break;
     out.upper_bound = std::min(out.upper_bound, std::max(out.best_prize, result.best_prize));
     if (result.best_prize <= out.best_prize + kPrizeEpsilon) {
@@ -281,6 +336,14 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
       // Round-off between the two schedules; no node to add, so stop.
       break;
     }
+    std::vector<int> path = result.best_path;
+    if (direction == 1) std::reverse(path.begin(), path.end());
+    const std::vector<int> repaired = repaired_tour(p, path);
+    const TourEvaluation repaired_eval = evaluate_tour(p, repaired);
+    if (repaired_eval.feasible && repaired_eval.prize > out.best_prize + kPrizeEpsilon) {
+      out.best_tour = repaired;
+      out.best_prize = repaired_eval.prize;
+    }
     for (int v = 1; v < p.node_count(); ++v) {
       if (count[v] > 1) critical.set(v);
     }
@@ -288,6 +351,24 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
     fronts[direction] = std::move(result.fronts);
     have_fronts[direction] = true;
     if (params.bidirectional) direction = other;
+  }
+  if (!out.proven_optimal && params.beam_width > 0) {
+    // Elementary labels (every node critical), at most beam_width per node,
+    // bounded by the last reversed fronts when there are any: a tour, not a
+    // bound.
+    NodeSet all;
+    for (int v = 1; v < p.node_count(); ++v) all.set(v);
+    LabelingPass beam(p, r, all, out.best_prize, params.max_labels_per_pass,
+                      std::numeric_limits<std::size_t>::max(),
+                      have_fronts[1] ? &fronts[1] : nullptr, params.beam_width);
+    const PassResult result = beam.run();
+    out.labels += result.labels;
+    out.work += result.work;
+    const TourEvaluation eval = evaluate_tour(p, result.best_path);
+    if (result.complete && eval.feasible && eval.prize > out.best_prize + kPrizeEpsilon) {
+      out.best_tour = result.best_path;
+      out.best_prize = eval.prize;
+    }
   }
   return out;
 }

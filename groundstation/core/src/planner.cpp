@@ -26,8 +26,9 @@ constexpr int kMaxMilpNodes = 100'000'000;  // hours of branch and bound [-]
 constexpr int kMaxRestarts = 10'000;
 constexpr int kMaxRounds = 1'000'000;
 constexpr int kMaxPasses = 10'000;
-// Labels are about 60 B each: 2^31 labels would be far beyond any memory.
-constexpr int kMaxLabels = 2'000'000'000;
+// Label and work counts read from YAML (32-bit there); 2^31 labels of about
+// 60 B each would be far beyond any memory [-].
+constexpr int kMaxCount = 2'000'000'000;
 // Prize differences below this are ties [-].
 constexpr double kPrizeTolerance = 1e-9;
 
@@ -35,11 +36,11 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// Reads a label count (YAML ints are 32-bit here) into a size_t.
-void read_labels(const ConfigNode& node, const std::string& key, std::size_t& value) {
-  int labels = static_cast<int>(std::min<std::size_t>(value, kMaxLabels));
-  node.read(key, labels, Bounds<int>{1, kMaxLabels});
-  value = static_cast<std::size_t>(labels);
+// Reads a positive count (YAML ints are 32-bit here) into a size_t.
+void read_count(const ConfigNode& node, const std::string& key, std::size_t& value) {
+  int count = static_cast<int>(std::min<std::size_t>(value, kMaxCount));
+  node.read(key, count, Bounds<int>{1, kMaxCount});
+  value = static_cast<std::size_t>(count);
 }
 
 PlanResult fill_result(const PlanningProblem& p, const std::vector<int>& tour) {
@@ -107,16 +108,16 @@ void PlannerParams::load(const ConfigNode& node) {
     h->read("seed", seed);
     heuristic.seed = seed;
     h->read("restarts", heuristic_method.restarts, Bounds<int>{1, kMaxRestarts});
-    h->read("improvement_rounds", heuristic_method.improvement_rounds,
-            Bounds<int>{0, kMaxRounds});
-    read_labels(*h, "bound_labels_per_pass", heuristic_method.bound_dssr.max_labels_per_pass);
-    read_labels(*h, "bound_max_labels", heuristic_method.bound_dssr.max_total_labels);
+    h->read("improvement_rounds", heuristic_method.improvement_rounds, Bounds<int>{0, kMaxRounds});
+    read_count(*h, "bound_labels_per_pass", heuristic_method.bound_dssr.max_labels_per_pass);
+    read_count(*h, "bound_max_labels", heuristic_method.bound_dssr.max_total_labels);
+    read_count(*h, "bound_max_work", heuristic_method.bound_dssr.max_work);
     h->reject_unknown_keys();
   }
   if (auto d = node.optional_child("dssr")) {
-    read_labels(*d, "labels_per_pass", dssr.max_labels_per_pass);
+    read_count(*d, "labels_per_pass", dssr.max_labels_per_pass);
     d->read("max_passes", dssr.max_passes, Bounds<int>{1, kMaxPasses});
-    read_labels(*d, "max_labels", dssr.max_total_labels);
+    read_count(*d, "max_labels", dssr.max_total_labels);
     d->reject_unknown_keys();
   }
   if (auto h = node.optional_child("hierarchical")) hierarchical.load(*h);
@@ -194,9 +195,9 @@ PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& p
         best_eval = evaluate_tour(problem, best);
       }
       std::snprintf(dssr_text, sizeof dssr_text,
-                    "dssr(bound %.6g, %s, %d passes, %zu labels, %.2f s)", dssr.upper_bound,
-                    dssr.proven_optimal ? "proven" : "open", dssr.passes, dssr.labels,
-                    seconds_since(dssr_t0));
+                    "dssr(bound %.6g, %s, %d passes, %zu labels, %.3g work, %.2f s)",
+                    dssr.upper_bound, dssr.proven_optimal ? "proven" : "open", dssr.passes,
+                    dssr.labels, static_cast<double>(dssr.work), seconds_since(dssr_t0));
     }
   }
   PlanResult result = fill_result(problem, best);
@@ -232,11 +233,12 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
     if (dssr.ran) {
       incumbent = dssr.best_tour;
       prize_cap = dssr.upper_bound;
-      char buf[160];
+      char buf[200];
       std::snprintf(
-          buf, sizeof buf, "dssr(bound %.6g, %s, %d passes, |crit| %zu, %.2f s) + ",
+          buf, sizeof buf,
+          "dssr(bound %.6g, %s, %d passes, |crit| %zu, %zu labels, %.3g work, %.2f s) + ",
           dssr.upper_bound, dssr.proven_optimal ? "proven" : "open", dssr.passes,
-          dssr.critical_set_size,
+          dssr.critical_set_size, dssr.labels, static_cast<double>(dssr.work),
           std::chrono::duration<double>(std::chrono::steady_clock::now() - dssr_t0).count());
       method = buf;
       if (params.progress_log) {

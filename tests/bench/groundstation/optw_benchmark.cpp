@@ -6,12 +6,13 @@
 // usage: gs_optw_benchmark [--dir DIR] [--time-limit 60] [--only NAME]
 //                          [--family NAME] [--log] [--lexicographic]
 //                          [--method auto|exact|heuristic|hierarchical]
-//                          [--progress] [--no-dssr]
+//                          [--progress] [--no-dssr] [--restarts N]
+//                          [--ils-iterations N] [--ils-no-improvement N]
 // DIR holds the instance files NAME.txt side by side (default build/optw):
 // `python3 tests/data/groundstation/optw/make_instances.py
-// tests/data/groundstation/optw build/optw` writes the 29 Solomon instances with 100 customers and their 50-customer
-// cuts there, next to copies of c101, r101, rc101, pr01 and the 50-customer
-// cuts of the first three. Instances missing from DIR are listed as such.
+// tests/data/groundstation/optw build/optw` writes the 29 Solomon instances with 100 customers and
+// their 50-customer cuts there, next to copies of c101, r101, rc101, pr01 and the 50-customer cuts
+// of the first three. Instances missing from DIR are listed as such.
 // --no-dssr leaves the DSSR relaxation out. The OPTW optima are prize-only;
 // --lexicographic also minimizes the travel time among max-prize tours (the
 // planner's default for missions).
@@ -43,15 +44,13 @@ struct Known {
   double optimum;  // 0: no published value used
 };
 constexpr Known kKnown[] = {
-    {"50_c101", 270},  {"50_r101", 126},  {"50_rc101", 180}, {"pr01", 308},
-    {"c101", 320},     {"c102", 360},     {"c103", 400},     {"c104", 420},
-    {"c105", 340},     {"c106", 340},     {"c107", 370},     {"c108", 370},
-    {"c109", 380},     {"r101", 198},     {"r102", 286},     {"r103", 293},
-    {"r104", 303},     {"r105", 247},     {"r106", 293},     {"r107", 299},
-    {"r108", 308},     {"r109", 277},     {"r110", 284},     {"r111", 297},
-    {"r112", 298},     {"rc101", 219},    {"rc102", 266},    {"rc103", 266},
-    {"rc104", 301},    {"rc105", 244},    {"rc106", 252},    {"rc107", 277},
-    {"rc108", 298},
+    {"50_c101", 270}, {"50_r101", 126}, {"50_rc101", 180}, {"pr01", 308},  {"c101", 320},
+    {"c102", 360},    {"c103", 400},    {"c104", 420},     {"c105", 340},  {"c106", 340},
+    {"c107", 370},    {"c108", 370},    {"c109", 380},     {"r101", 198},  {"r102", 286},
+    {"r103", 293},    {"r104", 303},    {"r105", 247},     {"r106", 293},  {"r107", 299},
+    {"r108", 308},    {"r109", 277},    {"r110", 284},     {"r111", 297},  {"r112", 298},
+    {"rc101", 219},   {"rc102", 266},   {"rc103", 266},    {"rc104", 301}, {"rc105", 244},
+    {"rc106", 252},   {"rc107", 277},   {"rc108", 298},
 };
 
 double known_optimum(const std::string& name) {
@@ -110,6 +109,10 @@ int main(int argc, char** argv) {
   std::string method = "exact";
   bool progress = false;
   bool use_dssr = true;
+  const swarm::groundstation::PlannerParams defaults;
+  int restarts = defaults.heuristic_method.restarts;
+  int ils_iterations = defaults.heuristic.iterations;
+  int ils_no_improvement = defaults.heuristic.max_no_improvement;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--dir" && i + 1 < argc) {
@@ -130,6 +133,12 @@ int main(int argc, char** argv) {
       progress = true;
     } else if (arg == "--no-dssr") {
       use_dssr = false;
+    } else if (arg == "--restarts" && i + 1 < argc) {
+      restarts = std::stoi(argv[++i]);
+    } else if (arg == "--ils-iterations" && i + 1 < argc) {
+      ils_iterations = std::stoi(argv[++i]);
+    } else if (arg == "--ils-no-improvement" && i + 1 < argc) {
+      ils_no_improvement = std::stoi(argv[++i]);
     } else {
       std::fprintf(stderr, "unknown argument '%s'\n", arg.c_str());
       return 2;
@@ -162,8 +171,7 @@ int main(int argc, char** argv) {
       continue;
     }
     try {
-      const swarm::groundstation::PlanningProblem problem =
-          swarm::groundstation::read_toptw(path);
+      const swarm::groundstation::PlanningProblem problem = swarm::groundstation::read_toptw(path);
       swarm::groundstation::PlannerParams params;
       params.time_limit_s = time_limit_s;
       params.solver_log = log;
@@ -171,6 +179,10 @@ int main(int argc, char** argv) {
       params.minimize_travel_time = lexicographic;
       params.method = planning_method;
       params.use_dssr_bound = use_dssr;
+      params.heuristic_method.restarts = restarts;
+      params.heuristic.iterations = ils_iterations;
+      params.heuristic.max_no_improvement = ils_no_improvement;
+      params.validate();
       const auto r = swarm::groundstation::plan_tour(problem, params);
       const double known = known_optimum(inst.name);
       const bool reached = known > 0.0 && std::abs(r.prize - known) < 1e-6;
@@ -192,18 +204,19 @@ int main(int argc, char** argv) {
       char known_text[16] = "-";
       if (known > 0.0) std::snprintf(known_text, sizeof known_text, "%.0f", known);
       std::printf("%-10s %6d %8s %8.2f %8.2f %8.2f %8s %8s %9.2f\n", inst.name.c_str(),
-                  problem.node_count(), known_text, r.prize, r.prize_bound,
-                  100.0 * r.relative_gap, r.prize_optimal ? "yes" : "no",
-                  known > 0.0 ? (reached ? "yes" : "NO") : "-", r.seconds);
+                  problem.node_count(), known_text, r.prize, r.prize_bound, 100.0 * r.relative_gap,
+                  r.prize_optimal ? "yes" : "no", known > 0.0 ? (reached ? "yes" : "NO") : "-",
+                  r.seconds);
       std::printf("    %s\n", r.method.c_str());
       std::fflush(stdout);
     } catch (const std::exception& e) {
       std::printf("%-10s error: %s\n", inst.name.c_str(), e.what());
     }
   }
-  std::printf("\n| family | instances | proven optimal | at published optimum | mean gap to "
-              "optimum [%%] | worst gap [%%] | mean gap to own bound [%%] | mean time [s] | "
-              "worst time [s] |\n|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "\n| family | instances | proven optimal | at published optimum | mean gap to "
+      "optimum [%%] | worst gap [%%] | mean gap to own bound [%%] | mean time [s] | "
+      "worst time [s] |\n|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : family_order) {
     const FamilySummary& f = families[name];
     char at_known[32] = "-";

@@ -42,7 +42,7 @@ inline constexpr int kExitError = 1;
 struct PlanCommandOptions {
   std::string file;
   std::string format;  // empty: from the extension (.csv, .yaml/.yml, .dzn, else toptw)
-  double time_limit_s = 60.0;
+  double time_limit_s = PlannerParams{}.time_limit_s;
   double relative_gap = 0.0;
   bool json = false;
   bool print_tables = false;

@@ -35,9 +35,19 @@ struct DssrParams {
   // All passes together; bounds the work (about 1 s per 2 million labels
   // on one core of the reference machine) [-].
   std::size_t max_total_labels = 30'000'000;
+  // Label comparisons (dominance checks) and insertions over all passes:
+  // the count that tracks the run time, since a pass with long label lists
+  // per node costs far more than its label count says (1.4 to 5 * 10^8
+  // per second measured on the 2-core reference machine, loaded by other
+  // jobs to different degrees) [-].
+  std::size_t max_work = 10'000'000'000;  // about a minute
   // Alternate directions with completion bounds from the other one; false:
   // forward passes with the reachable-prize bound only.
   bool bidirectional = true;
+  // When the passes end without a proof: one more forward pass over
+  // elementary paths keeping at most this many labels per node (the
+  // highest prizes), for a better tour; 0: none [-].
+  std::size_t beam_width = 0;
 };
 
 struct DssrOutcome {
@@ -49,6 +59,7 @@ struct DssrOutcome {
   int passes = 0;
   std::size_t critical_set_size = 0;
   std::size_t labels = 0;  // labels created over all passes
+  std::size_t work = 0;    // label comparisons and insertions over all passes
 };
 
 // `incumbent` must be feasible (may be empty).

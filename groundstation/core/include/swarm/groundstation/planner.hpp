@@ -40,13 +40,18 @@ const char* planning_method_name(PlanningMethod method);
 struct HeuristicMethodParams {
   int restarts = 4;             // ILS runs, seeds seed, seed+1, ... [-]
   int improvement_rounds = 50;  // local-search rounds after each run [-]
-  // The bound: a few hundred thousand labels complete the relaxation's
-  // passes on the 100-POI benchmark instances in well under a second.
-  DssrParams bound_dssr{400'000, 40, 3'000'000, true};
+  // The bound: the relaxation under a work budget of 1.5 * 10^8 label
+  // comparisons, about a second on the reference machine; it completes (and
+  // proves the optimum) on most 100-POI benchmark instances and stops
+  // without a bound from its passes on the hardest ones.
+  DssrParams bound_dssr{400'000, 40, 3'000'000, 150'000'000, true, 200};
 };
 
 struct PlannerParams {
-  double time_limit_s = 60.0;  // whole solve [s]
+  // Whole solve [s]. The exact method settles every Solomon 50-customer
+  // instance in 0.12 s at most, and the heuristic a 100-POI one in about a
+  // second (groundstation/README.md); the limit guards the CBC fallback.
+  double time_limit_s = 10.0;
   // CBC's node limit per MILP phase (MilpParams::max_nodes; 0: none) [-].
   int milp_max_nodes = 0;
   double relative_gap = 0.0;         // accepted relative prize gap [-]
@@ -68,7 +73,8 @@ struct PlannerParams {
   // Keys: time_limit_s, milp_max_nodes, relative_gap, minimize_travel_time, solver_log,
   // use_dssr_bound, method, exact_threshold_pois, progress_log,
   // heuristic {iterations, max_no_improvement, seed, restarts,
-  // improvement_rounds, bound_labels_per_pass, bound_max_labels},
+  // improvement_rounds, bound_labels_per_pass, bound_max_labels,
+  // bound_max_work},
   // dssr {labels_per_pass, max_passes, max_labels}, hierarchical {...}.
   void load(const ConfigNode& node);
   void validate() const;
