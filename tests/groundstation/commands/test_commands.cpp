@@ -77,7 +77,8 @@ TEST(PlanCommand, CsvAndYamlExamplesGiveTheSameOptimalTour) {
   ASSERT_EQ(yaml.code, 0) << yaml.err;
   const std::regex keys(
       R"(^\{"prize": [0-9.e+-]+, "travel_time": [0-9.e+-]+, "tour": \[[0-9, ]*\], )"
-      R"("optimal": (true|false), "bound": [0-9.e+-]+, "seconds": [0-9.e+-]+\}\n$)");
+      R"("optimal": (true|false), "prize_optimal": (true|false), "bound": [0-9.e+-]+, )"
+      R"("gap": [0-9.e+-]+, "seconds": [0-9.e+-]+\}\n$)");
   EXPECT_TRUE(std::regex_match(csv.out, keys)) << csv.out;
   const auto tour_of = [](const std::string& s) {
     return s.substr(s.find("\"tour\""), s.find("\"bound\"") - s.find("\"tour\""));
