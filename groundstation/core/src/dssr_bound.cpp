@@ -1,8 +1,11 @@
 #include "swarm/groundstation/dssr_bound.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bitset>
+#include <limits>
 #include <queue>
+#include <utility>
 
 #include "swarm/groundstation/tour_evaluation.hpp"
 
@@ -13,27 +16,70 @@ using NodeSet = std::bitset<kDssrMaxNodes>;
 // Prize and time comparisons in dominance tolerate this round-off.
 constexpr double kPrizeEpsilon = 1e-9;
 constexpr double kTimeEpsilonS = 1e-9;
+constexpr double kNoCompletion = -std::numeric_limits<double>::infinity();
 
 struct Label {
   double time_s = 0.0;  // start of service at `node`
-  double prize = 0.0;
-  NodeSet visited;  // critical nodes on the path
+  double prize = 0.0;   // collected so far, `node` included
+  NodeSet visited;      // critical nodes on the path
   int node = 0;
   int parent = -1;  // index into the label store
   bool dominated = false;
 };
 
+// What one node's surviving labels say about paths ending there: sorted by
+// service start, with the best prize among labels starting no later.
+struct NodeFront {
+  std::vector<double> time_s;
+  std::vector<double> best_prize;
+};
+using Fronts = std::vector<NodeFront>;
+
 struct PassResult {
   bool complete = false;
   double best_prize = 0.0;
-  std::vector<int> best_path;  // may repeat non-critical nodes
+  std::vector<int> best_path;  // may repeat non-critical nodes; direction of the pass
+  Fronts fronts;               // per node, when complete
+  std::size_t labels = 0;
+  std::size_t work = 0;  // label comparisons and insertions
 };
 
+// The time-reversed problem: a path home -> v_m -> ... -> v_1 -> home in it
+// is the tour v_1 ... v_m of the original, read backwards. With the horizon
+// H = start + deadline, a service start T_i of the original maps to
+// T'_i = H - T_i - s_i, so the leg i -> j (T_j >= T_i + s_i + t_ij) becomes
+// j -> i with T'_i >= T'_j + s_j + t_ij and the window [o, c] becomes
+// [H - c - s, H - o - s]. Start time and deadline stay the same.
+PlanningProblem reversed_problem(const PlanningProblem& p) {
+  PlanningProblem r = p;
+  const double horizon = p.start_time_s + p.deadline_s;
+  r.travel_s = p.travel_s.transpose();
+  for (int i = 1; i < p.node_count(); ++i) {
+    r.open_s[i] = horizon - p.close_s[i] - p.service_s[i];
+    r.close_s[i] = horizon - p.open_s[i] - p.service_s[i];
+  }
+  return r;
+}
+
+// One label-setting pass of the relaxation with critical set `critical` on
+// `p` (the original or the reversed problem). Labels that cannot beat
+// `incumbent` are pruned, with completion bounds from the other direction's
+// fronts when given (the bounded bidirectional scheme of Righini & Salani)
+// and from the prizes still reachable in time otherwise.
 class LabelingPass {
  public:
   LabelingPass(const PlanningProblem& p, const Reachability& r, const NodeSet& critical,
-               double incumbent, std::size_t max_labels)
-      : p_(p), r_(r), critical_(critical), incumbent_(incumbent), max_labels_(max_labels) {}
+               double incumbent, std::size_t max_labels, std::size_t max_work, const Fronts* other,
+               std::size_t beam_width = 0)
+      : p_(p),
+        r_(r),
+        critical_(critical),
+        incumbent_(incumbent),
+        max_labels_(max_labels),
+        max_work_(max_work),
+        other_(other),
+        horizon_s_(p.start_time_s + p.deadline_s),
+        beam_width_(beam_width) {}
 
   PassResult run() {
     const int n = p_.node_count();
@@ -49,7 +95,10 @@ class LabelingPass {
       queue_.pop();
       if (store_[index].dominated) continue;
       const Label label = store_[index];
-      if (label.prize > out.best_prize + kPrizeEpsilon) {
+      // Only a label that can fly home directly is a complete tour.
+      if (label.prize > out.best_prize + kPrizeEpsilon && label.node != 0 &&
+          label.time_s + Reachability::leg_cost(p_, label.node, 0) <=
+              p_.deadline_s + kScheduleToleranceS) {
         out.best_prize = label.prize;
         best_label = index;
       }
@@ -69,19 +118,36 @@ class LabelingPass {
         next.node = j;
         next.parent = index;
         if (!insert(next)) continue;
-        if (store_.size() > max_labels_) return out;  // incomplete: no valid bound
+        if (store_.size() > max_labels_ || work_ > max_work_) {
+          out.labels = store_.size();
+          out.work = work_;
+          return out;  // incomplete: no valid bound
+        }
       }
     }
     out.complete = true;
+    out.labels = store_.size();
+    out.work = work_;
     for (int l = best_label; l > 0; l = store_[l].parent) out.best_path.push_back(store_[l].node);
     std::reverse(out.best_path.begin(), out.best_path.end());
+    out.fronts = fronts();
     return out;
   }
 
  private:
   // Optimistic prize still collectable after starting service at j at time
-  // t: every node that could still be reached in time, once.
+  // t (j's own prize excluded).
   double completion_bound(int j, double t) const {
+    if (other_ != nullptr) {
+      // A path of the other direction ending at j with reversed start T'
+      // continues this one iff T' <= H - t - s_j; both count p_j.
+      const NodeFront& f = (*other_)[j];
+      const double limit = horizon_s_ - t - p_.service_s[j] + kScheduleToleranceS;
+      const auto it = std::upper_bound(f.time_s.begin(), f.time_s.end(), limit);
+      if (it == f.time_s.begin()) return kNoCompletion;
+      return f.best_prize[static_cast<std::size_t>(it - f.time_s.begin()) - 1] - p_.prize[j];
+    }
+    // Every node that could still be reached in time, once.
     double sum = 0.0;
     for (int k = 1; k < p_.node_count(); ++k) {
       if (k != j && t + r_.min_delay_s(j, k) <= r_.latest_s[k] + kScheduleToleranceS) {
@@ -92,34 +158,63 @@ class LabelingPass {
   }
 
   // Adds `next` unless an existing label at its node dominates it; marks the
-  // labels it dominates. Returns whether it was added.
+  // labels it dominates. Returns whether it was added. The buckets hold
+  // copies of the compared fields, contiguous, because this scan is where
+  // the pass spends its time.
   bool insert(const Label& next) {
-    std::vector<int>& bucket = at_node_[next.node];
-    for (int e : bucket) {
-      const Label& old = store_[e];
-      if (old.dominated) continue;
+    std::vector<Entry>& bucket = at_node_[next.node];
+    work_ += 2 * bucket.size() + 1;
+    for (const Entry& old : bucket) {
       if (old.time_s <= next.time_s + kTimeEpsilonS && old.prize >= next.prize - kPrizeEpsilon &&
           (old.visited & ~next.visited).none()) {
         return false;
       }
     }
+    const int index = static_cast<int>(store_.size());
     std::size_t kept = 0;
-    for (int e : bucket) {
-      Label& old = store_[e];
-      if (old.dominated) continue;
+    for (std::size_t e = 0; e < bucket.size(); ++e) {
+      const Entry& old = bucket[e];
       if (next.time_s <= old.time_s + kTimeEpsilonS && next.prize >= old.prize - kPrizeEpsilon &&
           (next.visited & ~old.visited).none()) {
-        old.dominated = true;
+        store_[old.index].dominated = true;
       } else {
-        bucket[kept++] = e;
+        bucket[kept++] = old;
       }
     }
     bucket.resize(kept);
-    const int index = static_cast<int>(store_.size());
+    if (beam_width_ > 0 && bucket.size() >= beam_width_) {
+      std::size_t worst = 0;
+      for (std::size_t e = 1; e < bucket.size(); ++e) {
+        if (bucket[e].prize < bucket[worst].prize) worst = e;
+      }
+      if (bucket[worst].prize >= next.prize) return false;
+      store_[bucket[worst].index].dominated = true;
+      bucket.erase(bucket.begin() + static_cast<std::ptrdiff_t>(worst));
+    }
     store_.push_back(next);
-    bucket.push_back(index);
+    bucket.push_back({next.time_s, next.prize, next.visited, index});
     queue_.push({next.time_s, index});
     return true;
+  }
+
+  // The surviving labels per node as (start, best prize so far) fronts.
+  // Pruned labels are missing, which keeps the fronts valid as completion
+  // bounds against any incumbent at least as good as this pass's.
+  Fronts fronts() const {
+    Fronts out(p_.node_count());
+    std::vector<std::pair<double, double>> entries;
+    for (int v = 1; v < p_.node_count(); ++v) {
+      entries.clear();
+      for (const Entry& e : at_node_[v]) entries.emplace_back(e.time_s, e.prize);
+      std::sort(entries.begin(), entries.end());
+      double best = kNoCompletion;
+      for (const auto& [time, prize] : entries) {
+        best = std::max(best, prize);
+        out[v].time_s.push_back(time);
+        out[v].best_prize.push_back(best);
+      }
+    }
+    return out;
   }
 
   const PlanningProblem& p_;
@@ -127,11 +222,47 @@ class LabelingPass {
   const NodeSet critical_;
   const double incumbent_;
   const std::size_t max_labels_;
+  const std::size_t max_work_;
+  const Fronts* other_;
+  const double horizon_s_;
+  // 0: exact dominance only; else at most this many labels per node, the
+  // lowest-prize one evicted (a heuristic: such a pass proves nothing).
+  const std::size_t beam_width_;
+  struct Entry {
+    double time_s;
+    double prize;
+    NodeSet visited;
+    int index;  // into store_
+  };
   std::vector<Label> store_;
-  std::vector<std::vector<int>> at_node_;
-  using Entry = std::pair<double, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> queue_;
+  std::vector<std::vector<Entry>> at_node_;  // non-dominated labels per node
+  using QueueEntry = std::pair<double, int>;
+  std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
+  std::size_t work_ = 0;
 };
+
+// An elementary tour from a relaxed path that repeats nodes: each node kept
+// at its first (or, failing that, its last) occurrence. The relaxed optimum
+// is often a few repeats away from a very good tour, and a better incumbent
+// prunes the following passes harder. Empty when neither is feasible.
+std::vector<int> repaired_tour(const PlanningProblem& p, const std::vector<int>& path) {
+  for (bool keep_first : {true, false}) {
+    std::vector<char> seen(p.node_count(), 0);
+    std::vector<int> tour;
+    const auto keep = [&](int v) {
+      if (!seen[v]) tour.push_back(v);
+      seen[v] = 1;
+    };
+    if (keep_first) {
+      for (int v : path) keep(v);
+    } else {
+      for (auto it = path.rbegin(); it != path.rend(); ++it) keep(*it);
+      std::reverse(tour.begin(), tour.end());
+    }
+    if (evaluate_tour(p, tour).feasible) return tour;
+  }
+  return {};
+}
 
 }  // namespace
 
@@ -146,36 +277,98 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
   double total_prize = 0.0;
   for (int i = 1; i < p.node_count(); ++i) total_prize += r.reachable[i] ? p.prize[i] : 0.0;
   out.upper_bound = total_prize;
+  if (out.best_prize >= total_prize - kPrizeEpsilon) {
+    out.proven_optimal = true;
+    out.upper_bound = out.best_prize;
+    return out;
+  }
+  // Direction 0 is the original problem, 1 the reversed one; each pass
+  // bounds its completions with the fronts of the last pass in the other
+  // direction (every front is a relaxation of the elementary problem, so
+  // one from a smaller critical set stays valid).
+  const PlanningProblem reversed = reversed_problem(p);
+  const Reachability reversed_reach = analyse_reachability(reversed);
+  const std::array<const PlanningProblem*, 2> problems{&p, &reversed};
+  const std::array<const Reachability*, 2> reaches{&r, &reversed_reach};
+  std::array<Fronts, 2> fronts;
+  std::array<bool, 2> have_fronts{false, false};
   NodeSet critical;
+  std::size_t labels_used = 0;
+  std::size_t work_done = 0;
+  int direction = 0;
   for (int pass = 0; pass < params.max_passes; ++pass) {
-    LabelingPass labeling(p, r, critical, out.best_prize, params.max_labels_per_pass);
-    const PassResult result = labeling.run();
+    if (labels_used >= params.max_total_labels || work_done >= params.max_work) break;
+    const std::size_t budget =
+        std::min(params.max_labels_per_pass, params.max_total_labels - labels_used);
+    const int other = 1 - direction;
+    const bool bidirectional = params.bidirectional && have_fronts[other];
+    LabelingPass labeling(*problems[direction], *reaches[direction], critical, out.best_prize,
+                          budget, params.max_work - work_done,
+                          bidirectional ? &fronts[other] : nullptr);
+    PassResult result = labeling.run();
+    labels_used += result.labels;
+    work_done += result.work;
     out.passes = pass + 1;
+    out.labels = labels_used;
+    out.work = work_done;
     if (!result.complete) break;
     out.upper_bound = std::min(out.upper_bound, std::max(out.best_prize, result.best_prize));
-    std::vector<int> count(p.node_count(), 0);
-    bool elementary = true;
-    for (int v : result.best_path) elementary = (++count[v] == 1) && elementary;
     if (result.best_prize <= out.best_prize + kPrizeEpsilon) {
       // Nothing beats the incumbent: it is optimal.
       out.proven_optimal = true;
       out.upper_bound = out.best_prize;
       break;
     }
+    std::vector<int> count(p.node_count(), 0);
+    bool elementary = true;
+    for (int v : result.best_path) elementary = (++count[v] == 1) && elementary;
     if (elementary) {
-      const TourEvaluation eval = evaluate_tour(p, result.best_path);
+      std::vector<int> tour = result.best_path;
+      if (direction == 1) std::reverse(tour.begin(), tour.end());
+      const TourEvaluation eval = evaluate_tour(p, tour);
       if (eval.feasible) {
-        out.best_tour = result.best_path;
+        out.best_tour = tour;
         out.best_prize = eval.prize;
         out.proven_optimal = true;
         out.upper_bound = eval.prize;
         break;
       }
+      // Round-off between the two schedules; no node to add, so stop.
+      break;
+    }
+    std::vector<int> path = result.best_path;
+    if (direction == 1) std::reverse(path.begin(), path.end());
+    const std::vector<int> repaired = repaired_tour(p, path);
+    const TourEvaluation repaired_eval = evaluate_tour(p, repaired);
+    if (repaired_eval.feasible && repaired_eval.prize > out.best_prize + kPrizeEpsilon) {
+      out.best_tour = repaired;
+      out.best_prize = repaired_eval.prize;
     }
     for (int v = 1; v < p.node_count(); ++v) {
       if (count[v] > 1) critical.set(v);
     }
     out.critical_set_size = critical.count();
+    fronts[direction] = std::move(result.fronts);
+    have_fronts[direction] = true;
+    if (params.bidirectional) direction = other;
+  }
+  if (!out.proven_optimal && params.beam_width > 0) {
+    // Elementary labels (every node critical), at most beam_width per node,
+    // bounded by the last reversed fronts when there are any: a tour, not a
+    // bound.
+    NodeSet all;
+    for (int v = 1; v < p.node_count(); ++v) all.set(v);
+    LabelingPass beam(p, r, all, out.best_prize, params.max_labels_per_pass,
+                      std::numeric_limits<std::size_t>::max(),
+                      have_fronts[1] ? &fronts[1] : nullptr, params.beam_width);
+    const PassResult result = beam.run();
+    out.labels += result.labels;
+    out.work += result.work;
+    const TourEvaluation eval = evaluate_tour(p, result.best_path);
+    if (result.complete && eval.feasible && eval.prize > out.best_prize + kPrizeEpsilon) {
+      out.best_tour = result.best_path;
+      out.best_prize = eval.prize;
+    }
   }
   return out;
 }
