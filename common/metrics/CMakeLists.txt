@@ -2,6 +2,7 @@
 # and trajectory deviation, coverage raster, clearance, collisions, replan
 # statistics). No DDS, no simulator: it reads logs.
 add_library(swarm_metrics STATIC
+  src/central_timeline.cpp
   src/clearance.cpp
   src/coverage_raster.cpp
   src/deviation_series.cpp
@@ -13,5 +14,6 @@ add_library(swarm_metrics STATIC
   src/statistics.cpp
 )
 target_include_directories(swarm_metrics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_metrics PUBLIC swarm_truthlog swarm_common Eigen3::Eigen)
+target_link_libraries(swarm_metrics PUBLIC swarm_truthlog swarm_membership swarm_formation swarm_common
+                      Eigen3::Eigen)
 swarm_target_settings(swarm_metrics)

@@ -9,6 +9,7 @@
 #include <regex>
 
 #include "swarm/common/scenario.hpp"
+#include "swarm/metrics/central_timeline.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
 #include "swarm/truthlog/truth_log.hpp"
 
@@ -19,6 +20,9 @@ nlohmann::json to_json(const swarm::metrics::MissionMetrics& m) {
   out["collisions"] = m.collisions;
   out["route_start_s"] = m.route_start_s;
   out["route_end_s"] = m.route_end_s;
+  out["central_spans"] = nlohmann::json::array();
+  for (const auto& c : m.central_spans)
+    out["central_spans"].push_back({{"from_s", c.from_s}, {"central_id", c.central_id}});
   out["uavs"] = nlohmann::json::array();
   for (const auto& u : m.uavs) {
     out["uavs"].push_back({{"id", u.uav_id},
@@ -27,6 +31,7 @@ nlohmann::json to_json(const swarm::metrics::MissionMetrics& m) {
                            {"formation_dev_mean_m", u.formation_dev_mean_m},
                            {"formation_dev_mean_pct", u.formation_dev_mean_pct},
                            {"formation_dev_max_m", u.formation_dev_max_m},
+                           {"formation_samples", u.formation_samples},
                            {"traj_dev_mean_m", u.traj_dev_mean_m},
                            {"traj_dev_max_m", u.traj_dev_max_m},
                            {"plan_dev_mean_m", u.plan_dev_mean_m},
@@ -56,7 +61,16 @@ void print_tables(const swarm::metrics::MissionMetrics& m) {
   row("Mean (m)", [&](const auto& u) { return fmt(u.formation_dev_mean_m, 3); });
   row("Mean (%)", [&](const auto& u) { return fmt(u.formation_dev_mean_pct, 1); });
   row("Max (m)", [&](const auto& u) { return fmt(u.formation_dev_max_m, 3); });
-  std::printf("\nTrajectory deviation (paper Table II)\n");
+  row("Samples", [](const auto& u) { return std::to_string(u.formation_samples); });
+  std::printf("Against the central UAV of the moment:");
+  for (std::size_t i = 0; i < m.central_spans.size(); ++i) {
+    const double from = i == 0 ? m.route_start_s : m.central_spans[i].from_s;
+    const double to =
+        i + 1 < m.central_spans.size() ? m.central_spans[i + 1].from_s : m.route_end_s;
+    std::printf("%s UAV %u t=%.1f..%.1f s", i ? "," : "",
+                static_cast<unsigned>(m.central_spans[i].central_id), from, to);
+  }
+  std::printf("\n\nTrajectory deviation (paper Table II)\n");
   row("UAV", [](const auto& u) { return "UAV " + std::to_string(u.uav_id); });
   row("Mean (m)", [&](const auto& u) { return fmt(u.traj_dev_mean_m, 3); });
   row("Max (m)", [&](const auto& u) { return fmt(u.traj_dev_max_m, 3); });
@@ -101,7 +115,18 @@ int main(int argc, char** argv) {
       }
     }
     if (refs.empty()) throw std::runtime_error(run_dir + ": no reference-<id>.csv files");
-    const auto metrics = swarm::metrics::compute_metrics(truth, refs, scenario.swarm().central_id);
+    // The formation as the ground station reads it (mission.formation, the
+    // swarm's count): the central election depends on the slots.
+    swarm::formation::FormationSpec formation;
+    formation.uav_count = scenario.swarm().count;
+    if (auto f = scenario.section("mission").optional_child("formation")) formation.load(*f);
+    formation.validate();
+    std::vector<uint16_t> ids;
+    for (int id = 1; id <= scenario.swarm().count; ++id) ids.push_back(static_cast<uint16_t>(id));
+    const uint16_t first_central = static_cast<uint16_t>(scenario.swarm().central_id);
+    const auto central = swarm::metrics::central_timeline(
+        truth, swarm::metrics::formation_members(formation, ids, first_central), first_central);
+    const auto metrics = swarm::metrics::compute_metrics(truth, refs, central);
     if (json) {
       std::cout << to_json(metrics).dump(2) << std::endl;
     } else {

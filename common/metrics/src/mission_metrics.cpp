@@ -6,6 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "swarm/metrics/central_timeline.hpp"
 #include "swarm/metrics/deviation_series.hpp"
 
 namespace swarm::metrics {
@@ -60,7 +61,7 @@ std::vector<ReferenceSample> read_reference_log(const std::string& path) {
 
 MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
                                const std::map<uint16_t, std::vector<ReferenceSample>>& references,
-                               uint16_t central_id) {
+                               const CentralTimeline& central) {
   std::map<uint16_t, double> path_length;
   std::map<uint16_t, Eigen::Vector3d> last;
   for (const truthlog::StateRecord& s : truth.states) {
@@ -69,6 +70,7 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
     last[s.uav_id] = s.position;
   }
   MissionMetrics m;
+  m.central_spans = central.spans();
   for (const truthlog::EventRecord& e : truth.events) {
     if (e.kind.rfind("collision_", 0) == 0) ++m.collisions;
   }
@@ -81,13 +83,14 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
       any = true;
     }
   }
-  for (const auto& [id, series] : deviation_series(truth, references, central_id)) {
+  for (const auto& [id, series] : deviation_series(truth, references, central)) {
     UavMetrics u;
     u.uav_id = id;
-    u.central = id == central_id;
+    u.central = std::any_of(m.central_spans.begin(), m.central_spans.end(),
+                            [id](const CentralSpan& s) { return s.central_id == id; });
     u.path_length_m = path_length[id];
     u.desired_distance_m = series.desired_distance_m;
-    double form_sum = 0.0, traj_sum = 0.0, plan_sum = 0.0, cross_sum = 0.0;
+    double form_sum = 0.0, form_pct_sum = 0.0, traj_sum = 0.0, plan_sum = 0.0, cross_sum = 0.0;
     std::size_t form_n = 0;
     for (const DeviationSample& s : series.samples) {
       traj_sum += s.trajectory_m;
@@ -98,6 +101,7 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
       u.cross_track_max_m = std::max(u.cross_track_max_m, s.cross_track_m);
       if (!s.has_formation) continue;
       form_sum += s.formation_m;
+      if (s.desired_distance_m > 0) form_pct_sum += 100.0 * s.formation_m / s.desired_distance_m;
       u.formation_dev_max_m = std::max(u.formation_dev_max_m, s.formation_m);
       ++form_n;
     }
@@ -107,8 +111,8 @@ MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
     u.plan_dev_mean_m = traj_n ? plan_sum / static_cast<double>(traj_n) : 0.0;
     u.cross_track_mean_m = traj_n ? cross_sum / static_cast<double>(traj_n) : 0.0;
     u.formation_dev_mean_m = form_n ? form_sum / static_cast<double>(form_n) : 0.0;
-    u.formation_dev_mean_pct =
-        u.desired_distance_m > 0 ? 100.0 * u.formation_dev_mean_m / u.desired_distance_m : 0.0;
+    u.formation_samples = form_n;
+    u.formation_dev_mean_pct = form_n ? form_pct_sum / static_cast<double>(form_n) : 0.0;
     m.uavs.push_back(u);
   }
   return m;

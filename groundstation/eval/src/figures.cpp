@@ -294,7 +294,7 @@ void render_tour(const RunData& run, const FigureOptions& o, const std::string& 
 }
 
 void render_formation_plot(const RunData& run, const FigureOptions& o, const std::string& path) {
-  const auto series = metrics::deviation_series(run.truth, run.references, run.central_id);
+  const auto series = metrics::deviation_series(run.truth, run.references, central_timeline(run));
   cv::Mat img(o.plot_height_px, o.plot_width_px, CV_8UC3, kBackground);
   const int left = 70, right = 150, top = 40, bottom = 50;
   const int w = img.cols - left - right, h = img.rows - top - bottom;

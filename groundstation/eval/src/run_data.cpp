@@ -53,6 +53,13 @@ metrics::ObstacleSet obstacle_set(const world::WorldSpec& world) {
   return set;
 }
 
+metrics::CentralTimeline central_timeline(const RunData& run) {
+  std::vector<uint16_t> ids;
+  for (int id = 1; id <= run.swarm_size; ++id) ids.push_back(static_cast<uint16_t>(id));
+  return metrics::central_timeline(
+      run.truth, metrics::formation_members(run.formation, ids, run.central_id), run.central_id);
+}
+
 RunData load_run(const std::string& run_dir, const std::string& scenario_file) {
   RunData d;
   d.run_dir = run_dir;

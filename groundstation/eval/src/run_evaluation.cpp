@@ -75,7 +75,7 @@ RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
     r.warnings = run.warnings;
     r.world_file = run.world_file;
     const metrics::MissionMetrics deviation =
-        metrics::compute_metrics(run.truth, run.references, run.central_id);
+        metrics::compute_metrics(run.truth, run.references, central_timeline(run));
     const metrics::MissionEvents events = metrics::mission_events(run.truth);
     const metrics::ClearanceResult clearance =
         metrics::compute_clearance(run.truth, obstacle_set(run.world), run.uav_radius_m);

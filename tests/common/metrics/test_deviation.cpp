@@ -65,7 +65,7 @@ struct SyntheticRun {
 
 TEST(FormationDeviation, HandComputedMeanPercentAndMax) {
   const SyntheticRun run;
-  const MissionMetrics m = compute_metrics(run.truth, run.refs, 1);
+  const MissionMetrics m = compute_metrics(run.truth, run.refs, CentralTimeline(1));
   ASSERT_EQ(m.uavs.size(), 3u);
   const UavMetrics& u1 = m.uavs[0];
   const UavMetrics& u2 = m.uavs[1];
@@ -87,7 +87,7 @@ TEST(FormationDeviation, HandComputedMeanPercentAndMax) {
 
 TEST(TrajectoryDeviation, HandComputedMeanAndMax) {
   const SyntheticRun run;
-  const MissionMetrics m = compute_metrics(run.truth, run.refs, 1);
+  const MissionMetrics m = compute_metrics(run.truth, run.refs, CentralTimeline(1));
   EXPECT_DOUBLE_EQ(m.uavs[0].traj_dev_mean_m, 0.0);
   EXPECT_NEAR(m.uavs[1].traj_dev_mean_m, 0.25, 1e-9);
   EXPECT_NEAR(m.uavs[1].traj_dev_max_m, 0.5, 1e-9);
@@ -106,7 +106,7 @@ TEST(TrajectoryDeviation, FormationDeviationIsNotTrajectoryDeviation) {
     if (s.uav_id != 3) s.position += Eigen::Vector3d(1.0, 0.0, 0.0);
     if (s.uav_id == 2) s.position.y() = 2.0;  // on its slot relative to the centre
   }
-  const MissionMetrics m = compute_metrics(run.truth, run.refs, 1);
+  const MissionMetrics m = compute_metrics(run.truth, run.refs, CentralTimeline(1));
   EXPECT_NEAR(m.uavs[1].formation_dev_max_m, 0.0, 1e-9);
   EXPECT_NEAR(m.uavs[1].traj_dev_mean_m, 1.0, 1e-9);
   EXPECT_NEAR(m.uavs[0].traj_dev_mean_m, 1.0, 1e-9);
@@ -114,7 +114,7 @@ TEST(TrajectoryDeviation, FormationDeviationIsNotTrajectoryDeviation) {
 
 TEST(TrajectoryDeviation, PathLengthIsTheSumOfSteps) {
   const SyntheticRun run;
-  const MissionMetrics m = compute_metrics(run.truth, run.refs, 1);
+  const MissionMetrics m = compute_metrics(run.truth, run.refs, CentralTimeline(1));
   // UAV 1: 99 steps of 0.005 m along x.
   EXPECT_NEAR(m.uavs[0].path_length_m, 99 * 0.005, 1e-9);
   // UAV 2: the same plus one 0.5 m step back to its slot at tick 50.
@@ -127,7 +127,7 @@ TEST(DeviationSeries, MatchesTheMeansAndSkipsMissingTruth) {
   std::erase_if(run.truth.states, [](const truthlog::StateRecord& s) {
     return s.uav_id == 2 && std::abs(s.time - 10 * kTick_s) < 1e-9;
   });
-  const auto series = deviation_series(run.truth, run.refs, 1);
+  const auto series = deviation_series(run.truth, run.refs, CentralTimeline(1));
   const auto& s2 = series.at(2).samples;
   ASSERT_EQ(s2.size(), static_cast<std::size_t>(kTicks - 1));
   double sum = 0.0;
@@ -159,7 +159,7 @@ TEST(TrajectoryDeviation, ExecutedPlanAndCrossTrackReadings) {
     r.reference = global(t) + Eigen::Vector3d(0, 0.4, 0);
     refs[1].push_back(r);
   }
-  const MissionMetrics m = compute_metrics(truth, refs, 1);
+  const MissionMetrics m = compute_metrics(truth, refs, CentralTimeline(1));
   ASSERT_EQ(m.uavs.size(), 1u);
   const UavMetrics& u = m.uavs[0];
   EXPECT_NEAR(u.plan_dev_mean_m, 0.4, 1e-9);

@@ -2,8 +2,10 @@
 //
 // - formation deviation of UAV i (paper Eq. 7, Table I):
 //     e_i(t) = | ||p_i(t) - p_c(t)|| - d0_i |   over the route,
-//   c the central UAV, d0_i the desired distance, i.e. the distance between
-//   the two UAVs' global references (a rotated slot offset keeps its length);
+//   c the central UAV of the moment (after a re-election, the new one:
+//   central_timeline.hpp), d0_i the desired distance, i.e. the distance
+//   between the two UAVs' global references (a rotated slot offset keeps its
+//   length);
 // - trajectory deviation of UAV i (paper Eq. 8, Table II):
 //     ||p_ref,i(t) - p_i(t)||   against the initial global reference
 //   (the headline), and beside it the paper's own reading (the executed
@@ -25,6 +27,9 @@
 
 namespace swarm::metrics {
 
+class CentralTimeline;
+struct CentralSpan;
+
 // One row of an agent's reference log.
 struct ReferenceSample {
   double time = 0.0;
@@ -41,10 +46,13 @@ std::vector<ReferenceSample> read_reference_log(const std::string& path);
 
 struct UavMetrics {
   uint16_t uav_id = 0;
-  bool central = false;
-  double desired_distance_m = 0.0;  // d0_i
+  bool central = false;             // central during at least one span
+  double desired_distance_m = 0.0;  // d0_i against the mission's first central
   double formation_dev_mean_m = 0.0;
-  double formation_dev_mean_pct = 0.0;  // of d0_i (0 for the central UAV)
+  // Mean of e_i / d0_i in per cent, d0_i against the central of each
+  // sample (0 without formation samples).
+  double formation_dev_mean_pct = 0.0;
+  std::size_t formation_samples = 0;  // samples against a central other than UAV i
   double formation_dev_max_m = 0.0;
   double traj_dev_mean_m = 0.0;
   double traj_dev_max_m = 0.0;
@@ -58,15 +66,19 @@ struct UavMetrics {
 
 struct MissionMetrics {
   std::vector<UavMetrics> uavs;  // ascending id
+  // Which central each span of Table I used (ascending; the first span also
+  // covers the time before it).
+  std::vector<CentralSpan> central_spans;
   int collisions = 0;
   double route_start_s = 0.0;
   double route_end_s = 0.0;
 };
 
 // `references` maps uav id -> its reference log. Formation deviation is
-// taken at times when both UAV i and the central UAV are on the route.
+// taken at times when both UAV i and the central UAV of that moment are on
+// the route.
 MissionMetrics compute_metrics(const truthlog::TruthLog& truth,
                                const std::map<uint16_t, std::vector<ReferenceSample>>& references,
-                               uint16_t central_id);
+                               const CentralTimeline& central);
 
 }  // namespace swarm::metrics

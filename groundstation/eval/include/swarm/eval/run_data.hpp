@@ -12,6 +12,7 @@
 #include "swarm/common/process_usage.hpp"
 #include "swarm/eval/mission_report.hpp"
 #include "swarm/formation/formation_shape.hpp"
+#include "swarm/metrics/central_timeline.hpp"
 #include "swarm/metrics/clearance.hpp"
 #include "swarm/metrics/mission_metrics.hpp"
 #include "swarm/metrics/replan_log.hpp"
@@ -63,5 +64,9 @@ RunData load_run(const std::string& run_dir, const std::string& scenario_file);
 
 // Cylinders and boxes of a world as the metrics' obstacle set.
 metrics::ObstacleSet obstacle_set(const world::WorldSpec& world);
+
+// The central UAV of each moment of the run (the mission's ids 1..swarm_size
+// in its formation; metrics::central_timeline).
+metrics::CentralTimeline central_timeline(const RunData& run);
 
 }  // namespace swarm::eval
