@@ -5,6 +5,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "swarm/bspline/segment_basis.hpp"
+#include "swarm/dds/convert.hpp"
+
 namespace swarm::dds {
 namespace {
 
@@ -66,10 +69,14 @@ class Check {
     }
     return *this;
   }
+  // Takes the field by reference and reads its bytes: a sender may put any
+  // integer there, and loading one outside the enumeration as the enum type
+  // is undefined behaviour (UBSan's -fsanitize=enum reports it).
   template <class E>
-  Check& enumeration(const char* field, E v, E last) {
-    return that(static_cast<int>(v) >= 0 && static_cast<int>(v) <= static_cast<int>(last), field,
-                "is not a known enumerator (" + std::to_string(static_cast<int>(v)) + ")");
+  Check& enumeration(const char* field, const E& v, E last) {
+    const long long raw = enumerator_value(v);
+    return that(raw >= 0 && raw <= static_cast<long long>(last), field,
+                "is not a known enumerator (" + std::to_string(raw) + ")");
   }
 
   std::optional<std::string> result() const {
@@ -109,7 +116,11 @@ std::optional<std::string> validate_sample(const swarm_msgs_Trajectory& s, const
   Check c(l);
   c.uav_id("uav_id", s.uav_id).time("start_time", s.start_time);
   c.range("knot_interval", s.knot_interval, 1e-3, 10.0);
-  c.that(s.degree >= 1 && s.degree <= 7, "degree", "must be in [1, 7]");
+  // The receivers' spline (bspline::from_message) takes these degrees; a
+  // wider bound here let through samples every receiver then dropped.
+  c.that(s.degree >= bspline::kMinDegree && s.degree <= bspline::kMaxDegree, "degree",
+         "must be in [" + std::to_string(bspline::kMinDegree) + ", " +
+             std::to_string(bspline::kMaxDegree) + "]");
   c.that(s.control_points._length <= swarm_msgs_MAX_CONTROL_POINTS, "control_points",
          "exceeds the bound");
   c.that(s.control_points._length > s.degree, "control_points", "must outnumber the degree");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <vector>
 
@@ -97,6 +98,34 @@ TEST(SampleValidation, TrajectoryShape) {
   t.control_points._length = 6;
   cps[4].x = kNaN;
   expect_rejected(validate_sample(t, five_uavs()), "control_points");
+}
+
+// Found by tests/fuzz (dds_convert): degrees 6 and 7 passed validation but
+// no receiver can build such a spline (bspline::from_message takes 1..5).
+TEST(SampleValidation, TrajectoryDegreeIsOneTheReceiversCanBuild) {
+  std::vector<swarm_msgs_Vec3> cps(8, swarm_msgs_Vec3{0, 0, 1});
+  swarm_msgs_Trajectory t{};
+  t.uav_id = 1;
+  t.knot_interval = 0.2;
+  t.control_points = {8, 8, cps.data(), false};
+  for (uint8_t degree : {1, 5}) {
+    t.degree = degree;
+    EXPECT_FALSE(validate_sample(t, five_uavs()).has_value()) << int(degree);
+  }
+  for (uint8_t degree : {0, 6, 7}) {
+    t.degree = degree;
+    expect_rejected(validate_sample(t, five_uavs()), "degree");
+  }
+}
+
+// Found by tests/fuzz (dds_validate, under UBSan): an enum field holding an
+// integer outside its enumeration is rejected without reading it as the
+// enum type (the bytes are what a sender put on the wire).
+TEST(SampleValidation, EnumFieldWithAnyIntegerIsRejected) {
+  swarm_msgs_Command c{1, swarm_msgs_CMD_LAND, 0.0, 0.0, 1};
+  const int32_t garbage = -62;
+  std::memcpy(&c.kind, &garbage, sizeof garbage);
+  expect_rejected(validate_sample(c, five_uavs()), "kind");
 }
 
 TEST(SampleValidation, MissionConsistency) {

@@ -1,5 +1,7 @@
 #include "swarm/dds/convert/command.hpp"
 
+#include "swarm/dds/convert.hpp"
+
 namespace swarm::dds {
 
 static_assert(static_cast<int>(MissionCommand::kExecute) == swarm_msgs_CMD_EXECUTE);
@@ -12,7 +14,9 @@ swarm_msgs_CommandKind to_msg(MissionCommand command) {
 }
 
 std::optional<MissionCommand> from_msg(swarm_msgs_CommandKind kind) {
-  switch (kind) {
+  switch (enumerator_value(kind)) {  // any integer a sender put there
+    default:
+      break;
     case swarm_msgs_CMD_EXECUTE:
       return MissionCommand::kExecute;
     case swarm_msgs_CMD_ABORT:

@@ -1,5 +1,7 @@
 #include "swarm/dds/convert/heartbeat.hpp"
 
+#include "swarm/dds/convert.hpp"
+
 namespace swarm::dds {
 
 static_assert(static_cast<int>(MissionState::kBoot) == swarm_msgs_AGENT_BOOT);
@@ -19,7 +21,7 @@ swarm_msgs_AgentState to_msg(MissionState state) {
 }
 
 MissionState from_msg(swarm_msgs_AgentState state) {
-  return static_cast<MissionState>(static_cast<int>(state));
+  return static_cast<MissionState>(enumerator_value(state));
 }
 
 swarm_msgs_Heartbeat to_msg(const Heartbeat& heartbeat) {

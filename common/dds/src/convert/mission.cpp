@@ -45,7 +45,7 @@ MissionPlan from_msg(const swarm_msgs_Mission& m) {
     p.waypoints.push_back({w.poi_id, from_msg(w.position), w.planned_arrival, w.window_open,
                            w.window_close, w.service_time});
   }
-  p.shape = static_cast<int>(m.formation.shape);
+  p.shape = static_cast<int>(enumerator_value(m.formation.shape));
   p.scale = m.formation.scale;
   for (uint32_t i = 0; i < m.formation.slots._length; ++i) {
     const swarm_msgs_FormationSlot& s = m.formation.slots._buffer[i];
