@@ -16,6 +16,18 @@ include(SwarmTarget)
 include(GoogleTest)
 enable_testing()
 
+# The libFuzzer build of tests/fuzz only (clang; tests/fuzz/run_fuzz.sh).
+option(SWARM_FUZZ_BUILD "Build only the libFuzzer targets of tests/fuzz (clang)" OFF)
+if(SWARM_FUZZ_BUILD)
+  set(_swarm_fuzz_flags -fsanitize=fuzzer-no-link,address,undefined
+                        -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_compile_options(${_swarm_fuzz_flags})
+  add_link_options(-fsanitize=address,undefined)
+  add_subdirectory(idl)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 add_subdirectory(idl)
 add_subdirectory(common)
 add_subdirectory(simworld)

@@ -17,6 +17,8 @@ packages=(
   libspdlog-dev libfmt-dev libyaml-cpp-dev libcli11-dev libsqlite3-dev nlohmann-json3-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
+  # the fuzz targets (tests/fuzz): clang with libFuzzer and the sanitizer runtimes
+  clang libclang-rt-14-dev
   # process tooling used by the launcher and the integration tests; the
   # multi-host tests (tests/net) need iptables, DDS Security needs openssl
   procps iproute2 python3 iptables openssl

@@ -1,0 +1,42 @@
+# The paper's experiment (DESIGN.md "reference scenario"): 5 UAVs in a square
+# formation with a 4 m edge and the central UAV 1 in the middle, UAV radius
+# 0.3 m, 110 cylinders of radius 0.5-0.8 m in a 60 m x 25 m area, POIs with
+# prizes and windows planned as a PC-TSP-TW, a path of about 160 m.
+name: paper
+description: 5-UAV square formation through the 110-cylinder forest, TSP-planned POI tour
+world: ../worlds/paper_forest.yaml
+vehicle: ../vehicles/hummingbird.yaml
+
+swarm:
+  count: 5
+  central_id: 1
+  spawn_radius_m: 2.83
+
+simworld:
+  mode: lockstep
+  max_duration_s: 600.0
+  progress_period_s: 10.0
+  lockstep:                  # failure rule: docs/resilience.md
+    answer_timeout_s: 0.5    # s wall silent, with DDS liveliness lost -> failed
+    stall_timeout_s: 20.0    # s wall silent, though alive for DDS (hung) -> failed
+    keepalive_period_s: 0.1  # s wall: the waiting tick is republished this often
+    startup_timeout_s: 120.0
+
+agent:
+  heartbeat_period_s: 0.2
+  input_timeout_s: 2.0
+
+groundstation:
+  ready_timeout_s: 120.0
+  execute_margin_s: 1.0
+  progress_period_s: 5.0
+
+mission:
+  mission_id: 1
+  cruise_speed_mps: 2.0
+  flight_time_budget_s: 900.0
+  takeoff_duration_s: 8.0
+  cruise_altitude_m: 2.5
+  formation: {shape: polygon, edge_length_m: 4.0}
+  poi_file: ../pois/paper_pois.csv
+  planner: {time_limit_s: 30.0}

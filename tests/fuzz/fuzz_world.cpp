@@ -1,0 +1,11 @@
+// World YAML (common/world, WorldSpec::load_file).
+#include "fuzz_support.hpp"
+#include "swarm/world/world_spec.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, std::size_t size) {
+  const swarm::fuzz::TempDir dir;
+  const std::string path = dir.write("world.yaml", data, size);
+  swarm::fuzz::expect_loads_or_names_the_file(
+      [&] { (void)swarm::world::WorldSpec::load_file(path); }, {path});
+  return 0;
+}
