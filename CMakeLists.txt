@@ -11,6 +11,8 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+# -DSWARM_SANITIZE=address,undefined or =thread instruments every target.
+include(Sanitize)
 include(Dependencies)
 include(SwarmTarget)
 include(GoogleTest)
