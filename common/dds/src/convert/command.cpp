@@ -13,7 +13,7 @@ swarm_msgs_CommandKind to_msg(MissionCommand command) {
   return static_cast<swarm_msgs_CommandKind>(static_cast<int>(command));
 }
 
-std::optional<MissionCommand> from_msg(swarm_msgs_CommandKind kind) {
+std::optional<MissionCommand> from_msg(const swarm_msgs_CommandKind& kind) {
   switch (enumerator_value(kind)) {  // any integer a sender put there
     default:
       break;
@@ -51,7 +51,7 @@ std::optional<CommandSample> from_msg(const swarm_msgs_Command& msg) {
   return c;
 }
 
-const char* command_name(swarm_msgs_CommandKind kind) {
+const char* command_name(const swarm_msgs_CommandKind& kind) {
   const std::optional<MissionCommand> command = from_msg(kind);
   return command ? to_string(*command) : "UNKNOWN";
 }

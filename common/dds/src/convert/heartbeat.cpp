@@ -20,7 +20,7 @@ swarm_msgs_AgentState to_msg(MissionState state) {
   return static_cast<swarm_msgs_AgentState>(static_cast<int>(state));
 }
 
-MissionState from_msg(swarm_msgs_AgentState state) {
+MissionState from_msg(const swarm_msgs_AgentState& state) {
   return static_cast<MissionState>(enumerator_value(state));
 }
 

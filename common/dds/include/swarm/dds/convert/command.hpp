@@ -12,8 +12,10 @@ namespace swarm::dds {
 
 // MissionCommand follows the IDL's CommandKind (checked at compile time).
 swarm_msgs_CommandKind to_msg(MissionCommand command);
-// nullopt for a value outside the enum, which no command may carry.
-std::optional<MissionCommand> from_msg(swarm_msgs_CommandKind kind);
+// nullopt for a value outside the enum, which no command may carry. By
+// reference: a received field may hold any integer, and passing it by value
+// would load it as the enum type (undefined outside the enumeration).
+std::optional<MissionCommand> from_msg(const swarm_msgs_CommandKind& kind);
 
 swarm_msgs_Command to_msg(const CommandSample& command);
 // nullopt when the kind is outside the enum.
@@ -21,6 +23,6 @@ std::optional<CommandSample> from_msg(const swarm_msgs_Command& msg);
 
 // "EXECUTE", "ABORT", "RETURN_HOME", "LAND"; "UNKNOWN" for a value outside
 // the enum.
-const char* command_name(swarm_msgs_CommandKind kind);
+const char* command_name(const swarm_msgs_CommandKind& kind);
 
 }  // namespace swarm::dds
