@@ -1,5 +1,7 @@
 #include "swarm/dds/convert/command.hpp"
 
+#include "swarm/dds/convert.hpp"
+
 namespace swarm::dds {
 
 static_assert(static_cast<int>(MissionCommand::kExecute) == swarm_msgs_CMD_EXECUTE);
@@ -11,8 +13,10 @@ swarm_msgs_CommandKind to_msg(MissionCommand command) {
   return static_cast<swarm_msgs_CommandKind>(static_cast<int>(command));
 }
 
-std::optional<MissionCommand> from_msg(swarm_msgs_CommandKind kind) {
-  switch (kind) {
+std::optional<MissionCommand> from_msg(const swarm_msgs_CommandKind& kind) {
+  switch (enumerator_value(kind)) {  // any integer a sender put there
+    default:
+      break;
     case swarm_msgs_CMD_EXECUTE:
       return MissionCommand::kExecute;
     case swarm_msgs_CMD_ABORT:
@@ -47,7 +51,7 @@ std::optional<CommandSample> from_msg(const swarm_msgs_Command& msg) {
   return c;
 }
 
-const char* command_name(swarm_msgs_CommandKind kind) {
+const char* command_name(const swarm_msgs_CommandKind& kind) {
   const std::optional<MissionCommand> command = from_msg(kind);
   return command ? to_string(*command) : "UNKNOWN";
 }
