@@ -8,6 +8,7 @@ add_library(groundstation_core STATIC
   src/dssr_bound.cpp
   src/fleet.cpp
   src/fleet_database.cpp
+  src/fleet_mission.cpp
   src/heuristic.cpp
   src/hierarchical_planner.cpp
   src/milp_solver.cpp

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "swarm/common/config.hpp"
+#include "swarm/groundstation/fleet.hpp"
 #include "swarm/groundstation/poi_io.hpp"
 #include "text_file.hpp"
 
@@ -13,6 +14,8 @@ namespace {
 constexpr const char* kHeaderFields[] = {"id",          "name",         "x",      "y", "z", "prize",
                                          "window_open", "window_close", "service"};
 constexpr std::size_t kPoiFieldCount = std::size(kHeaderFields);
+// The optional column after the required ones: the POI's sensors.
+constexpr const char* kSensorsField = "sensors";
 constexpr std::uint32_t kMaxPoiId = std::numeric_limits<std::uint32_t>::max();
 
 std::vector<std::string> split_commas(const std::string& line) {
@@ -67,6 +70,7 @@ MissionInput parse_poi_csv(const std::string& text, const std::string& origin) {
   mission.source = origin;
   bool have_home = false;
   bool have_header = false;
+  bool have_sensors = false;
   std::size_t home_line = 0;
   std::map<std::uint32_t, std::size_t> id_lines;
   std::vector<std::size_t> poi_lines;
@@ -100,7 +104,10 @@ MissionInput parse_poi_csv(const std::string& text, const std::string& origin) {
         }
         mission.area = area;
       } else if (f[0] == "id") {
-        if (f.size() != kPoiFieldCount) csv.expect_count(line, "header", f, kPoiFieldCount);
+        have_sensors = f.size() == kPoiFieldCount + 1 && f.back() == kSensorsField;
+        if (f.size() != kPoiFieldCount && !have_sensors) {
+          csv.expect_count(line, "header", f, kPoiFieldCount);
+        }
         for (std::size_t c = 0; c < kPoiFieldCount; ++c) {
           if (f[c] != kHeaderFields[c]) {
             csv.fail(line, f[c],
@@ -114,7 +121,7 @@ MissionInput parse_poi_csv(const std::string& text, const std::string& origin) {
       }
       continue;
     }
-    csv.expect_count(line, "POI", f, kPoiFieldCount);
+    csv.expect_count(line, "POI", f, kPoiFieldCount + (have_sensors ? 1 : 0));
     Poi poi;
     const double id = csv.number(line, "id", f[0]);
     if (id < 1 || id > kMaxPoiId || id != std::floor(id)) {
@@ -132,6 +139,10 @@ MissionInput parse_poi_csv(const std::string& text, const std::string& origin) {
     poi.window_open_s = csv.number(line, "window_open", f[6]);
     poi.window_close_s = csv.number(line, "window_close", f[7]);
     poi.service_s = csv.number(line, "service", f[8]);
+    if (have_sensors) {
+      poi.sensors =
+          parse_sensor_list(f[9], origin + ":" + std::to_string(line) + ": field 'sensors'");
+    }
     if (poi.prize < 0) csv.fail(line, "prize", "must be non-negative, got " + f[5]);
     if (poi.service_s < 0) csv.fail(line, "service", "must be non-negative, got " + f[8]);
     if (poi.window_close_s < poi.window_open_s) {

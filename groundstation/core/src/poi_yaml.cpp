@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "swarm/common/config.hpp"
+#include "swarm/groundstation/fleet.hpp"
 #include "swarm/groundstation/poi_io.hpp"
 
 namespace swarm::groundstation {
@@ -48,6 +49,9 @@ MissionInput mission_from(const ConfigNode& root) {
     n.require("window_open_s", poi.window_open_s);
     n.require("window_close_s", poi.window_close_s);
     n.read("service_s", poi.service_s);
+    std::string sensors;
+    n.read("sensors", sensors);
+    poi.sensors = parse_sensor_list(sensors, n.where("sensors"));
     n.reject_unknown_keys();
     if (poi.prize < 0) n.fail("prize", "must be non-negative");
     if (poi.service_s < 0) n.fail("service_s", "must be non-negative");

@@ -21,3 +21,7 @@ swarm_add_test(NAME test_gs_mission_tracker
   SOURCES test_mission_tracker.cpp
   LIBS groundstation_core
   LABELS unit)
+swarm_add_test(NAME test_gs_fleet_mission
+  SOURCES test_fleet_mission.cpp
+  LIBS groundstation_core SQLite::SQLite3
+  LABELS unit)

@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,10 @@ struct Poi {
   double window_open_s = 0.0;         // earliest start of service [s]
   double window_close_s = 0.0;        // latest start of service [s]
   double service_s = 0.0;             // hover time at the POI [s]
+  // Sensors the information at this POI needs (lower-case names as in the
+  // fleet database, e.g. thermal, gas); empty: the navigation camera does.
+  // A POI is planned only when the selected swarm carries all of them.
+  std::set<std::string> sensors;
 };
 
 // Axis-aligned mission area; every POI and home must lie inside.

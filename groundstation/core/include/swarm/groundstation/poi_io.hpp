@@ -8,8 +8,10 @@
 //   home,X,Y,Z                                 (required) [m]
 //   start_time,T                               (default 0) [s]
 //   area,XMIN,YMIN,ZMIN,XMAX,YMAX,ZMAX         (optional) [m]
-//   id,name,x,y,z,prize,window_open,window_close,service
+//   id,name,x,y,z,prize,window_open,window_close,service[,sensors]
 //   1,bridge,10,5,3,10,0,120,5
+//   2,plant,20,5,3,8,0,200,5,thermal;gas
+// The optional last column lists the sensors the POI needs, ';'-separated.
 //
 // YAML:
 //   home: [0, 0, 2]                # required [m]
@@ -17,7 +19,8 @@
 //   area: {min: [x, y, z], max: [x, y, z]}   # optional [m]
 //   pois:
 //     - {id: 1, name: bridge, position: [10, 5, 3], prize: 10,
-//        window_open_s: 0, window_close_s: 120, service_s: 5}
+//        window_open_s: 0, window_close_s: 120, service_s: 5,
+//        sensors: "thermal;gas"}      # optional, ';'-separated
 #pragma once
 
 #include <string>
