@@ -24,6 +24,10 @@ const char* to_string(MissionState s) {
       return "FAILSAFE";
     case MissionState::kAborted:
       return "ABORTED";
+    case MissionState::kStandby:
+      return "STANDBY";
+    case MissionState::kRejected:
+      return "REJECTED";
   }
   return "UNKNOWN";
 }

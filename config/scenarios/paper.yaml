@@ -1,7 +1,9 @@
 # The paper's experiment (DESIGN.md "reference scenario"): 5 UAVs in a square
 # formation with a 4 m edge and the central UAV 1 in the middle, UAV radius
 # 0.3 m, 110 cylinders of radius 0.5-0.8 m in a 60 m x 25 m area, POIs with
-# prizes and windows planned as a PC-TSP-TW, a path of about 160 m.
+# prizes and windows planned as a PC-TSP-TW, a path of about 160 m. The swarm
+# is selected from a 5-UAV fleet (config/fleet/paper_fleet.csv), which gives
+# the 2 m/s cruise speed and the 900 s flight-time budget.
 name: paper
 description: 5-UAV square formation through the 110-cylinder forest, TSP-planned POI tour
 world: ../worlds/paper_forest.yaml
@@ -33,8 +35,11 @@ groundstation:
 
 mission:
   mission_id: 1
-  cruise_speed_mps: 2.0
-  flight_time_budget_s: 900.0
+  fleet:                        # the swarm and its envelope (groundstation/core fleet_mission.hpp)
+    file: ../fleet/paper_fleet.csv
+    formation_size: 5
+    cruise_speed_fraction: 0.5  # of the weakest max speed (4 m/s): 2 m/s
+    reserve_fraction: 0.25      # of the weakest endurance (1200 s) kept: 900 s budget
   takeoff_duration_s: 8.0
   cruise_altitude_m: 2.5
   formation: {shape: polygon, edge_length_m: 4.0}

@@ -13,6 +13,7 @@
 #include "swarm/dds/convert/mission.hpp"
 #include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/groundstation/fleet_database.hpp"
 
 namespace swarm::groundstation {
 namespace {
@@ -77,7 +78,11 @@ MissionPlan mission_plan(const MissionConfig& mission, const Scenario& scenario,
       t + (home + Eigen::Vector3d(0, 0, mission.cruise_altitude_m) - prev).norm() /
               mission.cruise_speed_mps;
 
-  const uint16_t central = scenario.swarm().central_id;
+  const uint16_t central =
+      mission.selection ? mission.selection->swarm.central_uav_id : scenario.swarm().central_id;
+  for (uint16_t id : scenario.swarm().ids()) {
+    if (std::find(ids.begin(), ids.end(), id) == ids.end()) plan.standby_ids.push_back(id);
+  }
   const std::map<uint16_t, Eigen::Vector3d> slots = formation::assign_formation_slots(
       ids, central, formation::formation_offsets(mission.formation));
   plan.slots.push_back({central, slots.at(central)});
@@ -98,6 +103,13 @@ MissionPlan mission_plan(const MissionConfig& mission, const Scenario& scenario,
 
 }  // namespace
 
+std::vector<uint16_t> mission_members(const MissionConfig& mission, const Scenario& scenario) {
+  if (!mission.selection) return scenario.swarm().ids();
+  std::vector<uint16_t> ids = mission.selection->swarm.member_ids;
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 const char* to_string(MissionOutcome o) {
   switch (o) {
     case MissionOutcome::kCompleted:
@@ -108,6 +120,8 @@ const char* to_string(MissionOutcome o) {
       return "interrupted";
     case MissionOutcome::kNotStarted:
       return "not started";
+    case MissionOutcome::kRejected:
+      return "rejected";
   }
   return "unknown";
 }
@@ -118,7 +132,7 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       mission_(std::move(mission)),
       params_(params),
       shutdown_(shutdown),
-      ids_(scenario.swarm().ids()),
+      ids_(mission_members(mission_, scenario)),
       participant_(domain_id),
       mission_topic_(participant_),
       command_topic_(participant_),
@@ -140,6 +154,7 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       tracker_(plan_, MissionTrackerParams{params_.arrival_radius_m, params_.membership}),
       wall_origin_(std::chrono::steady_clock::now()) {
   for (uint16_t id : ids_) agents_[id] = AgentStatus{};
+  for (uint16_t id : plan_.standby_ids) standby_[id] = AgentStatus{};
   waitset_.attach(heartbeat_reader_);
   waitset_.attach(clock_reader_);
   waitset_.attach(events_reader_);
@@ -156,7 +171,24 @@ void DispatchNode::take_inputs() {
   const double wall = wall_now();
   heartbeat_reader_.take([&](const swarm_msgs_Heartbeat& msg, const dds_sample_info_t&) {
     const Heartbeat hb = dds::from_msg(msg);
+    if (auto it = standby_.find(hb.uav_id); it != standby_.end()) {
+      if (it->second.state != hb.state) {
+        spdlog::info("groundstation: agent {} (not selected) is {}", hb.uav_id,
+                     to_string(hb.state));
+      }
+      it->second.state = hb.state;
+      it->second.mission_id = hb.mission_id;
+      return;
+    }
+    if (!agents_.count(hb.uav_id)) return;  // not an agent of this scenario
     AgentStatus& a = agents_[hb.uav_id];
+    note_airborne(a, hb);
+    if (hb.state == MissionState::kRejected && hb.mission_id == mission_.mission_id &&
+        a.state != MissionState::kRejected) {
+      spdlog::error("groundstation: agent {} rejected mission {}: {}", hb.uav_id, hb.mission_id,
+                    hb.detail);
+      rejections_.push_back("agent " + std::to_string(hb.uav_id) + ": " + hb.detail);
+    }
     if (a.state != hb.state) {
       spdlog::info("groundstation: agent {} is {}", hb.uav_id, to_string(hb.state));
     }
@@ -220,6 +252,37 @@ void DispatchNode::take_inputs() {
     }
   });
   log_membership(tracker_.update(wall));
+}
+
+void DispatchNode::note_airborne(AgentStatus& a, const Heartbeat& hb) const {
+  const bool flying = hb.state == MissionState::kTakeoff || hb.state == MissionState::kExecuting ||
+                      hb.state == MissionState::kReturnHome || hb.state == MissionState::kLanding ||
+                      hb.state == MissionState::kFailsafe || hb.state == MissionState::kAborted;
+  if (flying && a.takeoff_stamp < 0) a.takeoff_stamp = hb.stamp;
+  if (a.takeoff_stamp >= 0) a.last_stamp = std::max(a.last_stamp, hb.stamp);
+}
+
+void DispatchNode::record_sorties(MissionOutcome outcome) const {
+  if (!mission_.fleet || !mission_.fleet->is_database()) return;
+  std::vector<Sortie> sorties;
+  for (const auto& [id, a] : agents_) {
+    Sortie o;
+    o.uav_id = id;
+    o.mission_id = mission_.mission_id;
+    o.flown_s = a.takeoff_stamp >= 0 ? std::max(0.0, a.last_stamp - a.takeoff_stamp) : 0.0;
+    o.outcome = tracker_.is_lost(id)                     ? std::string("lost")
+                : a.state == MissionState::kLanded       ? std::string("landed")
+                : outcome == MissionOutcome::kNotStarted ? std::string("not started")
+                                                         : std::string(to_string(a.state));
+    sorties.push_back(o);
+  }
+  try {
+    FleetDatabase(mission_.fleet->source).record_sorties(sorties);
+    spdlog::info("groundstation: {} sorties recorded in {}", sorties.size(),
+                 mission_.fleet->source);
+  } catch (const std::exception& e) {
+    spdlog::error("groundstation: recording the sorties failed: {}", e.what());
+  }
 }
 
 void DispatchNode::log_membership(const std::vector<MembershipChange>& changes) const {
@@ -337,6 +400,14 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
           "mission, following it without sending EXECUTE again",
           mission_.mission_id, sim_time_);
     }
+    if (!following() && !rejections_.empty()) {
+      // A member cannot fly the plan: nothing takes off.
+      spdlog::error(
+          "groundstation: mission {} rejected by {} agent(s) before take-off; not sending EXECUTE",
+          mission_.mission_id, rejections_.size());
+      outcome = MissionOutcome::kRejected;
+      break;
+    }
     if (!following()) {
       const bool ready = all_have_mission();
       if (ready || wall_now() > ready_deadline) {
@@ -370,7 +441,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
   if (outcome != MissionOutcome::kCompleted && following() && all_done()) {
     outcome = MissionOutcome::kCompleted;
   }
-  if (outcome != MissionOutcome::kCompleted) {
+  if (outcome != MissionOutcome::kCompleted && outcome != MissionOutcome::kRejected) {
     outcome = shutdown_.requested() ? MissionOutcome::kInterrupted
               : !following()        ? MissionOutcome::kNotStarted
                                     : MissionOutcome::kIncomplete;
@@ -378,6 +449,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
   print_progress();
   spdlog::info("groundstation: mission {} {}", mission_.mission_id, to_string(outcome));
   if (!report_path.empty()) write_report(report_path, outcome);
+  record_sorties(outcome);
   return outcome;
 }
 
@@ -392,6 +464,7 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "- outcome: " << to_string(outcome) << "\n";
   out << "- simulated time at the end: " << sim_time_ << " s\n";
   out << "- collisions reported by simworld: " << collisions_ << "\n";
+  for (const std::string& r : rejections_) out << "- mission rejected by " << r << "\n";
   if (tracker_.restarted()) {
     out << "- the ground station was restarted during the mission: POIs before the restart "
            "are not known, later arrivals are in simulated time (window not judged)\n";
@@ -401,6 +474,13 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   for (const auto& [id, a] : agents_) {
     out << "| " << id << " | " << (a.is_central ? "central" : "member") << " | "
         << (tracker_.is_lost(id) ? "LOST" : to_string(a.state)) << " |\n";
+  }
+  for (const auto& [id, a] : standby_) {
+    out << "| " << id << " | standby (not selected) | " << to_string(a.state) << " |\n";
+  }
+  if (mission_.selection) {
+    out << "\n## Swarm selection (fleet " << mission_.fleet->source << ")\n\n"
+        << selection_markdown(*mission_.selection);
   }
   out << "\n## POIs (mission time, s; arrival of the central UAV within "
       << params_.arrival_radius_m << " m)\n\n";

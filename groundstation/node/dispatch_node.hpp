@@ -20,14 +20,22 @@
 
 namespace swarm::groundstation {
 
-enum class MissionOutcome { kCompleted, kIncomplete, kInterrupted, kNotStarted };
+// kRejected: a member reported that it cannot fly the mission (REJECTED
+// with its reason) before take-off; EXECUTE was not sent.
+enum class MissionOutcome { kCompleted, kIncomplete, kInterrupted, kNotStarted, kRejected };
 const char* to_string(MissionOutcome o);
 
 struct AgentStatus {
   MissionState state = MissionState::kBoot;
   uint32_t mission_id = 0;
   bool is_central = false;
+  double takeoff_stamp = -1.0;  // s, agent clock of the first airborne heartbeat (-1: none)
+  double last_stamp = -1.0;     // s, agent clock of the newest heartbeat after it
 };
+
+// The UAVs that fly: the fleet selection's members, or every agent of the
+// scenario without a fleet; ascending ids.
+std::vector<uint16_t> mission_members(const MissionConfig& mission, const Scenario& scenario);
 
 class DispatchNode {
  public:
@@ -40,6 +48,10 @@ class DispatchNode {
 
  private:
   void take_inputs();
+  void note_airborne(AgentStatus& a, const Heartbeat& hb) const;
+  // Appends each member's flown time and outcome to the fleet database (when
+  // the fleet source is one).
+  void record_sorties(MissionOutcome outcome) const;
   void log_membership(const std::vector<MembershipChange>& changes) const;
   bool all_have_mission() const;
   bool all_done() const;
@@ -59,7 +71,8 @@ class DispatchNode {
   DispatchParams params_;
   ShutdownSignal& shutdown_;
   std::vector<uint16_t> ids_;
-  std::map<uint16_t, AgentStatus> agents_;
+  std::map<uint16_t, AgentStatus> agents_;   // the members
+  std::map<uint16_t, AgentStatus> standby_;  // running, not selected
 
   dds::Participant participant_;
   dds::Topic<swarm_msgs_Mission> mission_topic_;
@@ -94,6 +107,7 @@ class DispatchNode {
   uint64_t collisions_ = 0;
   double execute_sim_time_ = -1.0;
   std::vector<std::string> event_lines_;
+  std::vector<std::string> rejections_;  // "agent N: reason", in arrival order
 };
 
 }  // namespace swarm::groundstation

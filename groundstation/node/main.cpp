@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <optional>
 
 #include "command_cli.hpp"
@@ -12,6 +13,50 @@
 #include "swarm/commands/commands.hpp"
 #include "swarm/common/logging.hpp"
 #include "swarm/exploredmap/merge.hpp"
+
+namespace {
+
+// Exit code when a member rejected the mission before take-off.
+constexpr int kExitRejected = 3;
+
+// The command line's fleet options over the scenario's 'mission.fleet'.
+void apply_fleet_options(swarm::groundstation::MissionConfig& mission,
+                         const swarm::Scenario& scenario, const std::string& source,
+                         std::optional<int> formation_size,
+                         const std::vector<std::string>& sensors) {
+  using swarm::ConfigError;
+  const bool any = !source.empty() || formation_size || !sensors.empty();
+  if (!any) return;
+  if (!mission.fleet) {
+    if (source.empty()) {
+      throw ConfigError(
+          "--formation-size and --sensors need a fleet: --fleet FILE or a 'mission.fleet' "
+          "section in " +
+          scenario.path());
+    }
+    mission.fleet.emplace();
+    mission.fleet->formation_size = mission.formation.uav_count;
+    spdlog::info(
+        "groundstation: selecting the swarm from {}; the scenario's cruise_speed_mps and "
+        "flight_time_budget_s give way to the selection's",
+        source);
+  }
+  if (!source.empty()) mission.fleet->source = std::filesystem::absolute(source).string();
+  if (formation_size) {
+    mission.fleet->formation_size = *formation_size;
+    mission.formation.uav_count = *formation_size;
+    mission.formation.validate();
+  }
+  if (!sensors.empty()) {
+    mission.fleet->required_sensors.clear();
+    for (const std::string& s : sensors) {
+      for (const std::string& name : swarm::groundstation::parse_sensor_list(s, "--sensors"))
+        mission.fleet->required_sensors.insert(name);
+    }
+  }
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   // First, before any thread exists (see shutdown.hpp).
@@ -39,6 +84,21 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0, 230))
       ->capture_default_str();
   app.add_option("--report", report, "Write the mission report (Markdown) to this file");
+  std::string fleet_source;
+  app.add_option("--fleet", fleet_source,
+                 "Select the swarm from this fleet (CSV, or SQLite database .sqlite/.db whose "
+                 "sorties are then recorded) instead of the scenario's 'mission.fleet.file'; "
+                 "without a 'mission.fleet' section every agent flies")
+      ->check(CLI::ExistingFile);
+  std::optional<int> formation_size;
+  app.add_option("--formation-size", formation_size,
+                 "UAVs to select from the fleet (overrides mission.fleet.formation_size)")
+      ->check(CLI::Range(1, 64));
+  std::vector<std::string> required_sensors;
+  app.add_option("--sensors", required_sensors,
+                 "Sensors the mission requires, comma-separated (overrides "
+                 "mission.fleet.required_sensors)")
+      ->delimiter(',');
   std::string usage_file;
   app.add_option(
       "--usage-file", usage_file,
@@ -114,6 +174,8 @@ int main(int argc, char** argv) {
     swarm::groundstation::MissionConfig mission;
     mission.load(scenario.section("mission"), scenario.swarm().count,
                  [&](const std::string& p) { return scenario.resolve(p); });
+    apply_fleet_options(mission, scenario, fleet_source, formation_size, required_sensors);
+    swarm::groundstation::select_fleet(mission, scenario.swarm());
     swarm::groundstation::DispatchParams params;
     params.load(scenario.section("groundstation"));
     if (auto m = scenario.section("agent").optional_child("membership")) params.membership.load(*m);
@@ -126,9 +188,9 @@ int main(int argc, char** argv) {
     }  // participant deleted here
     spdlog::shutdown();
     // A mission that did not complete is reported, not a process failure;
-    // the launcher's exit code reflects crashed processes.
-    (void)outcome;
-    return 0;
+    // the launcher's exit code reflects crashed processes. A mission a
+    // member rejected before take-off did not fly at all: exit code 3.
+    return outcome == swarm::groundstation::MissionOutcome::kRejected ? kExitRejected : 0;
   } catch (const std::exception& e) {
     spdlog::critical("groundstation: {}", e.what());
     spdlog::shutdown();

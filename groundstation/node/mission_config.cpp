@@ -51,11 +51,59 @@ void DispatchParams::load(const ConfigNode& node) {
   node.reject_unknown_keys();
 }
 
+namespace {
+
+MissionInput read_pois(const std::string& file) {
+  const std::string ext = std::filesystem::path(file).extension().string();
+  return (ext == ".yaml" || ext == ".yml") ? read_poi_yaml(file) : read_poi_csv(file);
+}
+
+}  // namespace
+
+void select_fleet(MissionConfig& mission, const SwarmSpec& swarm) {
+  if (!mission.fleet) return;
+  const std::vector<Poi> pois =
+      mission.poi_file.empty() ? std::vector<Poi>{} : read_pois(mission.poi_file).pois;
+  FleetSelection selection =
+      select_mission_swarm(read_fleet_state(*mission.fleet), pois, *mission.fleet);
+  for (std::uint16_t id : selection.swarm.member_ids) {
+    if (id < 1 || id > swarm.count) {
+      throw ConfigError("fleet " + mission.fleet->source + ": the selection includes UAV " +
+                        std::to_string(id) + ", but the scenario runs agents 1.." +
+                        std::to_string(swarm.count) + " (swarm.count, --agents)");
+    }
+  }
+  if (selection.swarm.central_uav_id != swarm.central_id) {
+    throw ConfigError("fleet " + mission.fleet->source + ": the selection's central UAV is " +
+                      std::to_string(selection.swarm.central_uav_id) +
+                      ", but the scenario's swarm.central_id (the UAV that spawns at home) is " +
+                      std::to_string(swarm.central_id));
+  }
+  mission.cruise_speed_mps = selection.swarm.cruise_speed_m_s;
+  mission.flight_time_budget_s = selection.swarm.flight_time_budget_s;
+  std::string members;
+  for (const MemberChoice& m : selection.members) {
+    spdlog::info("groundstation: selected UAV {}{}: {}", m.uav_id, m.central ? " (central)" : "",
+                 m.reason);
+    members += " " + std::to_string(m.uav_id);
+  }
+  for (const SkippedUav& u : selection.not_selected) {
+    spdlog::info("groundstation: UAV {} not selected: {}", u.uav_id, u.reason);
+  }
+  for (const ExcludedPoi& p : selection.excluded_pois) {
+    spdlog::warn("groundstation: POI {} not planned: {}", p.poi_id, p.reason);
+  }
+  spdlog::info(
+      "groundstation: swarm of {} from {}:{}; cruise speed {:.3f} m/s, flight-time budget {:.1f} s",
+      selection.members.size(), mission.fleet->source, members, mission.cruise_speed_mps,
+      mission.flight_time_budget_s);
+  mission.selection = std::move(selection);
+}
+
 std::vector<RouteWaypoint> make_route(const MissionConfig& mission, const Eigen::Vector3d& home) {
   if (mission.poi_file.empty()) return mission.waypoints;
-  const std::string ext = std::filesystem::path(mission.poi_file).extension().string();
-  MissionInput input = (ext == ".yaml" || ext == ".yml") ? read_poi_yaml(mission.poi_file)
-                                                         : read_poi_csv(mission.poi_file);
+  MissionInput input = read_pois(mission.poi_file);
+  if (mission.selection) input.pois = plannable_pois(input.pois, *mission.selection);
   // The swarm leaves home when the central reference starts.
   input.home = home + Eigen::Vector3d(0.0, 0.0, mission.cruise_altitude_m);
   input.start_time_s = std::max(input.start_time_s, mission.takeoff_duration_s);

@@ -11,7 +11,9 @@
 #include <vector>
 
 #include "swarm/common/config.hpp"
+#include "swarm/common/scenario.hpp"
 #include "swarm/formation/formation_shape.hpp"
+#include "swarm/groundstation/fleet_mission.hpp"
 #include "swarm/groundstation/planner.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 
@@ -44,10 +46,27 @@ struct MissionConfig {
   std::string poi_file;                // absolute; empty: use `waypoints`
   PlannerParams planner;
   std::vector<RouteWaypoint> waypoints;  // hand-written route, home excluded
+  // Section `fleet`: the swarm is selected from the fleet (select_fleet),
+  // which then sets the cruise speed and the flight-time budget; without
+  // it every agent of the scenario flies and the two keys above apply.
+  std::optional<FleetMissionParams> fleet;
+  // The selection, once select_fleet ran (members, central, envelope, POIs
+  // the swarm's sensors cannot serve).
+  std::optional<FleetSelection> selection;
 
   // `resolve` turns a path relative to the scenario file into an absolute one.
   template <class Resolve>
   void load(const ConfigNode& node, int swarm_size, Resolve&& resolve) {
+    if (auto f = node.optional_child("fleet")) {
+      fleet.emplace();
+      fleet->load(*f, resolve);
+      for (const char* key : {"cruise_speed_mps", "flight_time_budget_s"}) {
+        if (node.has(key)) {
+          node.fail(key, "is derived from the fleet selection (section 'fleet'); remove it");
+        }
+      }
+      swarm_size = fleet->formation_size;
+    }
     load_common(node, swarm_size);
     std::string file;
     node.read("poi_file", file);
@@ -83,6 +102,13 @@ struct DispatchParams {
 
   void load(const ConfigNode& node);
 };
+
+// Selects the swarm from `mission.fleet` for the mission's POIs (their
+// sensors) and applies it: cruise speed and flight-time budget from the
+// selection, mission.selection set. The members must be agents the scenario
+// runs (ids 1..swarm.count) and the central one the UAV that spawns at home
+// (swarm.central_id). Throws ConfigError with the reason otherwise.
+void select_fleet(MissionConfig& mission, const SwarmSpec& swarm);
 
 // The route to fly: the hand-written waypoints, or the planner's tour of the
 // POI file (logged with prize, bound and optimality). Throws ConfigError for

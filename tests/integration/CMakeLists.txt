@@ -21,6 +21,8 @@ swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 
 # Runs the README's commands on DDS domain 0 (nothing else in the tests uses 0).
 swarm_add_process_test(integration.readme test_readme.py 0 900 integration)
 swarm_add_process_test(integration.commands test_commands.py 156 600 integration --domain-id 156)
+# The swarm selected from a mixed fleet (7 agents, 4 fly), a missing sensor, a rejected mission.
+swarm_add_process_test(integration.fleet_mission test_fleet_mission.py 158 400 integration --domain-id 158)
 # The lockstep benchmark completes and prints its table (domains 227 and 228:
 # the benchmark uses its domain id and the next one for ddsperf).
 swarm_add_process_test(integration.lockstep_bench test_lockstep_bench.py 227 300 integration --domain-id 227)

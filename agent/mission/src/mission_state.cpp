@@ -23,8 +23,32 @@ bool MissionStateMachine::airborne_state() const {
   }
 }
 
-bool MissionStateMachine::on_mission(uint32_t mission_id) {
+namespace {
+
+// The ground states in which a mission may be offered.
+bool takes_missions(MissionState s) {
+  return s == MissionState::kReady || s == MissionState::kMissionReceived ||
+         s == MissionState::kStandby || s == MissionState::kRejected;
+}
+
+}  // namespace
+
+bool MissionStateMachine::on_standby(uint32_t mission_id) {
+  if (!takes_missions(state_)) return false;
+  if (mission_id == mission_id_ && state_ == MissionState::kStandby) return false;
+  mission_id_ = mission_id;
+  return go(MissionState::kStandby,
+            "mission " + std::to_string(mission_id) + ": not selected, standing by");
+}
+
+bool MissionStateMachine::on_rejected(uint32_t mission_id, std::string reason) {
   if (state_ != MissionState::kReady && state_ != MissionState::kMissionReceived) return false;
+  mission_id_ = mission_id;
+  return go(MissionState::kRejected, std::move(reason));
+}
+
+bool MissionStateMachine::on_mission(uint32_t mission_id) {
+  if (!takes_missions(state_)) return false;
   if (mission_id == mission_id_ && state_ == MissionState::kMissionReceived) return false;
   mission_id_ = mission_id;
   reason_ = "mission " + std::to_string(mission_id) + " received";

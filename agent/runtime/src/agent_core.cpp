@@ -70,7 +70,7 @@ void AgentCore::accept_sim_event(const SimEvent& event) {
 }
 
 void AgentCore::accept_mission(MissionPlan plan) {
-  if (!plan.slot_of(id_)) {
+  if (!plan.slot_of(id_) && !plan.is_standby(id_)) {
     spdlog::info("agent {}: mission {} does not include this UAV; ignored", id_, plan.mission_id);
     return;
   }
@@ -124,18 +124,37 @@ std::optional<Heartbeat> AgentCore::poll_mission_preparation(double wall) {
       }
     } else {
       rejected_mission_id_ = preparing_id_;
-      spdlog::error("agent {}: mission {} cannot be flown: {}", id_, preparing_id_,
-                    std::get<std::string>(result));
+      const std::string& why = std::get<std::string>(result);
+      spdlog::error("agent {}: mission {} cannot be flown: {}", id_, preparing_id_, why);
+      // The ground station learns it from the heartbeat (state and detail)
+      // at once instead of waiting out its ready timeout.
+      if (fsm_.on_rejected(preparing_id_, "mission " + std::to_string(preparing_id_) +
+                                              " cannot be flown: " + why)) {
+        detail_ = fsm_.last_reason();
+        transition_log("mission rejected");
+        return heartbeat(wall);
+      }
     }
     return std::nullopt;
   }
   if (!offered_mission_ || !have_state_) return std::nullopt;
   const bool can_take =
-      fsm_.state() == MissionState::kReady || fsm_.state() == MissionState::kMissionReceived;
+      fsm_.state() == MissionState::kReady || fsm_.state() == MissionState::kMissionReceived ||
+      fsm_.state() == MissionState::kStandby || fsm_.state() == MissionState::kRejected;
   const uint32_t id = offered_mission_->mission_id;
   if (!can_take || id == fsm_.mission_id() || id == rejected_mission_id_) {
     offered_mission_.reset();
     return std::nullopt;
+  }
+  if (!offered_mission_->slot_of(id_)) {
+    // Listed as standing by: no reference to prepare, stay on the ground.
+    offered_mission_.reset();
+    if (!fsm_.on_standby(id)) return std::nullopt;
+    detail_ = "not selected for mission " + std::to_string(id);
+    spdlog::info("agent {}: mission {} does not select this UAV; standing by on the ground", id_,
+                 id);
+    transition_log("standby");
+    return heartbeat(wall);
   }
   preparing_id_ = id;
   spdlog::info("agent {}: planning mission {} ({} waypoints)", id_, id,
@@ -159,6 +178,9 @@ Heartbeat AgentCore::heartbeat(double wall) {
   hb.mission_id = fsm_.mission_id();
   hb.flight_time_left = params_.endurance_s - airborne_time_s_;
   hb.last_tick = answered_tick_;
+  if (hb.state == MissionState::kStandby || hb.state == MissionState::kRejected) {
+    hb.detail = detail_.substr(0, Heartbeat::kMaxDetail);
+  }
   last_heartbeat_wall_ = wall;
   return hb;
 }

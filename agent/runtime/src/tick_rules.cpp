@@ -27,6 +27,8 @@ bool maps_depth_in(MissionState state) {
     case MissionState::kMissionReceived:
     case MissionState::kTakeoff:
     case MissionState::kLanded:
+    case MissionState::kStandby:
+    case MissionState::kRejected:
       return false;
     case MissionState::kExecuting:
     case MissionState::kReturnHome:

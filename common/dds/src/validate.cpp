@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 namespace swarm::dds {
@@ -122,7 +123,8 @@ std::optional<std::string> validate_sample(const swarm_msgs_Trajectory& s, const
 std::optional<std::string> validate_sample(const swarm_msgs_Heartbeat& s, const SampleLimits& l) {
   Check c(l);
   c.uav_id("uav_id", s.uav_id).time("stamp", s.stamp);
-  c.enumeration("state", s.state, swarm_msgs_AGENT_ABORTED);
+  c.enumeration("state", s.state, swarm_msgs_AGENT_REJECTED);
+  c.that(strnlen(s.detail, sizeof s.detail) < sizeof s.detail, "detail", "is not terminated");
   c.range("flight_time_left", s.flight_time_left, -l.max_time_s, l.max_time_s);
   return c.result();
 }
@@ -163,6 +165,15 @@ std::optional<std::string> validate_sample(const swarm_msgs_Mission& s, const Sa
   c.range("flight_time_budget", s.flight_time_budget, 0.0, l.max_time_s);
   c.range("takeoff_duration", s.takeoff_duration, 0.0, l.max_time_s);
   c.range("cruise_altitude", s.cruise_altitude, 0.0, l.max_abs_position_m);
+  c.that(s.standby_ids._length <= swarm_msgs_MAX_UAVS, "standby_ids", "exceeds the bound");
+  for (uint32_t i = 0; i < s.standby_ids._length; ++i) {
+    const uint16_t id = s.standby_ids._buffer[i];
+    c.uav_id("standby_ids[i]", id);
+    for (uint32_t k = 0; k < s.formation.slots._length; ++k) {
+      c.that(s.formation.slots._buffer[k].uav_id != id, "standby_ids",
+             "lists UAV " + std::to_string(id) + ", which has a formation slot");
+    }
+  }
   return c.result();
 }
 

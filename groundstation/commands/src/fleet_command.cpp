@@ -5,6 +5,7 @@
 
 #include "swarm/commands/commands.hpp"
 #include "swarm/groundstation/fleet_database.hpp"
+#include "swarm/groundstation/fleet_mission.hpp"
 #include "swarm/groundstation/swarm_selection.hpp"
 
 namespace swarm::groundstation {
@@ -33,7 +34,23 @@ int run_fleet_import(const std::string& db, const std::string& csv, bool replace
 }
 
 int run_fleet_list(const std::string& db, std::ostream& out, std::ostream& err) {
-  return guarded(err, [&] { out << format_fleet(FleetDatabase(db).list()); });
+  return guarded(err, [&] { out << format_fleet_status(FleetDatabase(db).status()); });
+}
+
+int run_fleet_set_available(const std::string& db, std::uint16_t uav_id, bool available,
+                            std::ostream& out, std::ostream& err) {
+  return guarded(err, [&] {
+    FleetDatabase(db).set_available(uav_id, available);
+    out << "UAV " << uav_id << " is " << (available ? "available" : "unavailable") << "\n";
+  });
+}
+
+int run_fleet_recharge(const std::string& db, std::uint16_t uav_id, std::ostream& out,
+                       std::ostream& err) {
+  return guarded(err, [&] {
+    FleetDatabase(db).recharge(uav_id);
+    out << "UAV " << uav_id << " recharged\n";
+  });
 }
 
 int run_fleet_add(const std::string& db, const UavCapabilities& uav, std::ostream& out,
@@ -53,11 +70,19 @@ int run_fleet_select(const std::string& db, int formation_size,
     for (const auto& s : sensors) {
       for (const auto& name : parse_sensor_list(s, "--sensors")) req.required_sensors.insert(name);
     }
-    const SelectedSwarm swarm = select_swarm(FleetDatabase(db).list(), req, {});
+    // The fleet's state counts as in a mission: grounded and drained UAVs
+    // are skipped, the others fly with what is left on their battery.
+    FleetMissionParams p;
+    p.source = db;
+    p.formation_size = formation_size;
+    p.required_sensors = req.required_sensors;
+    const FleetSelection selection = select_mission_swarm(FleetDatabase(db).status(), {}, p);
+    const SelectedSwarm& swarm = selection.swarm;
     out << "central: " << swarm.central_uav_id << "\nmembers:";
     for (auto id : swarm.member_ids) out << " " << id;
     out << "\ncruise_speed: " << swarm.cruise_speed_m_s
         << " m/s\nflight_time_budget: " << swarm.flight_time_budget_s << " s\n";
+    out << selection_markdown(selection);
   });
 }
 
@@ -71,6 +96,7 @@ void add_fleet_command(CLI::App& app, int& exit_code) {
     std::string sensors_text;
     int formation_size = 5;
     std::vector<std::string> sensors;
+    bool available = true;
   };
   auto s = std::make_shared<State>();
   CLI::App* fleet = app.add_subcommand("fleet", "Fleet capabilities database (SQLite)");
@@ -102,6 +128,20 @@ add->callback([s, &exit_code] {
     s->uav.sensors = parse_sensor_list(s->sensors_text, "--sensors");
   });
   if (exit_code == kExitOk) exit_code = run_fleet_add(s->db, s->uav, std::cout, std::cerr);
+});
+
+CLI::App* set = fleet->add_subcommand("set", "Ground (--available 0) or release a UAV");
+set->add_option("--id", s->id, "UAV id")->required()->check(CLI::Range(1, 65535));
+set->add_option("--available", s->available, "1: may be selected, 0: grounded")->required();
+set->callback([s, &exit_code] {
+  exit_code = run_fleet_set_available(s->db, static_cast<std::uint16_t>(s->id), s->available,
+                                      std::cout, std::cerr);
+});
+
+CLI::App* charge = fleet->add_subcommand("charge", "A full battery: remaining endurance reset");
+charge->add_option("--id", s->id, "UAV id")->required()->check(CLI::Range(1, 65535));
+charge->callback([s, &exit_code] {
+  exit_code = run_fleet_recharge(s->db, static_cast<std::uint16_t>(s->id), std::cout, std::cerr);
 });
 
 CLI::App* select = fleet->add_subcommand("select", "Select a swarm for a mission");

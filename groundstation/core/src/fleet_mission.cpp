@@ -208,7 +208,8 @@ FleetSelection select_mission_swarm(const std::vector<FleetEntry>& fleet,
     out.not_selected.push_back(
         {id, why != eligible.ineligible.end()
                  ? why->second
-                 : "not needed: its sensors are covered and the members are stronger (" +
+                 : "not needed: the members cover the sensors and fill the slots by the "
+                   "bottleneck rule (" +
                        envelope_text(*by_id.at(id)) + ")"});
   }
   for (const Poi& p : pois) {

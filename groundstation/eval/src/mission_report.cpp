@@ -1,5 +1,7 @@
 #include "swarm/eval/mission_report.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -49,16 +51,32 @@ double MissionReport::prize_planned() const {
   return sum;
 }
 
+std::optional<double> MissionReport::max_arrival_difference_s() const {
+  std::optional<double> worst;
+  for (const ReportedPoi& p : pois) {
+    if (!p.arrival_s) continue;
+    const double d = std::abs(*p.arrival_s - p.planned_s);
+    worst = worst ? std::max(*worst, d) : d;
+  }
+  return worst;
+}
+
 MissionReport parse_mission_report(const std::string& text, const std::string& origin) {
   MissionReport r;
   std::istringstream in(text);
   std::string line;
   int line_no = 0;
   bool in_poi_table = false;
+  bool in_selection = false;
   while (std::getline(in, line)) {
     ++line_no;
     const std::string where = origin + ":" + std::to_string(line_no);
     line = trim(line);
+    if (starts_with(line, "## ")) in_selection = starts_with(line, "## Swarm selection");
+    if (in_selection) {
+      if (!line.empty()) r.selection.push_back(line);
+      continue;
+    }
     if (starts_with(line, "- outcome:")) r.outcome = trim(line.substr(10));
     if (starts_with(line, "- simulated time at the end:")) {
       std::string v = trim(line.substr(28));

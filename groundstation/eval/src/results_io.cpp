@@ -86,6 +86,17 @@ nlohmann::json run_to_json(const RunResult& r) {
   j["pois_planned"] = ok ? nlohmann::json(r.pois_planned) : nlohmann::json();
   j["completion_time_s"] =
       ok && r.completion_time_s ? number_or_null(*r.completion_time_s) : nlohmann::json();
+  j["schedule"] = nlohmann::json::array();
+  for (const RunResult::PoiSchedule& p : r.schedule) {
+    j["schedule"].push_back({{"poi_id", p.poi_id},
+                             {"planned_s", p.planned_s},
+                             {"flown_s", p.flown_s ? number_or_null(*p.flown_s) : nlohmann::json()},
+                             {"difference_s", p.flown_s ? number_or_null(*p.flown_s - p.planned_s)
+                                                        : nlohmann::json()}});
+  }
+  j["max_arrival_difference_s"] =
+      r.max_arrival_difference_s ? number_or_null(*r.max_arrival_difference_s) : nlohmann::json();
+  j["selection"] = r.selection;
   j["route_start_s"] = metric(r.route_start_s);
   j["route_end_s"] = metric(r.route_end_s);
   j["replan_ms"] = {{"median", metric(r.replan.median_ms)},

@@ -111,6 +111,11 @@ RunResult evaluate_run(int index, unsigned seed, const std::string& run_dir,
       r.prize_planned = run.report->prize_planned();
       r.pois_in_window = run.report->pois_in_window();
       r.pois_planned = static_cast<int>(run.report->pois.size());
+      for (const ReportedPoi& p : run.report->pois) {
+        r.schedule.push_back({p.poi_id, p.planned_s, p.arrival_s});
+      }
+      r.max_arrival_difference_s = run.report->max_arrival_difference_s();
+      r.selection = run.report->selection;
     }
     for (const metrics::UavMetrics& u : deviation.uavs) {
       UavResult ur;

@@ -31,6 +31,7 @@ void write_run_scenario(const std::string& source_scenario, const std::string& w
   make_absolute(root, "world", base);
   make_absolute(root, "vehicle", base);
   make_absolute(root["mission"], "poi_file", base);
+  if (root["mission"]) make_absolute(root["mission"]["fleet"], "file", base);
   make_absolute(root["evaluation"], "world_generator", base);
   if (!world_file.empty()) root["world"] = std::filesystem::absolute(world_file).string();
   root["simworld"]["simulation"]["seed"] = seed;

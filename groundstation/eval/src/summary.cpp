@@ -237,6 +237,37 @@ std::string stage_table(const EvaluationSummary& s) {
   return out.str();
 }
 
+// Planned vs flown arrival per POI (DESIGN.md "Planned vs flown
+// schedule") for every run, with the largest difference; then the swarm
+// selection of run 0 as the ground station reported it.
+std::string schedule_table(const std::vector<RunResult>& runs) {
+  std::ostringstream out;
+  out << "\n## Planned vs flown arrival (mission time, s)\n\n"
+         "| run | POI | planned | flown | flown - planned |\n|---|---|---|---|---|\n";
+  for (const RunResult& r : runs) {
+    for (const RunResult::PoiSchedule& p : r.schedule) {
+      out << "| " << r.index << " | " << p.poi_id << " | " << fixed(p.planned_s, 1) << " | "
+          << (p.flown_s ? fixed(*p.flown_s, 1) : std::string("not reached")) << " | "
+          << (p.flown_s ? fixed(*p.flown_s - p.planned_s, 1) : std::string("–")) << " |\n";
+    }
+  }
+  for (const RunResult& r : runs) {
+    out << "\n- run " << r.index << ": largest |flown - planned| "
+        << (r.max_arrival_difference_s ? fixed(*r.max_arrival_difference_s, 1) + " s"
+                                       : std::string("– (no POI reached)"));
+  }
+  out << "\n";
+  if (!runs.empty() && !runs.front().selection.empty()) {
+    out << "\n";
+    for (const std::string& line : runs.front().selection) {
+      const bool heading = line.rfind("## ", 0) == 0;
+      out << (heading ? line + " (run 0)" : line) << "\n";
+      if (heading) out << "\n";
+    }
+  }
+  return out.str();
+}
+
 }  // namespace
 
 std::string render_report(const std::string& scenario_name, const EvaluationSummary& s,
@@ -343,6 +374,7 @@ std::string render_report(const std::string& scenario_name, const EvaluationSumm
   out << "| replan median (ms) | " << format_mean_std(s.replan_median_ms, 2) << " |\n";
   out << "| replan p99 (ms) | " << format_mean_std(s.replan_p99_ms, 2) << " |\n";
   out << stage_table(s);
+  out << schedule_table(runs);
   out << "\n## Runs\n\n| run | seed | completed | collisions | min clearance (m) | coverage (%) | "
          "prize | sim s | RTF | note |\n|---|---|---|---|---|---|---|---|---|---|\n";
   for (const RunResult& r : runs) {

@@ -145,5 +145,37 @@ TEST(MissionState, NewerMissionReplacesOneNotYetStarted) {
   EXPECT_EQ(flying.mission_id(), 7u);
 }
 
+// A UAV not selected stands by on the ground: EXECUTE does not move it,
+// and a later mission that gives it a slot is taken.
+TEST(MissionState, StandbyStaysOnTheGroundUntilAMissionSelectsIt) {
+  MissionStateMachine m = in_state(MissionState::kReady);
+  EXPECT_TRUE(m.on_standby(7));
+  EXPECT_EQ(m.state(), MissionState::kStandby);
+  EXPECT_EQ(m.mission_id(), 7u);
+  EXPECT_FALSE(m.on_standby(7));
+  EXPECT_FALSE(m.on_command(7, MissionCommand::kExecute));
+  EXPECT_FALSE(m.airborne_state());
+  EXPECT_TRUE(m.on_mission(8));
+  EXPECT_EQ(m.state(), MissionState::kMissionReceived);
+  // Not from the air.
+  MissionStateMachine flying = in_state(MissionState::kExecuting);
+  EXPECT_FALSE(flying.on_standby(9));
+}
+
+// A mission the agent cannot fly is rejected with its reason, before take-off
+// only; EXECUTE then does nothing; a newer mission can still be taken.
+TEST(MissionState, RejectedKeepsTheReasonAndTakesANewerMission) {
+  MissionStateMachine m = in_state(MissionState::kReady);
+  EXPECT_TRUE(m.on_rejected(7, "waypoint 1 misses its window"));
+  EXPECT_EQ(m.state(), MissionState::kRejected);
+  EXPECT_EQ(m.last_reason(), "waypoint 1 misses its window");
+  EXPECT_FALSE(m.on_command(7, MissionCommand::kExecute));
+  EXPECT_TRUE(m.on_mission(8));
+  EXPECT_EQ(m.state(), MissionState::kMissionReceived);
+  MissionStateMachine flying = in_state(MissionState::kTakeoff);
+  EXPECT_FALSE(flying.on_rejected(7, "late"));
+  EXPECT_EQ(flying.state(), MissionState::kTakeoff);
+}
+
 }  // namespace
 }  // namespace swarm::agent

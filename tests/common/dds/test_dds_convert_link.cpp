@@ -131,6 +131,7 @@ TEST(ConvertHeartbeat, RoundTripKeepsEveryField) {
   hb.mission_id = 12;
   hb.flight_time_left = 312.5;
   hb.last_tick = 4150;
+  hb.detail = "waypoint 4 outside its window";
   const swarm_msgs_Heartbeat msg = to_msg(hb);
   EXPECT_EQ(msg.state, swarm_msgs_AGENT_RETURN_HOME);
   const Heartbeat back = from_msg(msg);
@@ -142,6 +143,10 @@ TEST(ConvertHeartbeat, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.mission_id, hb.mission_id);
   EXPECT_EQ(back.flight_time_left, hb.flight_time_left);
   EXPECT_EQ(back.last_tick, hb.last_tick);
+  EXPECT_EQ(back.detail, hb.detail);
+  // A longer reason is cut to the IDL bound, never overrun.
+  hb.detail.assign(Heartbeat::kMaxDetail + 40, 'x');
+  EXPECT_EQ(from_msg(to_msg(hb)).detail.size(), Heartbeat::kMaxDetail);
 }
 
 TEST(ConvertHeartbeat, EveryStateMapsToItsIdlValueAndName) {
@@ -155,14 +160,16 @@ TEST(ConvertHeartbeat, EveryStateMapsToItsIdlValueAndName) {
       {MissionState::kLanding, swarm_msgs_AGENT_LANDING, "LANDING"},
       {MissionState::kLanded, swarm_msgs_AGENT_LANDED, "LANDED"},
       {MissionState::kFailsafe, swarm_msgs_AGENT_FAILSAFE, "FAILSAFE"},
-      {MissionState::kAborted, swarm_msgs_AGENT_ABORTED, "ABORTED"}};
+      {MissionState::kAborted, swarm_msgs_AGENT_ABORTED, "ABORTED"},
+      {MissionState::kStandby, swarm_msgs_AGENT_STANDBY, "STANDBY"},
+      {MissionState::kRejected, swarm_msgs_AGENT_REJECTED, "REJECTED"}};
   for (const auto& [state, msg, name] : states) {
     EXPECT_EQ(to_msg(state), msg) << name;
     EXPECT_EQ(from_msg(msg), state) << name;
     EXPECT_EQ(to_string(state), name);
   }
   EXPECT_STREQ(
-      to_string(from_msg(static_cast<swarm_msgs_AgentState>(swarm_msgs_AGENT_ABORTED + 1))),
+      to_string(from_msg(static_cast<swarm_msgs_AgentState>(swarm_msgs_AGENT_REJECTED + 1))),
       "UNKNOWN");
 }
 

@@ -223,6 +223,23 @@ TEST(FleetCommand, ImportListAddSelectThroughTheCli) {
   r = cli({"fleet", "--db", db, "select", "--formation-size", "5", "--sensors", "thermal,gas"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("central: 1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| 1 | central |"), std::string::npos) << r.out;
+  // Grounding the central UAV makes the rule pick the next one; released, it is back.
+  r = cli({"fleet", "--db", db, "set", "--id", "1", "--available", "0"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli({"fleet", "--db", db, "list"});
+  EXPECT_NE(r.out.find("available"), std::string::npos) << r.out;
+  r = cli({"fleet", "--db", db, "select", "--formation-size", "5", "--sensors", "thermal,gas"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.out.find("central: 1\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("| 1 | not selected | unavailable"), std::string::npos) << r.out;
+  r = cli({"fleet", "--db", db, "set", "--id", "1", "--available", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli({"fleet", "--db", db, "charge", "--id", "1"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  r = cli({"fleet", "--db", db, "charge", "--id", "99"});
+  EXPECT_EQ(r.code, kExitError);
+  EXPECT_NE(r.err.find("no UAV 99"), std::string::npos) << r.err;
   // Duplicate id, bad CSV, impossible selection: clean errors.
   r = cli({"fleet", "--db", db, "import", kConfig + "/fleet/example_fleet.csv"});
   EXPECT_EQ(r.code, kExitError);

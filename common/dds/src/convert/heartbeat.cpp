@@ -1,5 +1,8 @@
 #include "swarm/dds/convert/heartbeat.hpp"
 
+#include <algorithm>
+#include <cstring>
+
 namespace swarm::dds {
 
 static_assert(static_cast<int>(MissionState::kBoot) == swarm_msgs_AGENT_BOOT);
@@ -13,6 +16,10 @@ static_assert(static_cast<int>(MissionState::kLanding) == swarm_msgs_AGENT_LANDI
 static_assert(static_cast<int>(MissionState::kLanded) == swarm_msgs_AGENT_LANDED);
 static_assert(static_cast<int>(MissionState::kFailsafe) == swarm_msgs_AGENT_FAILSAFE);
 static_assert(static_cast<int>(MissionState::kAborted) == swarm_msgs_AGENT_ABORTED);
+static_assert(static_cast<int>(MissionState::kStandby) == swarm_msgs_AGENT_STANDBY);
+static_assert(static_cast<int>(MissionState::kRejected) == swarm_msgs_AGENT_REJECTED);
+static_assert(Heartbeat::kMaxDetail + 1 == sizeof(swarm_msgs_Heartbeat{}.detail),
+              "Heartbeat::kMaxDetail follows idl/swarm.idl");
 
 swarm_msgs_AgentState to_msg(MissionState state) {
   return static_cast<swarm_msgs_AgentState>(static_cast<int>(state));
@@ -32,6 +39,9 @@ swarm_msgs_Heartbeat to_msg(const Heartbeat& heartbeat) {
   hb.mission_id = heartbeat.mission_id;
   hb.flight_time_left = heartbeat.flight_time_left;
   hb.last_tick = heartbeat.last_tick;
+  const std::size_t n = std::min(heartbeat.detail.size(), Heartbeat::kMaxDetail);
+  std::memcpy(hb.detail, heartbeat.detail.data(), n);
+  hb.detail[n] = '\0';
   return hb;
 }
 
@@ -45,6 +55,7 @@ Heartbeat from_msg(const swarm_msgs_Heartbeat& msg) {
   hb.mission_id = msg.mission_id;
   hb.flight_time_left = msg.flight_time_left;
   hb.last_tick = msg.last_tick;
+  hb.detail.assign(msg.detail, strnlen(msg.detail, Heartbeat::kMaxDetail));
   return hb;
 }
 

@@ -21,6 +21,7 @@ swarm_msgs_Mission to_msg(const MissionPlan& plan, MissionStorage& storage) {
   }
   storage.slots.clear();
   for (const MissionSlot& s : plan.slots) storage.slots.push_back({s.uav_id, to_msg(s.offset)});
+  storage.standby_ids = plan.standby_ids;
   swarm_msgs_Mission m{};
   m.mission_id = plan.mission_id;
   m.start_time = plan.start_time;
@@ -33,6 +34,7 @@ swarm_msgs_Mission to_msg(const MissionPlan& plan, MissionStorage& storage) {
   m.flight_time_budget = plan.flight_time_budget;
   m.takeoff_duration = plan.takeoff_duration;
   m.cruise_altitude = plan.cruise_altitude;
+  borrow(m.standby_ids, storage.standby_ids);
   return m;
 }
 
@@ -56,6 +58,8 @@ MissionPlan from_msg(const swarm_msgs_Mission& m) {
   p.flight_time_budget = m.flight_time_budget;
   p.takeoff_duration = m.takeoff_duration;
   p.cruise_altitude = m.cruise_altitude;
+  for (uint32_t i = 0; i < m.standby_ids._length; ++i)
+    p.standby_ids.push_back(m.standby_ids._buffer[i]);
   return p;
 }
 

@@ -49,7 +49,15 @@ struct MissionPlan {
   double flight_time_budget = 0.0;  // s
   double takeoff_duration = 0.0;    // s, EXECUTE -> start of the central reference
   double cruise_altitude = 0.0;     // m above home of the route's ends
+  // Agents that run but were not selected: they stand by on the ground.
+  std::vector<uint16_t> standby_ids;
 
+  bool is_standby(uint16_t uav_id) const {
+    for (uint16_t id : standby_ids) {
+      if (id == uav_id) return true;
+    }
+    return false;
+  }
   // The slot of `uav_id`, if the mission includes it.
   std::optional<MissionSlot> slot_of(uint16_t uav_id) const {
     for (const MissionSlot& s : slots) {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -26,6 +27,8 @@ enum class MissionState : uint8_t {
   kLanded,
   kFailsafe,
   kAborted,
+  kStandby,   // running, not selected for the mission: stays on the ground
+  kRejected,  // the mission cannot be flown (Heartbeat::detail says why)
 };
 
 // "BOOT", "READY", "MISSION_RECEIVED", ... as in the IDL; "UNKNOWN" otherwise.
@@ -85,6 +88,8 @@ struct Heartbeat {
   uint32_t mission_id = 0;
   double flight_time_left = 0.0;  // s
   uint64_t last_tick = 0;         // the newest tick answered
+  std::string detail;             // why (REJECTED, STANDBY); else empty, <= kMaxDetail chars
+  static constexpr std::size_t kMaxDetail = 160;  // idl/swarm.idl Heartbeat.detail bound
 };
 
 // swarm/odometry: an agent's state estimate, as its controller used it.

@@ -40,8 +40,17 @@ class MissionStateMachine {
 
   // A validated mission that includes this UAV arrived. Accepted in READY
   // and MISSION_RECEIVED (a newer mission replaces the old one before
-  // take-off); returns false otherwise.
+  // take-off), and in STANDBY and REJECTED; returns false otherwise.
   bool on_mission(uint32_t mission_id);
+  // A validated mission that does not give this UAV a slot but lists it as
+  // standing by: READY, MISSION_RECEIVED or REJECTED -> STANDBY (on the
+  // ground, no formation member). Returns whether the state changed.
+  bool on_standby(uint32_t mission_id);
+  // The mission cannot be flown by this UAV (its reference misses a
+  // window, ...): READY or MISSION_RECEIVED -> REJECTED with `reason`, which
+  // the heartbeat carries to the ground station. A newer mission may still
+  // be taken. Returns whether the state changed.
+  bool on_rejected(uint32_t mission_id, std::string reason);
   // A command for the current mission took effect. Returns whether the
   // state changed.
   bool on_command(uint32_t mission_id, MissionCommand command);

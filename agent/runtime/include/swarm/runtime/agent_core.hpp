@@ -204,6 +204,7 @@ class AgentCore {
   std::future<std::variant<PreparedMission, std::string>> preparing_;
   uint32_t preparing_id_ = 0;
   uint32_t rejected_mission_id_ = 0;
+  std::string detail_;  // why STANDBY or REJECTED, for the heartbeat
   FlightManager flight_;
   std::unique_ptr<StateEstimator> estimator_;
   SimClock clock_;

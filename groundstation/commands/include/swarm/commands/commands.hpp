@@ -9,6 +9,8 @@
 //   groundstation fleet [--db DB] list
 //   groundstation fleet [--db DB] add --id N --model M --max-speed V
 //                       --flight-duration S --payload KG --radius R [--sensors a;b]
+//   groundstation fleet [--db DB] set --id N --available 0|1
+//   groundstation fleet [--db DB] charge --id N
 //   groundstation fleet [--db DB] select --formation-size N [--sensors a,b]
 //
 // The groundstation main registers them and returns `exit_code`:

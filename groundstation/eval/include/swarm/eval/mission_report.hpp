@@ -27,9 +27,14 @@ struct MissionReport {
   double sim_time_s = 0.0;
   int collisions = 0;
   std::vector<ReportedPoi> pois;  // tour order
+  // The "## Swarm selection" section as written (Markdown lines, heading
+  // included); empty when the swarm was not selected from a fleet.
+  std::vector<std::string> selection;
   int pois_in_window() const;
   double prize_collected() const;  // prize of the POIs reached inside their window
   double prize_planned() const;    // prize of every POI of the tour
+  // Largest |flown - planned| arrival over the POIs reached (nullopt: none).
+  std::optional<double> max_arrival_difference_s() const;
 };
 
 // nullopt when the file is missing (the ground station died before writing

@@ -83,6 +83,17 @@ struct RunResult {
   double prize_planned = 0.0;
   int pois_in_window = 0;
   int pois_planned = 0;
+  // DESIGN.md's planned vs flown schedule: per POI of the tour (report
+  // order) the planned and the flown arrival (central UAV within the
+  // arrival radius), mission time; and the largest |difference|.
+  struct PoiSchedule {
+    unsigned poi_id = 0;
+    double planned_s = 0.0;
+    std::optional<double> flown_s;  // nullopt: not reached
+  };
+  std::vector<PoiSchedule> schedule;
+  std::optional<double> max_arrival_difference_s;
+  std::vector<std::string> selection;       // the report's swarm selection (Markdown lines)
   std::optional<double> completion_time_s;  // last landing; nullopt: not every UAV landed
   double route_start_s = 0.0;
   double route_end_s = 0.0;

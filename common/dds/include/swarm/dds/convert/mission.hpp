@@ -17,6 +17,7 @@ namespace swarm::dds {
 struct MissionStorage {
   std::vector<swarm_msgs_Waypoint> waypoints;
   std::vector<swarm_msgs_FormationSlot> slots;
+  std::vector<uint16_t> standby_ids;
 };
 
 swarm_msgs_Mission to_msg(const MissionPlan& plan, MissionStorage& storage);
