@@ -258,6 +258,25 @@ TEST(MissionReport, ParsesOutcomeAndPoiTable) {
                std::runtime_error);
 }
 
+// The schedule's largest |flown - planned| over the POIs reached, and the
+// swarm selection section kept as written (up to the next heading).
+TEST(MissionReport, LargestArrivalDifferenceAndTheSelection) {
+  const MissionReport r = parse_mission_report(
+      "- outcome: completed\n\n## Swarm selection (fleet f.csv)\n\n| UAV | role | why |\n"
+      "|---|---|---|\n| 1 | central | central: no payload |\n\n- cruise speed: 2.000 m/s\n\n"
+      "## POIs (mission time)\n\n| POI | name | prize | window | planned | arrival | in window |\n"
+      "|---|---|---|---|---|---|---|\n| 3 | a | 20 | 20-300 | 61.2 | 63.9 | yes |\n"
+      "| 1 | b | 10 | 0-200 | 90 | 70.5 | yes |\n| 6 | c | 10 | 50-450 | 140 | - | not visited |\n",
+      "report.md");
+  ASSERT_TRUE(r.max_arrival_difference_s());
+  EXPECT_DOUBLE_EQ(*r.max_arrival_difference_s(), 19.5);
+  ASSERT_EQ(r.selection.size(), 5u);
+  EXPECT_EQ(r.selection.front(), "## Swarm selection (fleet f.csv)");
+  EXPECT_EQ(r.selection.back(), "- cruise speed: 2.000 m/s");
+  EXPECT_EQ(r.pois.size(), 3u);
+  EXPECT_FALSE(parse_mission_report("- outcome: completed\n", "r.md").max_arrival_difference_s());
+}
+
 TEST(RunScenario, CopyPointsAtTheRunWorldAndSeed) {
   const fs::path dir = fs::path(::testing::TempDir()) / "eval-run-scenario";
   fs::create_directories(dir);
@@ -276,6 +295,10 @@ TEST(RunScenario, CopyPointsAtTheRunWorldAndSeed) {
   s.section("mission").read("poi_file", poi_file);
   EXPECT_TRUE(fs::path(poi_file).is_absolute());
   EXPECT_TRUE(fs::exists(poi_file));
+  std::string fleet_file;
+  s.section("mission").child("fleet").read("file", fleet_file);
+  EXPECT_TRUE(fs::path(fleet_file).is_absolute());
+  EXPECT_TRUE(fs::exists(fleet_file));
   // The paper scenario names no generator: its world's sibling .gen.yaml is found.
   const EvaluationParams p = EvaluationParams::from_scenario(Scenario::load(source));
   EXPECT_EQ(fs::path(p.world_generator).filename(), "paper_forest.gen.yaml");
