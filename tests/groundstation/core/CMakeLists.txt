@@ -29,3 +29,7 @@ swarm_add_test(NAME test_gs_optw_exact
   LABELS unit)
 target_compile_definitions(test_gs_optw_exact PRIVATE
   GS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/groundstation")
+swarm_add_test(NAME test_gs_fleet_mission
+  SOURCES test_fleet_mission.cpp
+  LIBS groundstation_core SQLite::SQLite3
+  LABELS unit)
