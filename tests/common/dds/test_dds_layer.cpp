@@ -87,7 +87,7 @@ TEST(DdsRoundTrip, TrajectoryWithBoundedSequence) {
 }
 
 TEST(DdsRoundTrip, Heartbeat) {
-  swarm_msgs_Heartbeat h{4, 99, 1.5, swarm_msgs_AGENT_EXECUTING, true, 12, 300.0, 1234};
+  swarm_msgs_Heartbeat h{4, 99, 1.5, swarm_msgs_AGENT_EXECUTING, true, 12, 300.0, 1234, {}};
   round_trip(h, [](const swarm_msgs_Heartbeat& r) {
     EXPECT_EQ(r.state, swarm_msgs_AGENT_EXECUTING);
     EXPECT_TRUE(r.is_central);
@@ -197,7 +197,7 @@ TEST(DdsKeyed, KeepLastOnePerUavInstance) {
   const Writer<swarm_msgs_Heartbeat>& writer = writers[0];
   for (uint16_t id = 1; id <= 3; ++id) {
     for (uint32_t seq = 1; seq <= 5; ++seq) {
-      swarm_msgs_Heartbeat h{id, seq, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+      swarm_msgs_Heartbeat h{id, seq, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0, {}};
       ASSERT_EQ(writers[id - 1].write(h), DDS_RETCODE_OK);
     }
   }
@@ -220,7 +220,7 @@ TEST(DdsKeyed, KeepLastOnePerUavInstance) {
   // Each instance holds exactly one sample (keep-last 1 per key).
   int held = 0;
   reader.take([&](const swarm_msgs_Heartbeat&, const dds_sample_info_t&) {});
-  swarm_msgs_Heartbeat h4{1, 6, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  swarm_msgs_Heartbeat h4{1, 6, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0, {}};
   ASSERT_EQ(writer.write(h4), DDS_RETCODE_OK);
   held = take_until(p, reader, 1, [](const swarm_msgs_Heartbeat& h, const dds_sample_info_t&) {
     EXPECT_EQ(h.uav_id, 1);
@@ -309,8 +309,8 @@ TEST(DdsUavBinding, ReaderDropsASampleForAnotherUavThanItsWriters) {
   Topic<swarm_msgs_Heartbeat> topic(peer);
   Reader<swarm_msgs_Heartbeat> reader(peer, topic, SampleLimits{});
   ASSERT_TRUE(wait_matched(writer));
-  const swarm_msgs_Heartbeat own{3, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
-  const swarm_msgs_Heartbeat other{4, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  const swarm_msgs_Heartbeat own{3, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0, {}};
+  const swarm_msgs_Heartbeat other{4, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0, {}};
   ASSERT_EQ(writer.write(other), DDS_RETCODE_OK);  // another instance: both kept
   ASSERT_EQ(writer.write(own), DDS_RETCODE_OK);
   std::vector<uint16_t> delivered;

@@ -71,12 +71,12 @@ TEST(SampleValidation, UnknownIds) {
   expect_rejected(validate_sample(o, five_uavs()), "uav_id");
   o.uav_id = 0;
   expect_rejected(validate_sample(o, five_uavs()), "uav_id");
-  swarm_msgs_Heartbeat h{9, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0};
+  swarm_msgs_Heartbeat h{9, 1, 0.0, swarm_msgs_AGENT_READY, false, 0, 0.0, 0, {}};
   expect_rejected(validate_sample(h, five_uavs()), "uav_id");
 }
 
 TEST(SampleValidation, UnknownEnumerators) {
-  swarm_msgs_Heartbeat h{1, 1, 0.0, static_cast<swarm_msgs_AgentState>(42), false, 0, 0.0, 0};
+  swarm_msgs_Heartbeat h{1, 1, 0.0, static_cast<swarm_msgs_AgentState>(42), false, 0, 0.0, 0, {}};
   expect_rejected(validate_sample(h, five_uavs()), "state");
   swarm_msgs_Command c{1, static_cast<swarm_msgs_CommandKind>(-1), 0.0, 0.0, 1};
   expect_rejected(validate_sample(c, five_uavs()), "kind");
