@@ -32,13 +32,15 @@
 
 namespace {
 
-// Published optimal prizes of the single-tour OPTW instances (one vehicle):
-// Righini & Salani, "Decremental state space relaxation strategies and
-// initialization heuristics for solving the orienteering problem with time
-// windows with dynamic programming", Computers & OR 36(4), 2009, Table 2,
-// also listed as the best known values by Vansteenwegen et al., Computers &
-// OR 36(12), 2009. 50-customer values: ../shared/benchmarks/README.md (only
-// for the three stored there; the others are reported without a reference).
+// Reference optimal prizes of the single-tour OPTW instances (one vehicle).
+// c101, r101, rc101, pr01 and the 50-customer values are those of
+// ../shared/benchmarks/README.md (Righini & Salani 2009). The other 100-
+// customer values are Righini & Salani's ("Decremental state space
+// relaxation strategies and initialization heuristics for solving the
+// orienteering problem with time windows with dynamic programming",
+// Computers & OR 36(4), 2009) as written down without the paper at hand:
+// the exact method proves each of them optimal here (groundstation/README.md),
+// so a wrong entry would show as a proven optimum that differs from it.
 struct Known {
   const char* name;
   double optimum;  // 0: no published value used
