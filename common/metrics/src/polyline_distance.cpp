@@ -82,13 +82,21 @@ double PolylineDistance::distance(const Eigen::Vector3d& p) const {
   const Cell c = cell_of(p);
   // Rings beyond this radius hold no occupied cell.
   const int last_ring = (c - lo_).cwiseAbs().cwiseMax((hi_ - c).cwiseAbs()).maxCoeff();
-  for (int r = 0; r <= last_ring; ++r) {
+  // Nor do rings nearer than the occupied box: a far query starts there,
+  // and every shell is walked only where it meets the box (lo_ - c .. hi_ - c),
+  // so its work is bounded by the box's size, not by the distance.
+  const Cell below = lo_ - c;
+  const Cell above = hi_ - c;
+  const int first_ring = below.cwiseMax(-above).cwiseMax(0).maxCoeff();
+  for (int r = first_ring; r <= last_ring; ++r) {
     // The shell of Chebyshev radius r around c: every dz where dx or dy is
     // at radius r, else dz = -r and r only.
-    for (int dx = -r; dx <= r; ++dx) {
-      for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = std::max(-r, below.x()); dx <= std::min(r, above.x()); ++dx) {
+      for (int dy = std::max(-r, below.y()); dy <= std::min(r, above.y()); ++dy) {
         const bool xy_on_shell = std::abs(dx) == r || std::abs(dy) == r;
-        for (int dz = -r; dz <= r; dz += xy_on_shell ? 1 : 2 * r) {
+        const int z_from = xy_on_shell ? std::max(-r, below.z()) : -r;
+        const int z_to = xy_on_shell ? std::min(r, above.z()) : r;
+        for (int dz = z_from; dz <= z_to; dz += xy_on_shell ? 1 : std::max(1, 2 * r)) {
           const Cell cell = c + Cell(dx, dy, dz);
           if ((cell.array() < lo_.array()).any() || (cell.array() > hi_.array()).any()) continue;
           const auto it = cells_.find(key(cell));
