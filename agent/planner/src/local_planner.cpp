@@ -358,17 +358,18 @@ LocalPlanner::Guesses LocalPlanner::initial_guesses(const PlannerInputs& inputs,
   // when the straight way is blocked; direct: straight to the goal when it
   // is clear (the reference-shaped guesses can bend into a trunk beside it).
   const Eigen::Vector3d goal_position = cost_.problem().goal.position;
-  const bool straight_clear =
-      !inputs.field || segment_clear(*inputs.field, position, goal_position,
-                                     params_.guide.clearance_m, params_.guide.resolution_m);
-  if (params_.guide.enabled && straight_clear) {
-    guesses.variables.push_back(initial_guess(
-        [&](double t) {
-          return Eigen::Vector3d(position + (goal_position - position) * ((t - t0) / horizon));
-        },
-        t0));
-  } else if (params_.guide.enabled) {
-    if (auto guide = find_guide_path(*inputs.field, position, goal_position, params_.guide)) {
+  if (params_.guide.enabled) {
+    const bool straight_clear =
+        !inputs.field || segment_clear(*inputs.field, position, goal_position,
+                                       params_.guide.clearance_m, params_.guide.resolution_m);
+    if (straight_clear) {
+      guesses.variables.push_back(initial_guess(
+          [&](double t) {
+            return Eigen::Vector3d(position + (goal_position - position) * ((t - t0) / horizon));
+          },
+          t0));
+    } else if (auto guide =
+                   find_guide_path(*inputs.field, position, goal_position, params_.guide)) {
       result.guided = true;
       guesses.guide_polyline = std::move(*guide);
       const std::vector<Eigen::Vector3d>& polyline = guesses.guide_polyline;

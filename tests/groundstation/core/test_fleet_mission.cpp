@@ -12,6 +12,7 @@
 #include <fstream>
 #include <limits>
 
+#include "fleet_fixture.hpp"
 #include "swarm/common/config.hpp"
 #include "swarm/groundstation/fleet_database.hpp"
 #include "swarm/groundstation/fleet_mission.hpp"
@@ -37,17 +38,7 @@ std::string temp_path(const std::string& name) {
   return path.string();
 }
 
-UavCapabilities uav(std::uint16_t id, double speed, double flight, std::set<std::string> s) {
-  UavCapabilities u;
-  u.uav_id = id;
-  u.model = "m" + std::to_string(id);
-  u.max_speed_m_s = speed;
-  u.flight_duration_s = flight;
-  u.payload_kg = 0.5;
-  u.body_radius_m = 0.3;
-  u.sensors = std::move(s);
-  return u;
-}
+using testing::uav;
 
 Poi poi(std::uint32_t id, std::set<std::string> sensors) {
   Poi p;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <random>
 
+#include "fleet_fixture.hpp"
 #include "swarm/common/config.hpp"
 #include "swarm/groundstation/cost_tables.hpp"
 #include "swarm/groundstation/fleet.hpp"
@@ -34,17 +35,7 @@ std::string temp_db(const std::string& name) {
   return path.string();
 }
 
-UavCapabilities uav(std::uint16_t id, double speed, double flight, std::set<std::string> s) {
-  UavCapabilities u;
-  u.uav_id = id;
-  u.model = "m" + std::to_string(id);
-  u.max_speed_m_s = speed;
-  u.flight_duration_s = flight;
-  u.payload_kg = 0.5;
-  u.body_radius_m = 0.3;
-  u.sensors = std::move(s);
-  return u;
-}
+using testing::uav;
 
 TEST(FleetCsv, ParsesAndRejectsBadRows) {
   const auto fleet = parse_fleet_csv(
