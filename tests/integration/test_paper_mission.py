@@ -47,6 +47,8 @@ MIN_CLEARANCE_M = 0.10      # the flight-quality floor (reached: 0.137)
 COVERAGE_MARGIN = 0.005
 COMPLETION_MARGIN_S = 2.0
 POIS = 6
+UAV_IDS = [1, 2, 3, 4, 5]
+MIN_PATH_M = 100.0  # every UAV flies the ~160 m tour (a UAV left at home flies ~0)
 # The plan is what is flown: each POI's flown arrival within this of the
 # planned one (both: the central within the arrival radius; reached: 0.04 s).
 MAX_ARRIVAL_DIFFERENCE_S = 5.0
@@ -55,6 +57,12 @@ MAX_ARRIVAL_DIFFERENCE_S = 5.0
 def check_reached(run):
     """The regression guard on swarm-eval's run record."""
     failures = []
+    ids = [u["id"] for u in run["uavs"]]
+    if ids != UAV_IDS:
+        failures.append(f"Tables I/II list UAVs {ids}, not {UAV_IDS}")
+    for u in run["uavs"]:
+        if u["path_length_m"] < MIN_PATH_M:
+            failures.append(f"UAV {u['id']} flew only {u['path_length_m']:.1f} m")
     if run["collisions"] != 0:
         failures.append(f"{run['collisions']} collisions")
     if run["min_clearance_m"] < MIN_CLEARANCE_M:
@@ -70,7 +78,7 @@ def check_reached(run):
             run["completion_time_s"] > REACHED_COMPLETION_S + COMPLETION_MARGIN_S:
         failures.append(f"completion {run['completion_time_s']} s > {REACHED_COMPLETION_S} s + margin")
     keys = ("formation_dev_mean_m", "formation_dev_max_m", "traj_dev_mean_m", "traj_dev_max_m")
-    for u in run["uavs"]:
+    for u in (u for u in run["uavs"] if u["id"] in REACHED):
         for key, reached in zip(keys, REACHED[u["id"]]):
             scale, offset = MAX_MARGIN if key.endswith("max_m") else MEAN_MARGIN
             limit = reached * scale + offset

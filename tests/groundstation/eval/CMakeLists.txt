@@ -15,15 +15,6 @@ set_tests_properties(eval.default_two_runs PROPERTIES
   LABELS integration TIMEOUT 600
   ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
 
-# The paper's forest end to end, zero collisions: one lockstep run
-# of the paper scenario, about 2 min wall on 2 cores, domain 162.
-add_test(NAME eval.paper_zero_collisions
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_eval_paper.py
-          --bin-dir ${CMAKE_BINARY_DIR}/bin --domain-id 162)
-set_tests_properties(eval.paper_zero_collisions PROPERTIES
-  LABELS integration TIMEOUT 1000
-  ENVIRONMENT "CYCLONEDDS_URI=${SWARM_LOCAL_DDS_URI}")
-
 # The Table II floor tool (groundstation/eval/tools/deviation_floor.py) on
 # an analytic case.
 add_test(NAME eval.deviation_floor_tool

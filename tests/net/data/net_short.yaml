@@ -3,7 +3,7 @@
 # three, because at 50 ms per link every lockstep tick costs a network round
 # trip. Each process reads its own section; paths are relative to this file.
 name: default
-description: 5 UAVs, square formation with a centre, empty world, one waypoint out and back
+description: 5 UAVs, square formation with a centre, empty world, one 4 m waypoint out and back
 world: ../../../config/worlds/empty.yaml
 vehicle: ../../../config/vehicles/hummingbird.yaml
 
@@ -33,8 +33,8 @@ mission:
   mission_id: 1
   cruise_speed_mps: 2.0
   flight_time_budget_s: 1200.0
-  takeoff_duration_s: 8.0   # s from EXECUTE to the start of the route
+  takeoff_duration_s: 5.0   # s from EXECUTE to the start of the route (a 2 m climb)
   cruise_altitude_m: 2.0    # m above home at the ends of the route
   formation: {shape: polygon, edge_length_m: 4.0}   # square + centre, 4 m edge (paper)
   waypoints:               # one waypoint out and back: a lockstep tick costs a
-    - {position: [6.0, 0.0, 2.0], service_time_s: 1.0}   # network round trip (~110 ms at 50 ms delay)
+    - {position: [4.0, 0.0, 2.0], service_time_s: 0.5}   # network round trip (~110 ms at 50 ms delay)
