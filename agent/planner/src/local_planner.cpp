@@ -74,6 +74,8 @@ const char* to_string(PlanStatus status) {
       return "optimized";
     case PlanStatus::kFallbackBrake:
       return "fallback brake";
+    case PlanStatus::kKeptHop:
+      return "kept hop";
     case PlanStatus::kEmergency:
       return "emergency";
     case PlanStatus::kInvalidInput:
@@ -191,30 +193,34 @@ PlanResult LocalPlanner::replan(const PlannerInputs& inputs) {
     result.cost = chosen->cost;
     result.check = chosen->check;
     failed_replans_ = 0;
+    hop_.reset();
     return result;
   }
+  const auto accept_hop = [&](bspline::UniformBSpline hop, bool recovered) {
+    result.status = PlanStatus::kOptimized;
+    result.rescued = true;
+    result.recovered = recovered;
+    hop_ = hop;
+    result.trajectory = std::move(hop);
+    failed_replans_ = 0;
+  };
   const bool rescue = params_.optimizer.rescue_hop_m > 0.0;
   if (!guesses.guide_polyline.empty() && rescue && !stop_requested(inputs)) {
     if (auto hop = rescue_along_guide(guesses.guide_polyline, inputs, peers, result)) {
-      result.status = PlanStatus::kOptimized;
-      result.rescued = true;
-      result.trajectory = std::move(*hop);
-      failed_replans_ = 0;
+      accept_hop(std::move(*hop), false);
       return result;
     }
   }
   ++failed_replans_;
+  if (keeps_hop(inputs, peers, result)) return result;
   const int after = params_.recovery.after_failures;
   if (rescue && after > 0 && failed_replans_ >= after && inputs.field && !stop_requested(inputs)) {
     if (auto hop = recover(start->orders[0], inputs, peers, result)) {
-      result.status = PlanStatus::kOptimized;
-      result.rescued = true;
-      result.recovered = true;
-      result.trajectory = std::move(*hop);
-      failed_replans_ = 0;
+      accept_hop(std::move(*hop), true);
       return result;
     }
   }
+  hop_.reset();
   fall_back(*start, inputs, peers, std::move(emergency), result);
   return result;
 }
@@ -456,6 +462,26 @@ double LocalPlanner::unit_cost(const Eigen::VectorXd& x) {
   cost_.evaluate_terms(x, gradient, unit);
   cost_.set_penalty_scale(scale);
   return unit.total();
+}
+
+bool LocalPlanner::keeps_hop(const PlannerInputs& inputs, std::span<const PeerPrediction> peers,
+                             PlanResult& result) const {
+  if (!params_.recovery.keep_hop || !hop_ || !inputs.current) return false;
+  const bspline::UniformBSpline& current = *inputs.current;
+  const double t0 = inputs.now_s;
+  // Only the hop this planner accepted, flown as it was, and not finished
+  // (a finished hop holds at rest: the recovery search must run again).
+  if (current.start_time() != hop_->start_time() ||
+      current.knot_interval() != hop_->knot_interval() ||
+      current.control_points().cols() != hop_->control_points().cols() ||
+      current.control_points() != hop_->control_points() || t0 >= current.end_time()) {
+    return false;
+  }
+  const CheckReport check = check_trajectory(current, t0, inputs.field, peers, params_);
+  if (!check.ok()) return false;
+  result.status = PlanStatus::kKeptHop;
+  result.check = check;
+  return true;  // an empty result.trajectory: the current one is flown on
 }
 
 void LocalPlanner::fall_back(const StartState& start, const PlannerInputs& inputs,

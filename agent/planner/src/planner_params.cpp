@@ -96,6 +96,7 @@ void RecoveryParams::load(const ConfigNode& node) {
   node.read("clearance_m", clearance_m, Bounds<double>{0.0, 10.0});
   node.read("max_expansions", max_expansions, Bounds<int>{1, 10000000});
   node.read("min_progress_m", min_progress_m, Bounds<double>{0.0, 100.0});
+  node.read("keep_hop", keep_hop);
   node.reject_unknown_keys();
 }
 

@@ -5,6 +5,7 @@
 // formation term.
 #include <gtest/gtest.h>
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -107,6 +108,102 @@ TEST_F(RecoveryTest, TheRecoveryHopGetsOutAfterTheConfiguredFailures) {
     EXPECT_GT(moved, 0.5);
     EXPECT_LT(moved, params.optimizer.rescue_hop_m + 0.5);
   }
+}
+
+// The first recovery hop from the pocket, and the planner that accepted it
+// (replans 0.1 s apart from rest, each from the last one's plan).
+struct Hop {
+  std::unique_ptr<LocalPlanner> planner;
+  bspline::UniformBSpline trajectory;
+  double accepted_s = 0.0;
+};
+
+TEST_F(RecoveryTest, AFailedReplanFliesOnTheUnfinishedHop) {
+  const auto first_hop = [&](bool keep_hop) {
+    PlannerParams params = params_;
+    params.recovery.keep_hop = keep_hop;
+    Hop hop{std::make_unique<LocalPlanner>(params, FormationSpec{5, ids_, offsets_}), {}, 0.0};
+    PlannerInputs in;
+    in.state.position = start_;
+    in.reference = &slot_;
+    in.field = &field_;
+    in.peers = peers_;
+    bspline::UniformBSpline current;
+    for (int k = 0; k < 8 && hop.trajectory.empty(); ++k) {
+      in.now_s = 49.0 + 0.1 * k;
+      in.current = current.empty() ? nullptr : &current;
+      PlanResult r = hop.planner->replan(in);
+      if (r.recovered) {
+        hop.trajectory = r.trajectory;
+        hop.accepted_s = in.now_s;
+      }
+      current = std::move(r.trajectory);
+    }
+    return hop;
+  };
+  // A replan from the hop that gives no new plan: it runs out of its
+  // deadline (PlannerInputs::stop_requested) before any guess passes.
+  const auto replan_out_of_time = [&](Hop& hop, double t) {
+    PlannerInputs in;
+    in.now_s = t;
+    in.current = &hop.trajectory;
+    in.reference = &slot_;
+    in.field = &field_;
+    in.peers = peers_;
+    in.stop_requested = [] { return true; };
+    return hop.planner->replan(in);
+  };
+  Hop kept = first_hop(true);
+  ASSERT_FALSE(kept.trajectory.empty()) << "no recovery hop";
+  const double next = kept.accepted_s + 0.1;
+  const PlanResult on = replan_out_of_time(kept, next);
+  EXPECT_EQ(on.status, PlanStatus::kKeptHop);
+  EXPECT_TRUE(on.trajectory.empty()) << "the hop in force goes on";
+  EXPECT_TRUE(on.check.ok());
+  EXPECT_TRUE(check_trajectory(kept.trajectory, next, &field_,
+                               predict_peers(peers_, next, params_.peers), params_)
+                  .ok());
+  // Without the rule the same replan brakes the hop.
+  Hop braked = first_hop(false);
+  ASSERT_FALSE(braked.trajectory.empty());
+  EXPECT_EQ(replan_out_of_time(braked, braked.accepted_s + 0.1).status, PlanStatus::kFallbackBrake);
+  // A finished hop holds at rest: it is not kept, so the recovery search
+  // can run again.
+  Hop finished = first_hop(true);
+  EXPECT_NE(replan_out_of_time(finished, finished.trajectory.end_time() + 0.05).status,
+            PlanStatus::kKeptHop);
+}
+
+TEST_F(RecoveryTest, AHopThatNoLongerPassesTheCheckIsBraked) {
+  PlannerParams params = params_;
+  LocalPlanner planner(params, FormationSpec{5, ids_, offsets_});
+  PlannerInputs in;
+  in.state.position = start_;
+  in.reference = &slot_;
+  in.field = &field_;
+  in.peers = peers_;
+  bspline::UniformBSpline hop;
+  double t = 49.0;
+  for (int k = 0; k < 8 && hop.empty(); ++k, t += 0.1) {
+    in.now_s = t;
+    const PlanResult r = planner.replan(in);
+    if (r.recovered) hop = r.trajectory;
+  }
+  ASSERT_FALSE(hop.empty()) << "no recovery hop";
+  // A peer parked on the hop's end: the hop fails the peer check, so the
+  // next failed replan (out of its deadline) brakes instead of flying on.
+  const Eigen::Vector3d end = hop.evaluate(hop.end_time());
+  std::vector<PeerTrajectory> blocked = peers_;
+  blocked.push_back({9, testing::straight_spline(end, Eigen::Vector3d::Zero(), t), true});
+  in.peers = blocked;
+  in.now_s = t;
+  in.current = &hop;
+  in.stop_requested = [] { return true; };
+  const PlanResult r = planner.replan(in);
+  EXPECT_TRUE(r.status == PlanStatus::kFallbackBrake || r.status == PlanStatus::kEmergency)
+      << to_string(r.status);
+  EXPECT_FALSE(
+      check_trajectory(hop, t, &field_, predict_peers(blocked, t, params.peers), params).ok());
 }
 
 TEST_F(RecoveryTest, ValidationRejectsASearchLooserThanTheCheck) {

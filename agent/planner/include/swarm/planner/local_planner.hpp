@@ -76,6 +76,7 @@ struct PlannerInputs {
 enum class PlanStatus {
   kOptimized,      // an optimized plan passed the check
   kFallbackBrake,  // no acceptable plan: braking to hover along the current path
+  kKeptHop,        // no acceptable plan: the unfinished rescue hop still passes the check
   kEmergency,      // braking would collide: a collision-free plan over the limits
   kInvalidInput,   // no reference or non-finite time/state: trajectory is empty
 };
@@ -201,6 +202,10 @@ class LocalPlanner {
                                                  const PlannerInputs& inputs,
                                                  std::span<const PeerPrediction> peers,
                                                  PlanResult& result);
+  // No plan passed and the current trajectory is the last rescue hop, not
+  // finished, and still passes the check (RecoveryParams::keep_hop).
+  bool keeps_hop(const PlannerInputs& inputs, std::span<const PeerPrediction> peers,
+                 PlanResult& result) const;
   // No plan passed: brake to hover along the current path, or fly the
   // emergency plan when braking would hit an obstacle or a peer.
   void fall_back(const StartState& start, const PlannerInputs& inputs,
@@ -226,6 +231,7 @@ class LocalPlanner {
   // first use: a lost peer changes the set, and the metric allocates.
   std::map<std::uint64_t, formation::LaplacianSimilarity> metrics_;
   int failed_replans_ = 0;  // replans in a row without an optimized plan (RecoveryParams)
+  std::optional<bspline::UniformBSpline> hop_;  // the last accepted rescue hop, while flown
 };
 
 }  // namespace swarm::planner

@@ -234,6 +234,11 @@ struct RecoveryParams {
   double clearance_m = 0.45;    // free cells keep this distance [m] (>= check distance)
   int max_expansions = 200000;  // A* node budget (a 30 m x 30 m grid has 22 500 cells)
   double min_progress_m = 0.5;  // a blocked goal: end nearer by at least this much [m]
+  // A failed replan flies on an unfinished rescue hop that still passes the
+  // check instead of braking it or searching again: the hop ends at rest,
+  // so it is as safe as the brake, and braking it gives the way out of a
+  // pocket up after one replan period.
+  bool keep_hop = true;
   void load(const ConfigNode& node);
 };
 
