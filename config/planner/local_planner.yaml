@@ -67,7 +67,7 @@ recovery:                    # replans failing in a row: a wider A* search, then
   clearance_m: 0.45          # free cells keep this distance [m] (>= check.min_obstacle_distance_m)
   max_expansions: 200000     # A* node budget
   min_progress_m: 0.5        # blocked goal: end at the nearest reachable cell if this much nearer [m]
-  keep_hop: true             # a failed replan flies on an unfinished hop that still passes the check
+  keep_hop: false            # a failed replan flies on an unfinished hop that still passes the check
 check:                       # an optimized plan is used only if it passes these
   min_obstacle_distance_m: 0.4  # centre to obstacle surface [m] (UAV radius 0.3 + margin)
   min_peer_distance_m: 0.7      # centre to centre [m] (2 x radius 0.3 + margin)

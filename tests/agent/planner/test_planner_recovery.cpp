@@ -176,6 +176,7 @@ TEST_F(RecoveryTest, AFailedReplanFliesOnTheUnfinishedHop) {
 
 TEST_F(RecoveryTest, AHopThatNoLongerPassesTheCheckIsBraked) {
   PlannerParams params = params_;
+  params.recovery.keep_hop = true;
   LocalPlanner planner(params, FormationSpec{5, ids_, offsets_});
   PlannerInputs in;
   in.state.position = start_;

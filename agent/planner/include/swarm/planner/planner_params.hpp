@@ -237,8 +237,10 @@ struct RecoveryParams {
   // A failed replan flies on an unfinished rescue hop that still passes the
   // check instead of braking it or searching again: the hop ends at rest,
   // so it is as safe as the brake, and braking it gives the way out of a
-  // pocket up after one replan period.
-  bool keep_hop = true;
+  // pocket up after one replan period. Off by default: the hops are slow
+  // (2 m to rest), and flying them on made the dense forest lag more than
+  // it freed (docs/flight-quality.md, "Flying on a rescue hop").
+  bool keep_hop = false;
   void load(const ConfigNode& node);
 };
 
