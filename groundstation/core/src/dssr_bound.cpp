@@ -4,6 +4,7 @@
 #include <array>
 #include <bitset>
 #include <limits>
+#include <optional>
 #include <queue>
 #include <utility>
 
@@ -12,20 +13,13 @@
 namespace swarm::groundstation {
 namespace {
 
-using NodeSet = std::bitset<kDssrMaxNodes>;
 // Prize and time comparisons in dominance tolerate this round-off.
 constexpr double kPrizeEpsilon = 1e-9;
 constexpr double kTimeEpsilonS = 1e-9;
 constexpr double kNoCompletion = -std::numeric_limits<double>::infinity();
-
-struct Label {
-  double time_s = 0.0;  // start of service at `node`
-  double prize = 0.0;   // collected so far, `node` included
-  NodeSet visited;      // critical nodes on the path
-  int node = 0;
-  int parent = -1;  // index into the label store
-  bool dominated = false;
-};
+// Label insertion attempts between two reads of the clock when a deadline
+// is set: about a millisecond of work, so the deadline is kept to that [-].
+constexpr std::size_t kAttemptsPerClockRead = 4096;
 
 // What one node's surviving labels say about paths ending there: sorted by
 // service start, with the best prize among labels starting no later.
@@ -37,6 +31,7 @@ using Fronts = std::vector<NodeFront>;
 
 struct PassResult {
   bool complete = false;
+  bool timed_out = false;  // stopped at the deadline (then incomplete)
   double best_prize = 0.0;
   std::vector<int> best_path;  // may repeat non-critical nodes; direction of the pass
   Fronts fronts;               // per node, when complete
@@ -61,25 +56,56 @@ PlanningProblem reversed_problem(const PlanningProblem& p) {
   return r;
 }
 
-// One label-setting pass of the relaxation with critical set `critical` on
-// `p` (the original or the reversed problem). Labels that cannot beat
-// `incumbent` are pruned, with completion bounds from the other direction's
-// fronts when given (the bounded bidirectional scheme of Righini & Salani)
-// and from the prizes still reachable in time otherwise.
+// What a pass needs besides its critical set.
+struct PassSettings {
+  double incumbent = 0.0;  // prune labels that cannot beat this prize
+  std::size_t max_labels = 0;
+  std::size_t max_work = 0;
+  const Fronts* other = nullptr;  // completion bounds; null: reachable prizes
+  // 0: exact dominance only; else at most this many labels per node, the
+  // lowest-prize one evicted (a heuristic: such a pass proves nothing).
+  std::size_t beam_width = 0;
+  std::optional<DssrClock::time_point> deadline;
+};
+
+// One label-setting pass of the relaxation on `p` (the original or the
+// reversed problem). `critical_index[v]` is node v's bit in the labels'
+// visited sets, -1 for nodes outside the critical set; Bits must exceed the
+// largest index. Labels that cannot beat the incumbent are pruned, with
+// completion bounds from the other direction's fronts when given (the
+// bounded bidirectional scheme of Righini & Salani) and from the prizes
+// still reachable in time otherwise.
+template <std::size_t Bits>
 class LabelingPass {
  public:
-  LabelingPass(const PlanningProblem& p, const Reachability& r, const NodeSet& critical,
-               double incumbent, std::size_t max_labels, std::size_t max_work, const Fronts* other,
-               std::size_t beam_width = 0)
+  using Set = std::bitset<Bits>;
+  struct Label {
+    double time_s = 0.0;  // start of service at `node`
+    double prize = 0.0;   // collected so far, `node` included
+    Set visited;          // critical nodes on the path
+    int node = 0;
+    int parent = -1;  // index into the label store
+    bool dominated = false;
+  };
+  struct Entry {
+    double time_s;
+    double prize;
+    Set visited;
+    int index;  // into store_
+  };
+
+  LabelingPass(const PlanningProblem& p, const Reachability& r,
+               const std::vector<int>& critical_index, const PassSettings& settings)
       : p_(p),
         r_(r),
-        critical_(critical),
-        incumbent_(incumbent),
-        max_labels_(max_labels),
-        max_work_(max_work),
-        other_(other),
+        critical_index_(critical_index),
+        incumbent_(settings.incumbent),
+        max_labels_(settings.max_labels),
+        max_work_(settings.max_work),
+        other_(settings.other),
         horizon_s_(p.start_time_s + p.deadline_s),
-        beam_width_(beam_width) {}
+        beam_width_(settings.beam_width),
+        deadline_(settings.deadline) {}
 
   PassResult run() {
     const int n = p_.node_count();
@@ -104,7 +130,8 @@ class LabelingPass {
       }
       for (int j = 1; j < n; ++j) {
         if (!r_.arc[label.node][j]) continue;
-        if (critical_[j] && label.visited[j]) continue;
+        const int bit = critical_index_[j];
+        if (bit >= 0 && label.visited[static_cast<std::size_t>(bit)]) continue;
         const double start =
             std::max(p_.open_s[j], label.time_s + Reachability::leg_cost(p_, label.node, j));
         if (start > r_.latest_s[j] + kScheduleToleranceS) continue;
@@ -114,11 +141,14 @@ class LabelingPass {
         next.time_s = start;
         next.prize = prize;
         next.visited = label.visited;
-        if (critical_[j]) next.visited.set(j);
+        if (bit >= 0) next.visited.set(static_cast<std::size_t>(bit));
         next.node = j;
         next.parent = index;
-        if (!insert(next)) continue;
-        if (store_.size() > max_labels_ || work_ > max_work_) {
+        const bool added = insert(next);
+        const bool timed_out = deadline_.has_value() && ++attempts_ % kAttemptsPerClockRead == 0 &&
+                               DssrClock::now() >= *deadline_;
+        if (timed_out || (added && (store_.size() > max_labels_ || work_ > max_work_))) {
+          out.timed_out = timed_out;
           out.labels = store_.size();
           out.work = work_;
           return out;  // incomplete: no valid bound
@@ -219,27 +249,34 @@ class LabelingPass {
 
   const PlanningProblem& p_;
   const Reachability& r_;
-  const NodeSet critical_;
+  const std::vector<int>& critical_index_;
   const double incumbent_;
   const std::size_t max_labels_;
   const std::size_t max_work_;
   const Fronts* other_;
   const double horizon_s_;
-  // 0: exact dominance only; else at most this many labels per node, the
-  // lowest-prize one evicted (a heuristic: such a pass proves nothing).
   const std::size_t beam_width_;
-  struct Entry {
-    double time_s;
-    double prize;
-    NodeSet visited;
-    int index;  // into store_
-  };
+  const std::optional<DssrClock::time_point> deadline_;
   std::vector<Label> store_;
   std::vector<std::vector<Entry>> at_node_;  // non-dominated labels per node
   using QueueEntry = std::pair<double, int>;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
   std::size_t work_ = 0;
+  std::size_t attempts_ = 0;  // insertion attempts, for the clock reads
 };
+
+// One pass with the narrowest bit set that holds `critical_count` nodes
+// (the caller keeps it at most kDssrMaxCritical); narrow sets keep the
+// dominance checks, where a pass spends its time, cheap.
+PassResult run_pass(const PlanningProblem& p, const Reachability& r,
+                    const std::vector<int>& critical_index, std::size_t critical_count,
+                    const PassSettings& settings) {
+  if (critical_count <= 64) return LabelingPass<64>(p, r, critical_index, settings).run();
+  if (critical_count <= 128) return LabelingPass<128>(p, r, critical_index, settings).run();
+  if (critical_count <= 256) return LabelingPass<256>(p, r, critical_index, settings).run();
+  if (critical_count <= 512) return LabelingPass<512>(p, r, critical_index, settings).run();
+  return LabelingPass<kDssrMaxCritical>(p, r, critical_index, settings).run();
+}
 
 // An elementary tour from a relaxed path that repeats nodes: each node kept
 // at its first (or, failing that, its last) occurrence. The relaxed optimum
@@ -267,9 +304,9 @@ std::vector<int> repaired_tour(const PlanningProblem& p, const std::vector<int>&
 }  // namespace
 
 DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
-                             const std::vector<int>& incumbent, const DssrParams& params) {
+                             const std::vector<int>& incumbent, const DssrParams& params,
+                             std::optional<DssrClock::time_point> deadline) {
   DssrOutcome out;
-  if (p.node_count() > kDssrMaxNodes) return out;
   out.ran = true;
   const TourEvaluation inc = evaluate_tour(p, incumbent);
   out.best_tour = inc.feasible ? incumbent : std::vector<int>{};
@@ -292,25 +329,32 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
   const std::array<const Reachability*, 2> reaches{&r, &reversed_reach};
   std::array<Fronts, 2> fronts;
   std::array<bool, 2> have_fronts{false, false};
-  NodeSet critical;
+  // Critical node v has bit critical_index[v] in the labels (-1: not
+  // critical), in the order the nodes joined.
+  std::vector<int> critical_index(p.node_count(), -1);
+  std::size_t critical_count = 0;
   std::size_t labels_used = 0;
   std::size_t work_done = 0;
   int direction = 0;
   for (int pass = 0; pass < params.max_passes; ++pass) {
     if (labels_used >= params.max_total_labels || work_done >= params.max_work) break;
-    const std::size_t budget =
-        std::min(params.max_labels_per_pass, params.max_total_labels - labels_used);
     const int other = 1 - direction;
     const bool bidirectional = params.bidirectional && have_fronts[other];
-    LabelingPass labeling(*problems[direction], *reaches[direction], critical, out.best_prize,
-                          budget, params.max_work - work_done,
-                          bidirectional ? &fronts[other] : nullptr);
-    PassResult result = labeling.run();
+    PassSettings settings;
+    settings.incumbent = out.best_prize;
+    settings.max_labels =
+        std::min(params.max_labels_per_pass, params.max_total_labels - labels_used);
+    settings.max_work = params.max_work - work_done;
+    settings.other = bidirectional ? &fronts[other] : nullptr;
+    settings.deadline = deadline;
+    PassResult result = run_pass(*problems[direction], *reaches[direction], critical_index,
+                                 critical_count, settings);
     labels_used += result.labels;
     work_done += result.work;
     out.passes = pass + 1;
     out.labels = labels_used;
     out.work = work_done;
+    if (result.timed_out) out.timed_out = true;
     if (!result.complete) break;
     out.upper_bound = std::min(out.upper_bound, std::max(out.best_prize, result.best_prize));
     if (result.best_prize <= out.best_prize + kPrizeEpsilon) {
@@ -344,26 +388,40 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
       out.best_tour = repaired;
       out.best_prize = repaired_eval.prize;
     }
-    for (int v = 1; v < p.node_count(); ++v) {
-      if (count[v] > 1) critical.set(v);
+    std::size_t repeated = 0;
+    for (int v = 1; v < p.node_count(); ++v) repeated += count[v] > 1 ? 1 : 0;
+    if (critical_count + repeated > kDssrMaxCritical) {
+      // The labels cannot hold the grown set: the last bound stands.
+      out.critical_set_full = true;
+      break;
     }
-    out.critical_set_size = critical.count();
+    for (int v = 1; v < p.node_count(); ++v) {
+      if (count[v] > 1) critical_index[v] = static_cast<int>(critical_count++);
+    }
+    out.critical_set_size = critical_count;
     fronts[direction] = std::move(result.fronts);
     have_fronts[direction] = true;
     if (params.bidirectional) direction = other;
   }
-  if (!out.proven_optimal && params.beam_width > 0) {
+  const bool beam_fits = static_cast<std::size_t>(p.node_count() - 1) <= kDssrMaxCritical;
+  if (!out.proven_optimal && params.beam_width > 0 && beam_fits && !out.timed_out) {
     // Elementary labels (every node critical), at most beam_width per node,
     // bounded by the last reversed fronts when there are any: a tour, not a
     // bound.
-    NodeSet all;
-    for (int v = 1; v < p.node_count(); ++v) all.set(v);
-    LabelingPass beam(p, r, all, out.best_prize, params.max_labels_per_pass,
-                      std::numeric_limits<std::size_t>::max(),
-                      have_fronts[1] ? &fronts[1] : nullptr, params.beam_width);
-    const PassResult result = beam.run();
+    std::vector<int> all(p.node_count(), -1);
+    for (int v = 1; v < p.node_count(); ++v) all[v] = v - 1;
+    PassSettings settings;
+    settings.incumbent = out.best_prize;
+    settings.max_labels = params.max_labels_per_pass;
+    settings.max_work = std::numeric_limits<std::size_t>::max();
+    settings.other = have_fronts[1] ? &fronts[1] : nullptr;
+    settings.beam_width = params.beam_width;
+    settings.deadline = deadline;
+    const PassResult result =
+        run_pass(p, r, all, static_cast<std::size_t>(p.node_count() - 1), settings);
     out.labels += result.labels;
     out.work += result.work;
+    if (result.timed_out) out.timed_out = true;
     const TourEvaluation eval = evaluate_tour(p, result.best_path);
     if (result.complete && eval.feasible && eval.prize > out.best_prize + kPrizeEpsilon) {
       out.best_tour = result.best_path;

@@ -23,12 +23,14 @@ using Clock = std::chrono::steady_clock;
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Upper limits accepted from configuration; beyond them a value is a typo.
-constexpr double kMaxTimeLimitS = 24.0 * 3600.0;    // one day [s]
-constexpr int kMaxClusterPois = kDssrMaxNodes - 1;  // sub-problems stay DSSR-sized [-]
-constexpr double kMaxWeight = 1.0e6;                // [-]
-constexpr int kMaxRounds = 1'000'000;               // [-]
-constexpr int kMaxLabels = 100'000'000;             // ~6 GB of labels [-]
-constexpr int kMaxNodes = 100'000'000;              // hours of branch and bound [-]
+constexpr double kMaxTimeLimitS = 24.0 * 3600.0;  // one day [s]
+// Sub-problems stay within the sizes the exact method was measured on (up to
+// 127 POIs, groundstation/README.md) [-].
+constexpr int kMaxClusterPois = 127;
+constexpr double kMaxWeight = 1.0e6;     // [-]
+constexpr int kMaxRounds = 1'000'000;    // [-]
+constexpr int kMaxLabels = 100'000'000;  // ~6 GB of labels [-]
+constexpr int kMaxNodes = 100'000'000;   // hours of branch and bound [-]
 // A sub-problem gets at least this much time, even when the overall limit
 // is spent, so that its exact solve can at least install its incumbent [s].
 constexpr double kMinimumSubproblemS = 0.5;
@@ -346,8 +348,7 @@ PlanResult plan_hierarchical(const PlanningProblem& problem, const PlannerParams
       eval = evaluate_tour(problem, tour);
     }
   };
-  if (params.use_dssr_bound && problem.node_count() <= kDssrMaxNodes &&
-      bound > eval.prize + kPrizeTolerance) {
+  if (params.use_dssr_bound && bound > eval.prize + kPrizeTolerance) {
     const Clock::time_point dssr_t0 = Clock::now();
     const DssrOutcome dssr = dssr_upper_bound(problem, reach, tour, hp.bound_dssr);
     if (dssr.ran) {

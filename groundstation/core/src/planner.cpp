@@ -99,6 +99,7 @@ void PlannerParams::load(const ConfigNode& node) {
                                             {"heuristic", PlanningMethod::kHeuristic},
                                             {"hierarchical", PlanningMethod::kHierarchical}});
   node.read("exact_threshold_pois", exact_threshold_pois, Bounds<int>{0, kMaxPoiThreshold});
+  node.read("milp_max_pois", milp_max_pois, Bounds<int>{0, kMaxPoiThreshold});
   node.read("progress_log", progress_log);
   if (auto h = node.optional_child("heuristic")) {
     h->read("iterations", heuristic.iterations, Bounds<int>{0, kMaxHeuristicIterations});
@@ -134,6 +135,7 @@ void PlannerParams::validate() const {
   if (exact_threshold_pois < 0) {
     throw ConfigError("planner: exact_threshold_pois must be non-negative");
   }
+  if (milp_max_pois < 0) throw ConfigError("planner: milp_max_pois must be non-negative");
   if (heuristic_method.restarts < 1) {
     throw ConfigError("planner: heuristic.restarts must be at least 1");
   }
@@ -227,28 +229,49 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
   // bound enters the MILP as the valid inequality sum p_i y_i <= bound.
   std::optional<double> prize_cap;
   std::string method;
+  bool proven_by_dssr = false;
   if (params.use_dssr_bound) {
     const auto dssr_t0 = std::chrono::steady_clock::now();
-    const DssrOutcome dssr = dssr_upper_bound(problem, reach, incumbent, params.dssr);
-    if (dssr.ran) {
-      incumbent = dssr.best_tour;
-      prize_cap = dssr.upper_bound;
-      char buf[200];
-      std::snprintf(
-          buf, sizeof buf,
-          "dssr(bound %.6g, %s, %d passes, |crit| %zu, %zu labels, %.3g work, %.2f s) + ",
-          dssr.upper_bound, dssr.proven_optimal ? "proven" : "open", dssr.passes,
-          dssr.critical_set_size, dssr.labels, static_cast<double>(dssr.work),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - dssr_t0).count());
-      method = buf;
-      if (params.progress_log) {
-        spdlog::info("planner: incumbent prize {}, DSSR bound {} ({})", dssr.best_prize,
-                     dssr.upper_bound, dssr.proven_optimal ? "proven" : "open");
-      }
+    const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(params.time_limit_s));
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, incumbent, params.dssr, deadline);
+    incumbent = dssr.best_tour;
+    prize_cap = dssr.upper_bound;
+    proven_by_dssr = dssr.proven_optimal;
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "dssr(bound %.6g, %s%s%s, %d passes, |crit| %zu, %zu labels, %.3g work, "
+                  "%.2f s) + ",
+                  dssr.upper_bound, dssr.proven_optimal ? "proven" : "open",
+                  dssr.timed_out ? ", time limit" : "",
+                  dssr.critical_set_full ? ", critical set full" : "", dssr.passes,
+                  dssr.critical_set_size, dssr.labels, static_cast<double>(dssr.work),
+                  seconds_since(dssr_t0));
+    method = buf;
+    if (params.progress_log) {
+      spdlog::info("planner: incumbent prize {}, DSSR bound {} ({})", dssr.best_prize,
+                   dssr.upper_bound, dssr.proven_optimal ? "proven" : "open");
     }
   }
-  const double heuristic_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double heuristic_s = seconds_since(t0);
+
+  if (problem.node_count() - 1 > params.milp_max_pois) {
+    // No CBC: the relaxation's tour and bound are the result.
+    PlanResult result = fill_result(problem, incumbent);
+    double reachable = 0.0;
+    for (int i = 1; i < problem.node_count(); ++i) {
+      reachable += reach.reachable[i] ? problem.prize[i] : 0.0;
+    }
+    result.prize_bound = std::max(prize_cap.value_or(reachable), result.prize);
+    result.prize_optimal = proven_by_dssr || result.prize >= result.prize_bound - kPrizeTolerance;
+    result.optimal =
+        result.prize_optimal && (!params.minimize_travel_time || result.tour_nodes.empty());
+    result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
+    result.method = "exact: " + method + "no milp (" + std::to_string(problem.node_count() - 1) +
+                    " POIs > milp_max_pois " + std::to_string(params.milp_max_pois) + ")";
+    result.seconds = seconds_since(t0);
+    return result;
+  }
 
   MilpParams milp;
   milp.time_limit_s = std::max(0.0, params.time_limit_s - heuristic_s);

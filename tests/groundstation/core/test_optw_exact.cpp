@@ -3,6 +3,7 @@
 // exact method against the published optima of public benchmark instances.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
 
 #include "random_instances.hpp"
@@ -76,6 +77,88 @@ TEST(OptwExact, BidirectionalDssrMatchesBruteForce) {
     }
   }
   EXPECT_GT(proven, runs / 2);
+}
+
+// `p` with `decoys` POIs put before its own, which no tour can reach (their
+// windows open after the deadline): the relaxation's labels must then hold
+// critical nodes with large indices, and the exact method runs without CBC
+// above milp_max_pois POIs. Its optimum is the optimum of `p`.
+PlanningProblem with_decoys(const PlanningProblem& p, int decoys) {
+  const int n = p.node_count() + decoys;
+  PlanningProblem out;
+  out.name = p.name + "+decoys";
+  out.start_time_s = p.start_time_s;
+  out.deadline_s = p.deadline_s;
+  const auto original = [&](int v) { return v == 0 ? 0 : v - decoys; };  // -1..: decoy
+  out.travel_s.resize(n, n);
+  for (int v = 0; v < n; ++v) {
+    const int o = original(v);
+    const bool decoy = o <= 0 && v != 0;
+    out.poi_ids.push_back(decoy ? static_cast<std::uint32_t>(10'000 + v) : p.poi_ids[o]);
+    out.prize.push_back(decoy ? 1.0 : p.prize[o]);
+    out.open_s.push_back(decoy ? p.deadline_s + 1.0 : p.open_s[o]);
+    out.close_s.push_back(decoy ? p.deadline_s + 2.0 : p.close_s[o]);
+    out.service_s.push_back(decoy ? 0.0 : p.service_s[o]);
+    for (int w = 0; w < n; ++w) {
+      const int ow = original(w);
+      const bool decoy_w = ow <= 0 && w != 0;
+      out.travel_s(v, w) = decoy || decoy_w ? 1.0 : p.travel_s(o, ow);
+    }
+  }
+  return out;
+}
+
+// Beyond 128 nodes (the labels' former limit): the relaxation and the exact
+// method without CBC agree with the brute force of the instance without its
+// decoys, and the relaxation has to grow its critical set on some of them.
+TEST(OptwExact, LargeProblemsMatchBruteForce) {
+  constexpr int kDecoys = 200;
+  int grew = 0;
+  for (int k = 0; k < kInstances; k += 5) {
+    const PlanningProblem small = random_instance(kSeedBase + k, spec_for(k));
+    const PlanningProblem p = with_decoys(small, kDecoys);
+    SCOPED_TRACE(p.name);
+    const auto reference = BruteForce(small).solve();
+    const DssrOutcome out = dssr_upper_bound(p, analyse_reachability(p), {}, DssrParams{});
+    EXPECT_TRUE(out.proven_optimal);
+    EXPECT_DOUBLE_EQ(out.best_prize, reference.prize);
+    EXPECT_DOUBLE_EQ(out.upper_bound, reference.prize);
+    grew += out.critical_set_size > 0 ? 1 : 0;
+    PlannerParams params;
+    params.progress_log = false;
+    params.minimize_travel_time = false;
+    ASSERT_GT(p.node_count() - 1, params.milp_max_pois);
+    const PlanResult r = plan_exact(p, params);
+    EXPECT_TRUE(r.prize_optimal) << r.method;
+    EXPECT_NE(r.method.find("no milp"), std::string::npos) << r.method;
+    EXPECT_DOUBLE_EQ(r.prize, reference.prize);
+    double prize = -1.0;
+    double travel = -1.0;
+    EXPECT_TRUE(independent_schedule(p, r.tour_nodes, kScheduleToleranceS, &prize, &travel));
+    EXPECT_DOUBLE_EQ(prize, reference.prize);
+  }
+  EXPECT_GT(grew, 0);
+}
+
+// A deadline that has passed stops the relaxation at once with a valid
+// bound (never below a feasible tour's prize, here the heuristic's) and a
+// feasible tour, on Cordeau's largest instance (288 POIs).
+TEST(OptwExact, DeadlineStopsTheRelaxationWithAValidBound) {
+  const PlanningProblem p = read_toptw(kData + "/optw/pr10.txt");
+  const Reachability reach = analyse_reachability(p);
+  HeuristicParams search;
+  search.iterations = 200;
+  const std::vector<int> tour = iterated_local_search(p, reach, search);
+  const double tour_prize = evaluate_tour(p, tour).prize;
+  const DssrOutcome out = dssr_upper_bound(p, reach, tour, DssrParams{}, DssrClock::now());
+  EXPECT_TRUE(out.timed_out);
+  EXPECT_FALSE(out.proven_optimal);
+  EXPECT_EQ(out.passes, 1);
+  EXPECT_GE(out.upper_bound, tour_prize);
+  EXPECT_GE(out.best_prize, tour_prize);
+  double prize = -1.0;
+  double travel = -1.0;
+  EXPECT_TRUE(independent_schedule(p, out.best_tour, kScheduleToleranceS, &prize, &travel));
 }
 
 // The planner's exact method reports optimal exactly when the brute force

@@ -15,10 +15,19 @@
 // time reversal (paths from home backwards); each pass takes its completion
 // bounds from the surviving labels of the last pass in the other direction,
 // which tightens with every pass. The label budgets (not a clock) bound the
-// work, so results are reproducible.
+// work, so results are reproducible; an optional deadline (for callers with
+// a time limit) stops the passes early with the bound of the last complete
+// one.
+//
+// The labels' visited sets hold the critical nodes only, numbered in the
+// order they joined, in the narrowest bit set that fits: the problem's size
+// is not limited, only the critical set's (kDssrMaxCritical nodes; beyond
+// that the relaxation stops with the last complete pass's bound).
 #pragma once
 
+#include <chrono>
 #include <cstddef>
+#include <optional>
 #include <vector>
 
 #include "swarm/groundstation/planning_problem.hpp"
@@ -26,8 +35,10 @@
 
 namespace swarm::groundstation {
 
-// Largest problem (nodes including home) the bit-set labels support.
-inline constexpr int kDssrMaxNodes = 128;
+// Largest critical set the labels hold (bits of the widest visited set).
+inline constexpr std::size_t kDssrMaxCritical = 1024;
+
+using DssrClock = std::chrono::steady_clock;
 
 struct DssrParams {
   std::size_t max_labels_per_pass = 1'500'000;  // memory bound, ~60 B per label [-]
@@ -46,15 +57,18 @@ struct DssrParams {
   bool bidirectional = true;
   // When the passes end without a proof: one more forward pass over
   // elementary paths keeping at most this many labels per node (the
-  // highest prizes), for a better tour; 0: none [-].
+  // highest prizes), for a better tour; 0: none. Skipped on problems of
+  // more than kDssrMaxCritical POIs and after the deadline [-].
   std::size_t beam_width = 0;
 };
 
 struct DssrOutcome {
-  bool ran = false;             // false: problem too large for the bit sets
-  bool proven_optimal = false;  // best_tour (or the incumbent) is optimal
-  double upper_bound = 0.0;     // valid upper bound on the prize (when ran)
-  std::vector<int> best_tour;   // best elementary tour seen (may be empty)
+  bool ran = false;                // the relaxation ran (always, on a consistent problem)
+  bool proven_optimal = false;     // best_tour (or the incumbent) is optimal
+  bool timed_out = false;          // a pass stopped at the deadline
+  bool critical_set_full = false;  // stopped: the critical set would exceed kDssrMaxCritical
+  double upper_bound = 0.0;        // valid upper bound on the prize (when ran)
+  std::vector<int> best_tour;      // best elementary tour seen (may be empty)
   double best_prize = 0.0;
   int passes = 0;
   std::size_t critical_set_size = 0;
@@ -62,8 +76,10 @@ struct DssrOutcome {
   std::size_t work = 0;    // label comparisons and insertions over all passes
 };
 
-// `incumbent` must be feasible (may be empty).
+// `incumbent` must be feasible (may be empty). With a `deadline` the passes
+// also stop when it passes (the result then depends on the machine's speed).
 DssrOutcome dssr_upper_bound(const PlanningProblem& problem, const Reachability& reach,
-                             const std::vector<int>& incumbent, const DssrParams& params);
+                             const std::vector<int>& incumbent, const DssrParams& params,
+                             std::optional<DssrClock::time_point> deadline = std::nullopt);
 
 }  // namespace swarm::groundstation

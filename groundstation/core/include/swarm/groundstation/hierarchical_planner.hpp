@@ -16,8 +16,8 @@
 //     allow, or a share of the remaining time proportional to its prize; both
 //     tours are built and the better is kept;
 //  4. improve the whole tour (tour_improvement.hpp);
-//  5. bound: the DSSR relaxation of the full problem (label budget, up to
-//     kDssrMaxNodes nodes; its best elementary tour replaces ours when
+//  5. bound: the DSSR relaxation of the full problem (label budget; its
+//     best elementary tour replaces ours when
 //     better) and the LP relaxation of the full MILP; the smaller is
 //     reported. Neither depends on the clock. (CBC's root node under a time
 //     limit was tried for a stronger bound; the process crashed with a

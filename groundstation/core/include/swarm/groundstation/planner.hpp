@@ -2,9 +2,10 @@
 //
 // Exact method: reachability analysis (window tightening, arc elimination),
 // an iterated-local-search incumbent, the DSSR prize bound (which often
-// proves the optimum), then the MILP through CBC with that incumbent and
-// bound, all under the time limit; the result's prize_bound states the gap
-// when optimality is not proven.
+// proves the optimum; its passes stop at the time limit), then, up to
+// milp_max_pois POIs, the MILP through CBC with that incumbent and bound,
+// all under the time limit; the result's prize_bound states the gap when
+// optimality is not proven.
 // Heuristic method: iterated local search from several seeds, each polished
 // by local search, then the DSSR relaxation under a small label budget as
 // the bound (its best elementary tour replaces ours when better, and it
@@ -64,6 +65,12 @@ struct PlannerParams {
   // (groundstation/README.md) and most 100-customer ones, but not all
   // within a minute.
   int exact_threshold_pois = 50;
+  // The exact method runs CBC (prize and travel-time phases) on problems of
+  // at most this many POIs; above, it returns the relaxation's tour and
+  // bound. On 144-288 POIs CBC overran its time limit by up to 2.5 times,
+  // once crashed in its cut library and once ran 400 s on a 10 s limit,
+  // without improving on the relaxation (groundstation/README.md) [-].
+  int milp_max_pois = 127;
   bool progress_log = true;  // phase summaries through spdlog (info)
   HeuristicParams heuristic;
   HeuristicMethodParams heuristic_method;
@@ -71,7 +78,7 @@ struct PlannerParams {
   HierarchicalParams hierarchical;
 
   // Keys: time_limit_s, milp_max_nodes, relative_gap, minimize_travel_time, solver_log,
-  // use_dssr_bound, method, exact_threshold_pois, progress_log,
+  // use_dssr_bound, method, exact_threshold_pois, milp_max_pois, progress_log,
   // heuristic {iterations, max_no_improvement, seed, restarts,
   // improvement_rounds, bound_labels_per_pass, bound_max_labels,
   // bound_max_work},
