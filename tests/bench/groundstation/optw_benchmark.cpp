@@ -8,12 +8,15 @@
 //                          [--method auto|exact|heuristic|hierarchical]
 //                          [--progress] [--no-dssr] [--restarts N]
 //                          [--ils-iterations N] [--ils-no-improvement N]
+//                          [--dssr-max-work N] [--dssr-labels-per-pass N]
+//                          [--dssr-max-labels N] [--dssr-max-passes N]
 // DIR holds the instance files NAME.txt side by side (default build/optw):
 // `python3 tests/data/groundstation/optw/make_instances.py
 // tests/data/groundstation/optw build/optw` writes the 29 Solomon instances with 100 customers and
 // their 50-customer cuts there, next to copies of c101, r101, rc101, Cordeau's pr01-pr10 and the
 // 50-customer cuts of the first three. Instances missing from DIR are listed as such.
-// --no-dssr leaves the DSSR relaxation out. The OPTW optima are prize-only;
+// --no-dssr leaves the DSSR relaxation out; the --dssr-* flags set the exact
+// method's relaxation budgets (DssrParams) for long proving runs. The OPTW optima are prize-only;
 // --lexicographic also minimizes the travel time among max-prize tours (the
 // planner's default for missions).
 #include <algorithm>
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
   int restarts = defaults.heuristic_method.restarts;
   int ils_iterations = defaults.heuristic.iterations;
   int ils_no_improvement = defaults.heuristic.max_no_improvement;
+  swarm::groundstation::DssrParams dssr = defaults.dssr;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--dir" && i + 1 < argc) {
@@ -148,6 +152,14 @@ int main(int argc, char** argv) {
       ils_iterations = std::stoi(argv[++i]);
     } else if (arg == "--ils-no-improvement" && i + 1 < argc) {
       ils_no_improvement = std::stoi(argv[++i]);
+    } else if (arg == "--dssr-max-work" && i + 1 < argc) {
+      dssr.max_work = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-labels-per-pass" && i + 1 < argc) {
+      dssr.max_labels_per_pass = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-max-labels" && i + 1 < argc) {
+      dssr.max_total_labels = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-max-passes" && i + 1 < argc) {
+      dssr.max_passes = std::stoi(argv[++i]);
     } else {
       std::fprintf(stderr, "unknown argument '%s'\n", arg.c_str());
       return 2;
@@ -191,6 +203,7 @@ int main(int argc, char** argv) {
       params.heuristic_method.restarts = restarts;
       params.heuristic.iterations = ils_iterations;
       params.heuristic.max_no_improvement = ils_no_improvement;
+      params.dssr = dssr;
       params.validate();
       const auto r = swarm::groundstation::plan_tour(problem, params);
       const double known = known_optimum(inst.name);
