@@ -105,7 +105,9 @@ class LabelingPass {
         other_(settings.other),
         horizon_s_(p.start_time_s + p.deadline_s),
         beam_width_(settings.beam_width),
-        deadline_(settings.deadline) {}
+        deadline_(settings.deadline) {
+    if (other_ == nullptr) prepare_reach_bounds();
+  }
 
   PassResult run() {
     const int n = p_.node_count();
@@ -177,14 +179,39 @@ class LabelingPass {
       if (it == f.time_s.begin()) return kNoCompletion;
       return f.best_prize[static_cast<std::size_t>(it - f.time_s.begin()) - 1] - p_.prize[j];
     }
-    // Every node that could still be reached in time, once.
-    double sum = 0.0;
-    for (int k = 1; k < p_.node_count(); ++k) {
-      if (k != j && t + r_.min_delay_s(j, k) <= r_.latest_s[k] + kScheduleToleranceS) {
-        sum += p_.prize[k];
+    // Every node that could still be reached in time, once: the nodes whose
+    // threshold is at least t.
+    const std::vector<double>& thresholds = reach_thresholds_[static_cast<std::size_t>(j)];
+    const auto it = std::lower_bound(thresholds.begin(), thresholds.end(), t);
+    return reach_prize_after_[static_cast<std::size_t>(j)]
+                             [static_cast<std::size_t>(it - thresholds.begin())];
+  }
+
+  // For the reachable-prize completion bound: per node j, the latest
+  // service starts at j from which each other node k can still be reached
+  // (latest_k - min_delay(j, k)), sorted, and the prize of the nodes from
+  // each position on, so that a bound costs a binary search, not a scan.
+  void prepare_reach_bounds() {
+    const int n = p_.node_count();
+    reach_thresholds_.assign(static_cast<std::size_t>(n), {});
+    reach_prize_after_.assign(static_cast<std::size_t>(n), {});
+    std::vector<std::pair<double, double>> entries;
+    for (int j = 1; j < n; ++j) {
+      entries.clear();
+      for (int k = 1; k < n; ++k) {
+        if (k == j) continue;
+        const double threshold = r_.latest_s[k] + kScheduleToleranceS - r_.min_delay_s(j, k);
+        if (threshold > -std::numeric_limits<double>::infinity()) {
+          entries.emplace_back(threshold, p_.prize[k]);
+        }
       }
+      std::sort(entries.begin(), entries.end());
+      std::vector<double>& thresholds = reach_thresholds_[static_cast<std::size_t>(j)];
+      std::vector<double>& after = reach_prize_after_[static_cast<std::size_t>(j)];
+      after.assign(entries.size() + 1, 0.0);
+      for (std::size_t e = entries.size(); e-- > 0;) after[e] = after[e + 1] + entries[e].second;
+      for (const auto& entry : entries) thresholds.push_back(entry.first);
     }
-    return sum;
   }
 
   // Adds `next` unless an existing label at its node dominates it; marks the
@@ -262,7 +289,9 @@ class LabelingPass {
   using QueueEntry = std::pair<double, int>;
   std::priority_queue<QueueEntry, std::vector<QueueEntry>, std::greater<>> queue_;
   std::size_t work_ = 0;
-  std::size_t attempts_ = 0;  // insertion attempts, for the clock reads
+  std::size_t attempts_ = 0;                            // insertion attempts, for the clock reads
+  std::vector<std::vector<double>> reach_thresholds_;   // per node, ascending [s]
+  std::vector<std::vector<double>> reach_prize_after_;  // per node and position [-]
 };
 
 // One pass with the narrowest bit set that holds `critical_count` nodes
@@ -413,7 +442,7 @@ DssrOutcome dssr_upper_bound(const PlanningProblem& p, const Reachability& r,
     PassSettings settings;
     settings.incumbent = out.best_prize;
     settings.max_labels = params.max_labels_per_pass;
-    settings.max_work = std::numeric_limits<std::size_t>::max();
+    settings.max_work = params.max_work;
     settings.other = have_fronts[1] ? &fronts[1] : nullptr;
     settings.beam_width = params.beam_width;
     settings.deadline = deadline;

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -113,6 +114,7 @@ void PlannerParams::load(const ConfigNode& node) {
     read_count(*h, "bound_labels_per_pass", heuristic_method.bound_dssr.max_labels_per_pass);
     read_count(*h, "bound_max_labels", heuristic_method.bound_dssr.max_total_labels);
     read_count(*h, "bound_max_work", heuristic_method.bound_dssr.max_work);
+    h->read("reference_pois", heuristic_method.reference_pois, Bounds<int>{1, kMaxPoiThreshold});
     h->reject_unknown_keys();
   }
   if (auto d = node.optional_child("dssr")) {
@@ -139,6 +141,9 @@ void PlannerParams::validate() const {
   if (heuristic_method.restarts < 1) {
     throw ConfigError("planner: heuristic.restarts must be at least 1");
   }
+  if (heuristic_method.reference_pois < 1) {
+    throw ConfigError("planner: heuristic.reference_pois must be at least 1");
+  }
   hierarchical.validate();
 }
 
@@ -159,22 +164,48 @@ PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params
   }
 }
 
-PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params) {
-  const auto t0 = std::chrono::steady_clock::now();
-  problem.check_consistent();
+namespace {
+
+// The heuristic method's budgets for a problem of `pois` POIs: as configured
+// up to reference_pois, scaled down above (counts, so the tour stays
+// independent of the machine). The ILS budgets shrink with the square root
+// of the size ratio, since fewer rounds cost more tour quality than a
+// smaller relaxation budget does; the relaxation's work shrinks with the
+// ratio itself.
+struct HeuristicBudgets {
+  HeuristicParams ils;
+  DssrParams bound_dssr;
+  double scale = 1.0;  // reference_pois / POIs, at most 1 [-]
+};
+
+HeuristicBudgets heuristic_budgets(int pois, const PlannerParams& params) {
   const HeuristicMethodParams& hp = params.heuristic_method;
-  if (params.progress_log) {
-    spdlog::info("planner: heuristic method on {} POIs ({} restarts)", problem.node_count() - 1,
-                 hp.restarts);
-  }
-  const Reachability reach = analyse_reachability(problem);
+  HeuristicBudgets out;
+  out.scale = pois > hp.reference_pois ? static_cast<double>(hp.reference_pois) / pois : 1.0;
+  const auto scaled = [](auto budget, double factor) {
+    using T = decltype(budget);
+    return std::max(T{1}, static_cast<T>(std::ceil(static_cast<double>(budget) * factor)));
+  };
+  const double ils_scale = std::sqrt(out.scale);
+  out.ils = params.heuristic;
+  out.ils.iterations = out.ils.iterations > 0 ? scaled(out.ils.iterations, ils_scale) : 0;
+  out.ils.max_no_improvement = scaled(out.ils.max_no_improvement, ils_scale);
+  out.bound_dssr = hp.bound_dssr;
+  out.bound_dssr.max_work = scaled(out.bound_dssr.max_work, out.scale);
+  return out;
+}
+
+// The best of `restarts` ILS runs (seeds seed, seed + 1, ...), each polished
+// by local search.
+std::vector<int> multi_start_tour(const PlanningProblem& problem, const Reachability& reach,
+                                  const HeuristicParams& ils, int restarts, int rounds) {
   std::vector<int> best;
   TourEvaluation best_eval = evaluate_tour(problem, best);
-  for (int run = 0; run < hp.restarts; ++run) {
-    HeuristicParams search = params.heuristic;
-    search.seed = params.heuristic.seed + static_cast<std::uint64_t>(run);
+  for (int run = 0; run < restarts; ++run) {
+    HeuristicParams search = ils;
+    search.seed = ils.seed + static_cast<std::uint64_t>(run);
     std::vector<int> tour = iterated_local_search(problem, reach, search);
-    tour = local_search(problem, reach, std::move(tour), hp.improvement_rounds);
+    tour = local_search(problem, reach, std::move(tour), rounds);
     const TourEvaluation eval = evaluate_tour(problem, tour);
     if (eval.feasible && lexicographically_better(eval.prize, eval.travel_time_s, best_eval.prize,
                                                   best_eval.travel_time_s)) {
@@ -182,13 +213,32 @@ PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& p
       best_eval = eval;
     }
   }
+  return best;
+}
+
+}  // namespace
+
+PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  problem.check_consistent();
+  const int pois = problem.node_count() - 1;
+  const HeuristicMethodParams& hp = params.heuristic_method;
+  const HeuristicBudgets budgets = heuristic_budgets(pois, params);
+  if (params.progress_log) {
+    spdlog::info("planner: heuristic method on {} POIs ({} restarts, budget scale {:.3f})", pois,
+                 hp.restarts, budgets.scale);
+  }
+  const Reachability reach = analyse_reachability(problem);
+  std::vector<int> best =
+      multi_start_tour(problem, reach, budgets.ils, hp.restarts, hp.improvement_rounds);
+  TourEvaluation best_eval = evaluate_tour(problem, best);
   const double search_s = seconds_since(t0);
   double bound = 0.0;
   for (int i = 1; i < problem.node_count(); ++i) bound += reach.reachable[i] ? problem.prize[i] : 0;
   char dssr_text[160] = "no dssr";
   if (params.use_dssr_bound && bound > best_eval.prize + kPrizeTolerance) {
     const auto dssr_t0 = std::chrono::steady_clock::now();
-    const DssrOutcome dssr = dssr_upper_bound(problem, reach, best, hp.bound_dssr);
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, best, budgets.bound_dssr);
     if (dssr.ran) {
       bound = std::min(bound, dssr.upper_bound);
       const TourEvaluation e = evaluate_tour(problem, dssr.best_tour);
@@ -224,7 +274,15 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
                  params.time_limit_s);
   }
   const Reachability reach = analyse_reachability(problem);
-  std::vector<int> incumbent = iterated_local_search(problem, reach, params.heuristic);
+  const int pois = problem.node_count() - 1;
+  const bool use_milp = pois <= params.milp_max_pois;
+  // Without CBC the incumbent is the result unless the relaxation finds a
+  // better tour, so it starts from the heuristic method's search.
+  std::vector<int> incumbent =
+      use_milp ? iterated_local_search(problem, reach, params.heuristic)
+               : multi_start_tour(problem, reach, heuristic_budgets(pois, params).ils,
+                                  params.heuristic_method.restarts,
+                                  params.heuristic_method.improvement_rounds);
   // The DSSR relaxation bounds the prize (often proving the optimum); its
   // bound enters the MILP as the valid inequality sum p_i y_i <= bound.
   std::optional<double> prize_cap;
@@ -255,7 +313,7 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
   }
   const double heuristic_s = seconds_since(t0);
 
-  if (problem.node_count() - 1 > params.milp_max_pois) {
+  if (!use_milp) {
     // No CBC: the relaxation's tour and bound are the result.
     PlanResult result = fill_result(problem, incumbent);
     double reachable = 0.0;
@@ -267,8 +325,9 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
     result.optimal =
         result.prize_optimal && (!params.minimize_travel_time || result.tour_nodes.empty());
     result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
-    result.method = "exact: " + method + "no milp (" + std::to_string(problem.node_count() - 1) +
-                    " POIs > milp_max_pois " + std::to_string(params.milp_max_pois) + ")";
+    result.method = "exact: ils x" + std::to_string(params.heuristic_method.restarts) + " + " +
+                    method + "no milp (" + std::to_string(pois) + " POIs > milp_max_pois " +
+                    std::to_string(params.milp_max_pois) + ")";
     result.seconds = seconds_since(t0);
     return result;
   }

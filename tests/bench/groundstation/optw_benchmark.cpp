@@ -1,6 +1,7 @@
 // Evaluation runner over the public OPTW benchmark instances: solves each
 // with the planner and prints the prize against the published optimum, the
-// proven bound, the optimality proof and the solve time, then one summary
+// proven bound, the optimality proof and the solve time (wall clock, and
+// processor time, which a shared machine's load affects far less), then one summary
 // line per instance family. Not a ctest test.
 //
 // usage: gs_optw_benchmark [--dir DIR] [--time-limit 60] [--only NAME]
@@ -23,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -106,6 +108,8 @@ struct FamilySummary {
   double bound_gap_sum = 0.0;  // to the planner's own bound [-]
   double seconds_sum = 0.0;
   double seconds_max = 0.0;
+  double cpu_sum = 0.0;  // processor time of the solve [s]
+  double cpu_max = 0.0;
   bool known_mismatch = false;  // a proven optimum differs from the published one
 };
 
@@ -179,8 +183,8 @@ int main(int argc, char** argv) {
   }
   std::printf("method: %s%s, time limit %.0f s, instances from %s\n", method.c_str(),
               use_dssr ? "" : " (no DSSR)", time_limit_s, dir.c_str());
-  std::printf("%-10s %6s %8s %8s %8s %8s %8s %8s %9s\n", "instance", "nodes", "known", "found",
-              "bound", "gap[%]", "proven", "reached", "seconds");
+  std::printf("%-10s %6s %8s %8s %8s %8s %8s %8s %9s %9s\n", "instance", "nodes", "known", "found",
+              "bound", "gap[%]", "proven", "reached", "seconds", "cpu[s]");
   std::map<std::string, FamilySummary> families;
   std::vector<std::string> family_order;
   for (const Instance& inst : instance_list()) {
@@ -205,7 +209,9 @@ int main(int argc, char** argv) {
       params.heuristic.max_no_improvement = ils_no_improvement;
       params.dssr = dssr;
       params.validate();
+      const std::clock_t cpu0 = std::clock();
       const auto r = swarm::groundstation::plan_tour(problem, params);
+      const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
       const double known = known_optimum(inst.name);
       const bool reached = known > 0.0 && std::abs(r.prize - known) < 1e-6;
       if (families.find(inst.family) == families.end()) family_order.push_back(inst.family);
@@ -223,12 +229,14 @@ int main(int argc, char** argv) {
       f.bound_gap_sum += r.relative_gap;
       f.seconds_sum += r.seconds;
       f.seconds_max = std::max(f.seconds_max, r.seconds);
+      f.cpu_sum += cpu_s;
+      f.cpu_max = std::max(f.cpu_max, cpu_s);
       char known_text[16] = "-";
       if (known > 0.0) std::snprintf(known_text, sizeof known_text, "%.0f", known);
-      std::printf("%-10s %6d %8s %8.2f %8.2f %8.2f %8s %8s %9.2f\n", inst.name.c_str(),
+      std::printf("%-10s %6d %8s %8.2f %8.2f %8.2f %8s %8s %9.2f %9.2f\n", inst.name.c_str(),
                   problem.node_count(), known_text, r.prize, r.prize_bound, 100.0 * r.relative_gap,
                   r.prize_optimal ? "yes" : "no", known > 0.0 ? (reached ? "yes" : "NO") : "-",
-                  r.seconds);
+                  r.seconds, cpu_s);
       std::printf("    %s\n", r.method.c_str());
       std::fflush(stdout);
     } catch (const std::exception& e) {
@@ -238,7 +246,8 @@ int main(int argc, char** argv) {
   std::printf(
       "\n| family | instances | proven optimal | at published optimum | mean gap to "
       "optimum [%%] | worst gap [%%] | mean gap to own bound [%%] | mean time [s] | "
-      "worst time [s] |\n|---|---|---|---|---|---|---|---|---|\n");
+      "worst time [s] | mean cpu [s] | worst cpu [s] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : family_order) {
     const FamilySummary& f = families[name];
     char at_known[32] = "-";
@@ -249,9 +258,10 @@ int main(int argc, char** argv) {
       std::snprintf(mean_gap, sizeof mean_gap, "%.2f", 100.0 * f.gap_sum / f.with_known);
       std::snprintf(max_gap, sizeof max_gap, "%.2f", 100.0 * f.gap_max);
     }
-    std::printf("| %s | %d | %d/%d | %s | %s | %s | %.2f | %.2f | %.2f |%s\n", name.c_str(), f.run,
-                f.proven, f.run, at_known, mean_gap, max_gap, 100.0 * f.bound_gap_sum / f.run,
-                f.seconds_sum / f.run, f.seconds_max,
+    std::printf("| %s | %d | %d/%d | %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.2f |%s\n",
+                name.c_str(), f.run, f.proven, f.run, at_known, mean_gap, max_gap,
+                100.0 * f.bound_gap_sum / f.run, f.seconds_sum / f.run, f.seconds_max,
+                f.cpu_sum / f.run, f.cpu_max,
                 f.known_mismatch ? " proven value differs from the published one" : "");
   }
   return 0;

@@ -451,15 +451,19 @@ TEST(PlannerParams, MethodAndHierarchicalKeysFromYaml) {
   PlannerParams params;
   params.load(
       ConfigNode::from_string("method: hierarchical\nexact_threshold_pois: 12\n"
+                              "milp_max_pois: 40\nheuristic: {reference_pois: 30}\n"
                               "hierarchical: {max_cluster_pois: 9, window_weight: 0.5, seed: 4}\n",
                               "planner.yaml"));
   EXPECT_EQ(params.method, PlanningMethod::kHierarchical);
   EXPECT_EQ(params.exact_threshold_pois, 12);
+  EXPECT_EQ(params.milp_max_pois, 40);
+  EXPECT_EQ(params.heuristic_method.reference_pois, 30);
   EXPECT_EQ(params.hierarchical.clustering.max_cluster_pois, 9);
   EXPECT_DOUBLE_EQ(params.hierarchical.clustering.window_weight, 0.5);
   EXPECT_EQ(params.hierarchical.clustering.seed, 4u);
   const char* bad[] = {"method: fastest\n", "hierarchical: {max_cluster_pois: 0}\n",
-                       "hierarchical: {cluster_size: 9}\n"};
+                       "hierarchical: {cluster_size: 9}\n", "milp_max_pois: -1\n",
+                       "heuristic: {reference_pois: 0}\n"};
   for (const char* text : bad) {
     SCOPED_TRACE(text);
     PlannerParams p;

@@ -182,7 +182,8 @@ TEST(OptwExact, ExactMethodIsOptimalOnRandomInstances) {
 
 // The heuristic method: feasible, never above the optimum, its bound never
 // below it, "prize optimal" only when it is, and the same tour on a rerun
-// (budgets are counts, not time).
+// (budgets are counts, not time), also with its budgets scaled down (a
+// reference size below the instance's).
 TEST(OptwHeuristic, FeasibleBoundedAndDeterministic) {
   for (int k = 0; k < kInstances; k += 2) {
     const PlanningProblem p = random_instance(kSeedBase + k, spec_for(k));
@@ -191,6 +192,7 @@ TEST(OptwHeuristic, FeasibleBoundedAndDeterministic) {
     PlannerParams params;
     params.progress_log = false;
     params.method = PlanningMethod::kHeuristic;
+    if (k % 4 == 2) params.heuristic_method.reference_pois = 2;
     const PlanResult a = plan_tour(p, params);
     const PlanResult b = plan_tour(p, params);
     double prize = -1.0;

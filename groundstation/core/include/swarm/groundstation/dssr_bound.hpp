@@ -57,8 +57,9 @@ struct DssrParams {
   bool bidirectional = true;
   // When the passes end without a proof: one more forward pass over
   // elementary paths keeping at most this many labels per node (the
-  // highest prizes), for a better tour; 0: none. Skipped on problems of
-  // more than kDssrMaxCritical POIs and after the deadline [-].
+  // highest prizes), for a better tour; 0: none. It has a work budget of
+  // its own, max_work. Skipped on problems of more than kDssrMaxCritical
+  // POIs and after the deadline [-].
   std::size_t beam_width = 0;
 };
 

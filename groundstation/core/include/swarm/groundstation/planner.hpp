@@ -42,10 +42,17 @@ struct HeuristicMethodParams {
   int restarts = 4;             // ILS runs, seeds seed, seed+1, ... [-]
   int improvement_rounds = 50;  // local-search rounds after each run [-]
   // The bound: the relaxation under a work budget of 1.5 * 10^8 label
-  // comparisons, about a second on the reference machine; it completes (and
-  // proves the optimum) on most 100-POI benchmark instances and stops
-  // without a bound from its passes on the hardest ones.
+  // comparisons, about a second on the reference machine, and the beam pass
+  // under as much again; it completes (and proves the optimum) on most
+  // 100-POI benchmark instances and stops without a bound from its passes
+  // on the hardest ones.
   DssrParams bound_dssr{400'000, 40, 3'000'000, 150'000'000, true, 200};
+  // The budgets above (ILS iterations and rounds without improvement, the
+  // relaxation's work) are for problems of up to this many POIs; a larger
+  // problem gets each scaled by reference_pois / POIs, since a round of each
+  // costs more with more POIs (about 1.1 s of processor time for the four
+  // ILS runs alone on 288 POIs unscaled, groundstation/README.md) [-].
+  int reference_pois = 100;
 };
 
 struct PlannerParams {
@@ -81,7 +88,7 @@ struct PlannerParams {
   // use_dssr_bound, method, exact_threshold_pois, milp_max_pois, progress_log,
   // heuristic {iterations, max_no_improvement, seed, restarts,
   // improvement_rounds, bound_labels_per_pass, bound_max_labels,
-  // bound_max_work},
+  // bound_max_work, reference_pois},
   // dssr {labels_per_pass, max_passes, max_labels}, hierarchical {...}.
   void load(const ConfigNode& node);
   void validate() const;
