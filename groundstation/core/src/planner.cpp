@@ -288,6 +288,7 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
   std::optional<double> prize_cap;
   std::string method;
   bool proven_by_dssr = false;
+  bool dssr_timed_out = false;
   if (params.use_dssr_bound) {
     const auto dssr_t0 = std::chrono::steady_clock::now();
     const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
@@ -296,6 +297,7 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
     incumbent = dssr.best_tour;
     prize_cap = dssr.upper_bound;
     proven_by_dssr = dssr.proven_optimal;
+    dssr_timed_out = dssr.timed_out;
     char buf[240];
     std::snprintf(buf, sizeof buf,
                   "dssr(bound %.6g, %s%s%s, %d passes, |crit| %zu, %zu labels, %.3g work, "
@@ -313,8 +315,10 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
   }
   const double heuristic_s = seconds_since(t0);
 
-  if (!use_milp) {
-    // No CBC: the relaxation's tour and bound are the result.
+  if (!use_milp || dssr_timed_out) {
+    // No CBC: the relaxation's tour and bound are the result. After the
+    // time limit CBC is not started at all, since it does not keep short
+    // limits (it ran 55 s on a 0.05 s limit on a 100-POI instance).
     PlanResult result = fill_result(problem, incumbent);
     double reachable = 0.0;
     for (int i = 1; i < problem.node_count(); ++i) {
@@ -325,9 +329,13 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
     result.optimal =
         result.prize_optimal && (!params.minimize_travel_time || result.tour_nodes.empty());
     result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
-    result.method = "exact: ils x" + std::to_string(params.heuristic_method.restarts) + " + " +
-                    method + "no milp (" + std::to_string(pois) + " POIs > milp_max_pois " +
-                    std::to_string(params.milp_max_pois) + ")";
+    const std::string why = use_milp ? std::string("time limit reached")
+                                     : std::to_string(pois) + " POIs > milp_max_pois " +
+                                           std::to_string(params.milp_max_pois);
+    result.method =
+        std::string("exact: ") +
+        (use_milp ? "ils + " : "ils x" + std::to_string(params.heuristic_method.restarts) + " + ") +
+        method + "no milp (" + why + ")";
     result.seconds = seconds_since(t0);
     return result;
   }

@@ -161,6 +161,29 @@ TEST(OptwExact, DeadlineStopsTheRelaxationWithAValidBound) {
   EXPECT_TRUE(independent_schedule(p, out.best_tour, kScheduleToleranceS, &prize, &travel));
 }
 
+// The exact method on pr02 (96 POIs; its relaxation needs about 2 * 10^9
+// label comparisons, several seconds, to prove it) under a 0.3 s limit:
+// the relaxation stops at the limit, CBC is not started, and the bound stays
+// valid (not below the heuristic method's prize).
+TEST(OptwExact, TimeLimitStopsTheExactMethodWithAValidBound) {
+  const PlanningProblem p = read_toptw(kData + "/optw/pr02.txt");
+  PlannerParams params;
+  params.progress_log = false;
+  params.minimize_travel_time = false;
+  params.time_limit_s = 0.3;
+  const PlanResult r = plan_exact(p, params);
+  EXPECT_NE(r.method.find("no milp (time limit reached)"), std::string::npos) << r.method;
+  EXPECT_FALSE(r.prize_optimal) << r.method;
+  params.method = PlanningMethod::kHeuristic;
+  const PlanResult h = plan_tour(p, params);
+  EXPECT_GE(r.prize_bound, h.prize);
+  EXPECT_LE(r.prize, r.prize_bound);
+  double prize = -1.0;
+  double travel = -1.0;
+  EXPECT_TRUE(independent_schedule(p, r.tour_nodes, kScheduleToleranceS, &prize, &travel));
+  EXPECT_DOUBLE_EQ(prize, r.prize);
+}
+
 // The planner's exact method reports optimal exactly when the brute force
 // agrees, and its tour is feasible by the independent schedule.
 TEST(OptwExact, ExactMethodIsOptimalOnRandomInstances) {

@@ -3,9 +3,10 @@
 // Exact method: reachability analysis (window tightening, arc elimination),
 // an iterated-local-search incumbent, the DSSR prize bound (which often
 // proves the optimum; its passes stop at the time limit), then, up to
-// milp_max_pois POIs, the MILP through CBC with that incumbent and bound,
-// all under the time limit; the result's prize_bound states the gap when
-// optimality is not proven.
+// milp_max_pois POIs and when the relaxation ended before the time limit,
+// the MILP through CBC with that incumbent and bound under the remaining
+// time; the result's prize_bound states the gap when optimality is not
+// proven.
 // Heuristic method: iterated local search from several seeds, each polished
 // by local search, then the DSSR relaxation under a small label budget as
 // the bound (its best elementary tour replaces ours when better, and it
