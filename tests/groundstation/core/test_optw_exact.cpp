@@ -108,7 +108,8 @@ PlanningProblem with_decoys(const PlanningProblem& p, int decoys) {
   return out;
 }
 
-// Beyond 128 nodes (the labels' former limit): the relaxation and the exact
+// Problems of 210 nodes, whose critical POIs have indices above 200: the
+// relaxation (critical sets in compact bits) and the exact
 // method without CBC agree with the brute force of the instance without its
 // decoys, and the relaxation has to grow its critical set on some of them.
 TEST(OptwExact, LargeProblemsMatchBruteForce) {
