@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <optional>
@@ -99,6 +100,7 @@ void PlannerParams::load(const ConfigNode& node) {
                                             {"heuristic", PlanningMethod::kHeuristic},
                                             {"hierarchical", PlanningMethod::kHierarchical}});
   node.read("exact_threshold_pois", exact_threshold_pois, Bounds<int>{0, kMaxPoiThreshold});
+  node.read("milp_max_pois", milp_max_pois, Bounds<int>{0, kMaxPoiThreshold});
   node.read("progress_log", progress_log);
   if (auto h = node.optional_child("heuristic")) {
     h->read("iterations", heuristic.iterations, Bounds<int>{0, kMaxHeuristicIterations});
@@ -112,6 +114,7 @@ void PlannerParams::load(const ConfigNode& node) {
     read_count(*h, "bound_labels_per_pass", heuristic_method.bound_dssr.max_labels_per_pass);
     read_count(*h, "bound_max_labels", heuristic_method.bound_dssr.max_total_labels);
     read_count(*h, "bound_max_work", heuristic_method.bound_dssr.max_work);
+    h->read("reference_pois", heuristic_method.reference_pois, Bounds<int>{1, kMaxPoiThreshold});
     h->reject_unknown_keys();
   }
   if (auto d = node.optional_child("dssr")) {
@@ -134,8 +137,12 @@ void PlannerParams::validate() const {
   if (exact_threshold_pois < 0) {
     throw ConfigError("planner: exact_threshold_pois must be non-negative");
   }
+  if (milp_max_pois < 0) throw ConfigError("planner: milp_max_pois must be non-negative");
   if (heuristic_method.restarts < 1) {
     throw ConfigError("planner: heuristic.restarts must be at least 1");
+  }
+  if (heuristic_method.reference_pois < 1) {
+    throw ConfigError("planner: heuristic.reference_pois must be at least 1");
   }
   hierarchical.validate();
 }
@@ -157,22 +164,48 @@ PlanResult plan_tour(const PlanningProblem& problem, const PlannerParams& params
   }
 }
 
-PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params) {
-  const auto t0 = std::chrono::steady_clock::now();
-  problem.check_consistent();
+namespace {
+
+// The heuristic method's budgets for a problem of `pois` POIs: as configured
+// up to reference_pois, scaled down above (counts, so the tour stays
+// independent of the machine). The ILS budgets shrink with the square root
+// of the size ratio, since fewer rounds cost more tour quality than a
+// smaller relaxation budget does; the relaxation's work shrinks with the
+// ratio itself.
+struct HeuristicBudgets {
+  HeuristicParams ils;
+  DssrParams bound_dssr;
+  double scale = 1.0;  // reference_pois / POIs, at most 1 [-]
+};
+
+HeuristicBudgets heuristic_budgets(int pois, const PlannerParams& params) {
   const HeuristicMethodParams& hp = params.heuristic_method;
-  if (params.progress_log) {
-    spdlog::info("planner: heuristic method on {} POIs ({} restarts)", problem.node_count() - 1,
-                 hp.restarts);
-  }
-  const Reachability reach = analyse_reachability(problem);
+  HeuristicBudgets out;
+  out.scale = pois > hp.reference_pois ? static_cast<double>(hp.reference_pois) / pois : 1.0;
+  const auto scaled = [](auto budget, double factor) {
+    using T = decltype(budget);
+    return std::max(T{1}, static_cast<T>(std::ceil(static_cast<double>(budget) * factor)));
+  };
+  const double ils_scale = std::sqrt(out.scale);
+  out.ils = params.heuristic;
+  out.ils.iterations = out.ils.iterations > 0 ? scaled(out.ils.iterations, ils_scale) : 0;
+  out.ils.max_no_improvement = scaled(out.ils.max_no_improvement, ils_scale);
+  out.bound_dssr = hp.bound_dssr;
+  out.bound_dssr.max_work = scaled(out.bound_dssr.max_work, out.scale);
+  return out;
+}
+
+// The best of `restarts` ILS runs (seeds seed, seed + 1, ...), each polished
+// by local search.
+std::vector<int> multi_start_tour(const PlanningProblem& problem, const Reachability& reach,
+                                  const HeuristicParams& ils, int restarts, int rounds) {
   std::vector<int> best;
   TourEvaluation best_eval = evaluate_tour(problem, best);
-  for (int run = 0; run < hp.restarts; ++run) {
-    HeuristicParams search = params.heuristic;
-    search.seed = params.heuristic.seed + static_cast<std::uint64_t>(run);
+  for (int run = 0; run < restarts; ++run) {
+    HeuristicParams search = ils;
+    search.seed = ils.seed + static_cast<std::uint64_t>(run);
     std::vector<int> tour = iterated_local_search(problem, reach, search);
-    tour = local_search(problem, reach, std::move(tour), hp.improvement_rounds);
+    tour = local_search(problem, reach, std::move(tour), rounds);
     const TourEvaluation eval = evaluate_tour(problem, tour);
     if (eval.feasible && lexicographically_better(eval.prize, eval.travel_time_s, best_eval.prize,
                                                   best_eval.travel_time_s)) {
@@ -180,13 +213,32 @@ PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& p
       best_eval = eval;
     }
   }
+  return best;
+}
+
+}  // namespace
+
+PlanResult plan_heuristic(const PlanningProblem& problem, const PlannerParams& params) {
+  const auto t0 = std::chrono::steady_clock::now();
+  problem.check_consistent();
+  const int pois = problem.node_count() - 1;
+  const HeuristicMethodParams& hp = params.heuristic_method;
+  const HeuristicBudgets budgets = heuristic_budgets(pois, params);
+  if (params.progress_log) {
+    spdlog::info("planner: heuristic method on {} POIs ({} restarts, budget scale {:.3f})", pois,
+                 hp.restarts, budgets.scale);
+  }
+  const Reachability reach = analyse_reachability(problem);
+  std::vector<int> best =
+      multi_start_tour(problem, reach, budgets.ils, hp.restarts, hp.improvement_rounds);
+  TourEvaluation best_eval = evaluate_tour(problem, best);
   const double search_s = seconds_since(t0);
   double bound = 0.0;
   for (int i = 1; i < problem.node_count(); ++i) bound += reach.reachable[i] ? problem.prize[i] : 0;
   char dssr_text[160] = "no dssr";
   if (params.use_dssr_bound && bound > best_eval.prize + kPrizeTolerance) {
     const auto dssr_t0 = std::chrono::steady_clock::now();
-    const DssrOutcome dssr = dssr_upper_bound(problem, reach, best, hp.bound_dssr);
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, best, budgets.bound_dssr);
     if (dssr.ran) {
       bound = std::min(bound, dssr.upper_bound);
       const TourEvaluation e = evaluate_tour(problem, dssr.best_tour);
@@ -222,33 +274,71 @@ PlanResult plan_exact(const PlanningProblem& problem, const PlannerParams& param
                  params.time_limit_s);
   }
   const Reachability reach = analyse_reachability(problem);
-  std::vector<int> incumbent = iterated_local_search(problem, reach, params.heuristic);
+  const int pois = problem.node_count() - 1;
+  const bool use_milp = pois <= params.milp_max_pois;
+  // Without CBC the incumbent is the result unless the relaxation finds a
+  // better tour, so it starts from the heuristic method's search.
+  std::vector<int> incumbent =
+      use_milp ? iterated_local_search(problem, reach, params.heuristic)
+               : multi_start_tour(problem, reach, heuristic_budgets(pois, params).ils,
+                                  params.heuristic_method.restarts,
+                                  params.heuristic_method.improvement_rounds);
   // The DSSR relaxation bounds the prize (often proving the optimum); its
   // bound enters the MILP as the valid inequality sum p_i y_i <= bound.
   std::optional<double> prize_cap;
   std::string method;
+  bool proven_by_dssr = false;
+  bool dssr_timed_out = false;
   if (params.use_dssr_bound) {
     const auto dssr_t0 = std::chrono::steady_clock::now();
-    const DssrOutcome dssr = dssr_upper_bound(problem, reach, incumbent, params.dssr);
-    if (dssr.ran) {
-      incumbent = dssr.best_tour;
-      prize_cap = dssr.upper_bound;
-      char buf[200];
-      std::snprintf(
-          buf, sizeof buf,
-          "dssr(bound %.6g, %s, %d passes, |crit| %zu, %zu labels, %.3g work, %.2f s) + ",
-          dssr.upper_bound, dssr.proven_optimal ? "proven" : "open", dssr.passes,
-          dssr.critical_set_size, dssr.labels, static_cast<double>(dssr.work),
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - dssr_t0).count());
-      method = buf;
-      if (params.progress_log) {
-        spdlog::info("planner: incumbent prize {}, DSSR bound {} ({})", dssr.best_prize,
-                     dssr.upper_bound, dssr.proven_optimal ? "proven" : "open");
-      }
+    const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                   std::chrono::duration<double>(params.time_limit_s));
+    const DssrOutcome dssr = dssr_upper_bound(problem, reach, incumbent, params.dssr, deadline);
+    incumbent = dssr.best_tour;
+    prize_cap = dssr.upper_bound;
+    proven_by_dssr = dssr.proven_optimal;
+    dssr_timed_out = dssr.timed_out;
+    char buf[240];
+    std::snprintf(buf, sizeof buf,
+                  "dssr(bound %.6g, %s%s%s, %d passes, |crit| %zu, %zu labels, %.3g work, "
+                  "%.2f s) + ",
+                  dssr.upper_bound, dssr.proven_optimal ? "proven" : "open",
+                  dssr.timed_out ? ", time limit" : "",
+                  dssr.critical_set_full ? ", critical set full" : "", dssr.passes,
+                  dssr.critical_set_size, dssr.labels, static_cast<double>(dssr.work),
+                  seconds_since(dssr_t0));
+    method = buf;
+    if (params.progress_log) {
+      spdlog::info("planner: incumbent prize {}, DSSR bound {} ({})", dssr.best_prize,
+                   dssr.upper_bound, dssr.proven_optimal ? "proven" : "open");
     }
   }
-  const double heuristic_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double heuristic_s = seconds_since(t0);
+
+  if (!use_milp || dssr_timed_out) {
+    // No CBC: the relaxation's tour and bound are the result. After the
+    // time limit CBC is not started at all, since it does not keep short
+    // limits (it ran 55 s on a 0.05 s limit on a 100-POI instance).
+    PlanResult result = fill_result(problem, incumbent);
+    double reachable = 0.0;
+    for (int i = 1; i < problem.node_count(); ++i) {
+      reachable += reach.reachable[i] ? problem.prize[i] : 0.0;
+    }
+    result.prize_bound = std::max(prize_cap.value_or(reachable), result.prize);
+    result.prize_optimal = proven_by_dssr || result.prize >= result.prize_bound - kPrizeTolerance;
+    result.optimal =
+        result.prize_optimal && (!params.minimize_travel_time || result.tour_nodes.empty());
+    result.relative_gap = relative_prize_gap(result.prize, result.prize_bound);
+    const std::string why = use_milp ? std::string("time limit reached")
+                                     : std::to_string(pois) + " POIs > milp_max_pois " +
+                                           std::to_string(params.milp_max_pois);
+    result.method =
+        std::string("exact: ") +
+        (use_milp ? "ils + " : "ils x" + std::to_string(params.heuristic_method.restarts) + " + ") +
+        method + "no milp (" + why + ")";
+    result.seconds = seconds_since(t0);
+    return result;
+  }
 
   MilpParams milp;
   milp.time_limit_s = std::max(0.0, params.time_limit_s - heuristic_s);

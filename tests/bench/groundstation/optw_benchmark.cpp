@@ -1,6 +1,7 @@
 // Evaluation runner over the public OPTW benchmark instances: solves each
 // with the planner and prints the prize against the published optimum, the
-// proven bound, the optimality proof and the solve time, then one summary
+// proven bound, the optimality proof and the solve time (wall clock, and
+// processor time, which a shared machine's load affects far less), then one summary
 // line per instance family. Not a ctest test.
 //
 // usage: gs_optw_benchmark [--dir DIR] [--time-limit 60] [--only NAME]
@@ -8,18 +9,22 @@
 //                          [--method auto|exact|heuristic|hierarchical]
 //                          [--progress] [--no-dssr] [--restarts N]
 //                          [--ils-iterations N] [--ils-no-improvement N]
+//                          [--dssr-max-work N] [--dssr-labels-per-pass N]
+//                          [--dssr-max-labels N] [--dssr-max-passes N]
 // DIR holds the instance files NAME.txt side by side (default build/optw):
 // `python3 tests/data/groundstation/optw/make_instances.py
 // tests/data/groundstation/optw build/optw` writes the 29 Solomon instances with 100 customers and
 // their 50-customer cuts there, next to copies of c101, r101, rc101, Cordeau's pr01-pr10 and the
 // 50-customer cuts of the first three. Instances missing from DIR are listed as such.
-// --no-dssr leaves the DSSR relaxation out. The OPTW optima are prize-only;
+// --no-dssr leaves the DSSR relaxation out; the --dssr-* flags set the exact
+// method's relaxation budgets (DssrParams) for long proving runs. The OPTW optima are prize-only;
 // --lexicographic also minimizes the travel time among max-prize tours (the
 // planner's default for missions).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -103,6 +108,8 @@ struct FamilySummary {
   double bound_gap_sum = 0.0;  // to the planner's own bound [-]
   double seconds_sum = 0.0;
   double seconds_max = 0.0;
+  double cpu_sum = 0.0;  // processor time of the solve [s]
+  double cpu_max = 0.0;
   bool known_mismatch = false;  // a proven optimum differs from the published one
 };
 
@@ -122,6 +129,7 @@ int main(int argc, char** argv) {
   int restarts = defaults.heuristic_method.restarts;
   int ils_iterations = defaults.heuristic.iterations;
   int ils_no_improvement = defaults.heuristic.max_no_improvement;
+  swarm::groundstation::DssrParams dssr = defaults.dssr;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
     if (arg == "--dir" && i + 1 < argc) {
@@ -148,6 +156,14 @@ int main(int argc, char** argv) {
       ils_iterations = std::stoi(argv[++i]);
     } else if (arg == "--ils-no-improvement" && i + 1 < argc) {
       ils_no_improvement = std::stoi(argv[++i]);
+    } else if (arg == "--dssr-max-work" && i + 1 < argc) {
+      dssr.max_work = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-labels-per-pass" && i + 1 < argc) {
+      dssr.max_labels_per_pass = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-max-labels" && i + 1 < argc) {
+      dssr.max_total_labels = std::stoull(argv[++i]);
+    } else if (arg == "--dssr-max-passes" && i + 1 < argc) {
+      dssr.max_passes = std::stoi(argv[++i]);
     } else {
       std::fprintf(stderr, "unknown argument '%s'\n", arg.c_str());
       return 2;
@@ -167,8 +183,8 @@ int main(int argc, char** argv) {
   }
   std::printf("method: %s%s, time limit %.0f s, instances from %s\n", method.c_str(),
               use_dssr ? "" : " (no DSSR)", time_limit_s, dir.c_str());
-  std::printf("%-10s %6s %8s %8s %8s %8s %8s %8s %9s\n", "instance", "nodes", "known", "found",
-              "bound", "gap[%]", "proven", "reached", "seconds");
+  std::printf("%-10s %6s %8s %8s %8s %8s %8s %8s %9s %9s\n", "instance", "nodes", "known", "found",
+              "bound", "gap[%]", "proven", "reached", "seconds", "cpu[s]");
   std::map<std::string, FamilySummary> families;
   std::vector<std::string> family_order;
   for (const Instance& inst : instance_list()) {
@@ -191,8 +207,11 @@ int main(int argc, char** argv) {
       params.heuristic_method.restarts = restarts;
       params.heuristic.iterations = ils_iterations;
       params.heuristic.max_no_improvement = ils_no_improvement;
+      params.dssr = dssr;
       params.validate();
+      const std::clock_t cpu0 = std::clock();
       const auto r = swarm::groundstation::plan_tour(problem, params);
+      const double cpu_s = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
       const double known = known_optimum(inst.name);
       const bool reached = known > 0.0 && std::abs(r.prize - known) < 1e-6;
       if (families.find(inst.family) == families.end()) family_order.push_back(inst.family);
@@ -210,12 +229,14 @@ int main(int argc, char** argv) {
       f.bound_gap_sum += r.relative_gap;
       f.seconds_sum += r.seconds;
       f.seconds_max = std::max(f.seconds_max, r.seconds);
+      f.cpu_sum += cpu_s;
+      f.cpu_max = std::max(f.cpu_max, cpu_s);
       char known_text[16] = "-";
       if (known > 0.0) std::snprintf(known_text, sizeof known_text, "%.0f", known);
-      std::printf("%-10s %6d %8s %8.2f %8.2f %8.2f %8s %8s %9.2f\n", inst.name.c_str(),
+      std::printf("%-10s %6d %8s %8.2f %8.2f %8.2f %8s %8s %9.2f %9.2f\n", inst.name.c_str(),
                   problem.node_count(), known_text, r.prize, r.prize_bound, 100.0 * r.relative_gap,
                   r.prize_optimal ? "yes" : "no", known > 0.0 ? (reached ? "yes" : "NO") : "-",
-                  r.seconds);
+                  r.seconds, cpu_s);
       std::printf("    %s\n", r.method.c_str());
       std::fflush(stdout);
     } catch (const std::exception& e) {
@@ -225,7 +246,8 @@ int main(int argc, char** argv) {
   std::printf(
       "\n| family | instances | proven optimal | at published optimum | mean gap to "
       "optimum [%%] | worst gap [%%] | mean gap to own bound [%%] | mean time [s] | "
-      "worst time [s] |\n|---|---|---|---|---|---|---|---|---|\n");
+      "worst time [s] | mean cpu [s] | worst cpu [s] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const std::string& name : family_order) {
     const FamilySummary& f = families[name];
     char at_known[32] = "-";
@@ -236,9 +258,10 @@ int main(int argc, char** argv) {
       std::snprintf(mean_gap, sizeof mean_gap, "%.2f", 100.0 * f.gap_sum / f.with_known);
       std::snprintf(max_gap, sizeof max_gap, "%.2f", 100.0 * f.gap_max);
     }
-    std::printf("| %s | %d | %d/%d | %s | %s | %s | %.2f | %.2f | %.2f |%s\n", name.c_str(), f.run,
-                f.proven, f.run, at_known, mean_gap, max_gap, 100.0 * f.bound_gap_sum / f.run,
-                f.seconds_sum / f.run, f.seconds_max,
+    std::printf("| %s | %d | %d/%d | %s | %s | %s | %.2f | %.2f | %.2f | %.2f | %.2f |%s\n",
+                name.c_str(), f.run, f.proven, f.run, at_known, mean_gap, max_gap,
+                100.0 * f.bound_gap_sum / f.run, f.seconds_sum / f.run, f.seconds_max,
+                f.cpu_sum / f.run, f.cpu_max,
                 f.known_mismatch ? " proven value differs from the published one" : "");
   }
   return 0;

@@ -2,9 +2,11 @@
 //
 // Exact method: reachability analysis (window tightening, arc elimination),
 // an iterated-local-search incumbent, the DSSR prize bound (which often
-// proves the optimum), then the MILP through CBC with that incumbent and
-// bound, all under the time limit; the result's prize_bound states the gap
-// when optimality is not proven.
+// proves the optimum; its passes stop at the time limit), then, up to
+// milp_max_pois POIs and when the relaxation ended before the time limit,
+// the MILP through CBC with that incumbent and bound under the remaining
+// time; the result's prize_bound states the gap when optimality is not
+// proven.
 // Heuristic method: iterated local search from several seeds, each polished
 // by local search, then the DSSR relaxation under a small label budget as
 // the bound (its best elementary tour replaces ours when better, and it
@@ -41,10 +43,17 @@ struct HeuristicMethodParams {
   int restarts = 4;             // ILS runs, seeds seed, seed+1, ... [-]
   int improvement_rounds = 50;  // local-search rounds after each run [-]
   // The bound: the relaxation under a work budget of 1.5 * 10^8 label
-  // comparisons, about a second on the reference machine; it completes (and
-  // proves the optimum) on most 100-POI benchmark instances and stops
-  // without a bound from its passes on the hardest ones.
+  // comparisons, about a second on the reference machine, and the beam pass
+  // under as much again; it completes (and proves the optimum) on most
+  // 100-POI benchmark instances and stops without a bound from its passes
+  // on the hardest ones.
   DssrParams bound_dssr{400'000, 40, 3'000'000, 150'000'000, true, 200};
+  // The budgets above (ILS iterations and rounds without improvement, the
+  // relaxation's work) are for problems of up to this many POIs; a larger
+  // problem gets each scaled by reference_pois / POIs, since a round of each
+  // costs more with more POIs (about 1.1 s of processor time for the four
+  // ILS runs alone on 288 POIs unscaled, groundstation/README.md) [-].
+  int reference_pois = 100;
 };
 
 struct PlannerParams {
@@ -64,6 +73,12 @@ struct PlannerParams {
   // (groundstation/README.md) and most 100-customer ones, but not all
   // within a minute.
   int exact_threshold_pois = 50;
+  // The exact method runs CBC (prize and travel-time phases) on problems of
+  // at most this many POIs; above, it returns the relaxation's tour and
+  // bound. On 144-288 POIs CBC overran its time limit by up to 2.5 times,
+  // once crashed in its cut library and once ran 400 s on a 10 s limit,
+  // without improving on the relaxation (groundstation/README.md) [-].
+  int milp_max_pois = 127;
   bool progress_log = true;  // phase summaries through spdlog (info)
   HeuristicParams heuristic;
   HeuristicMethodParams heuristic_method;
@@ -71,10 +86,10 @@ struct PlannerParams {
   HierarchicalParams hierarchical;
 
   // Keys: time_limit_s, milp_max_nodes, relative_gap, minimize_travel_time, solver_log,
-  // use_dssr_bound, method, exact_threshold_pois, progress_log,
+  // use_dssr_bound, method, exact_threshold_pois, milp_max_pois, progress_log,
   // heuristic {iterations, max_no_improvement, seed, restarts,
   // improvement_rounds, bound_labels_per_pass, bound_max_labels,
-  // bound_max_work},
+  // bound_max_work, reference_pois},
   // dssr {labels_per_pass, max_passes, max_labels}, hierarchical {...}.
   void load(const ConfigNode& node);
   void validate() const;
