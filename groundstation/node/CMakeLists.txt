@@ -5,7 +5,15 @@ target_include_directories(groundstation_command_sender PUBLIC ${CMAKE_CURRENT_S
 target_link_libraries(groundstation_command_sender PUBLIC swarm_dds swarm_common)
 swarm_target_settings(groundstation_command_sender)
 
+# groundstation_mission: the scenario's mission and the route the ground
+# station flies (planned from POIs and timed with the central reference),
+# without DDS; shared by the groundstation executable and swarm-console.
+add_library(groundstation_mission STATIC mission_config.cpp)
+target_include_directories(groundstation_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(groundstation_mission PUBLIC groundstation_core swarm_formation swarm_common)
+swarm_target_settings(groundstation_mission)
+
 # groundstation executable: the thin DDS node around groundstation_core.
-add_executable(groundstation main.cpp dispatch_node.cpp mission_config.cpp command_cli.cpp)
-target_link_libraries(groundstation PRIVATE groundstation_command_sender groundstation_commands groundstation_core swarm_formation swarm_exploredmap swarm_metrics swarm_dds CLI11::CLI11)
+add_executable(groundstation main.cpp dispatch_node.cpp command_cli.cpp)
+target_link_libraries(groundstation PRIVATE groundstation_command_sender groundstation_mission groundstation_commands groundstation_core swarm_formation swarm_exploredmap swarm_metrics swarm_dds CLI11::CLI11)
 swarm_target_settings(groundstation)

@@ -171,19 +171,12 @@ int main(int argc, char** argv) {
   try {
     swarm::setup_logging(log);
     const swarm::Scenario scenario = swarm::Scenario::load(config, agents);
-    swarm::groundstation::MissionConfig mission;
-    mission.load(scenario.section("mission"), scenario.swarm().count,
-                 [&](const std::string& p) { return scenario.resolve(p); });
+    swarm::groundstation::MissionConfig mission =
+        swarm::groundstation::load_mission_config(scenario);
     apply_fleet_options(mission, scenario, fleet_source, formation_size, required_sensors);
     swarm::groundstation::select_fleet(mission, scenario.swarm());
-    // The tour is timed with the agents' own reference parameters.
-    if (auto f = scenario.section("agent").optional_child("flight")) {
-      if (auto t = f->optional_child("time_allocation")) mission.reference_timing.load(*t);
-    }
-    mission.reference_timing.validate();
-    swarm::groundstation::DispatchParams params;
-    params.load(scenario.section("groundstation"));
-    if (auto m = scenario.section("agent").optional_child("membership")) params.membership.load(*m);
+    const swarm::groundstation::DispatchParams params =
+        swarm::groundstation::load_dispatch_params(scenario);
     swarm::groundstation::MissionOutcome outcome;
     {
       swarm::groundstation::DispatchNode node(scenario, mission, params, domain_id, shutdown);

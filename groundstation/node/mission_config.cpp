@@ -175,7 +175,12 @@ TimedRoute make_route(const MissionConfig& mission, const Eigen::Vector3d& home,
     }
     return route;
   }
-  MissionInput input = read_pois(mission.poi_file);
+  return make_route(mission, read_pois(mission.poi_file), home, arrival_radius_m);
+}
+
+TimedRoute make_route(const MissionConfig& mission, MissionInput input, const Eigen::Vector3d& home,
+                      double arrival_radius_m) {
+  TimedRoute route;
   if (mission.selection) input.pois = plannable_pois(input.pois, *mission.selection);
   // The swarm leaves home when the central reference starts.
   input.home = home + Eigen::Vector3d(0.0, 0.0, mission.cruise_altitude_m);
@@ -192,7 +197,7 @@ TimedRoute make_route(const MissionConfig& mission, const Eigen::Vector3d& home,
     spdlog::info(
         "groundstation: planning a tour of {} POIs from {} (legs at {:.2f} x the reference's "
         "stop-to-stop time, time limit {} s)",
-        input.pois.size(), mission.poi_file, factor, mission.planner.time_limit_s);
+        input.pois.size(), input.source, factor, mission.planner.time_limit_s);
     const PlanResult plan = plan_tour(problem, mission.planner);
     spdlog::info(
         "groundstation: tour of {} POIs, prize {} (bound {}, {}), travel {:.1f} s, {:.2f} s to "
@@ -217,7 +222,7 @@ TimedRoute make_route(const MissionConfig& mission, const Eigen::Vector3d& home,
       }
     }
     if (route.waypoints.empty())
-      throw ConfigError(mission.poi_file + ": the planner found no feasible POI to visit");
+      throw ConfigError(input.source + ": the planner found no feasible POI to visit");
     why = time_route(mission, home, arrival_radius_m, route);
     if (why.empty()) {
       for (std::size_t k = 0; k < route.waypoints.size(); ++k) {
@@ -227,12 +232,31 @@ TimedRoute make_route(const MissionConfig& mission, const Eigen::Vector3d& home,
             "estimate was {:.1f} s)",
             w.poi_id, w.planned_arrival_s, arrival_radius_m, w.planned_entry_s, estimate[k]);
       }
+      route.plan = plan;
       return route;
     }
     spdlog::warn("groundstation: the tour cannot be flown as planned: {}", why);
   }
   throw ConfigError("no tour found in " + std::to_string(mission.timing_attempts) +
                     " attempts can be flown by the central reference; the last: " + why);
+}
+
+MissionConfig load_mission_config(const Scenario& scenario) {
+  MissionConfig mission;
+  mission.load(scenario.section("mission"), scenario.swarm().count,
+               [&](const std::string& p) { return scenario.resolve(p); });
+  if (auto f = scenario.section("agent").optional_child("flight")) {
+    if (auto t = f->optional_child("time_allocation")) mission.reference_timing.load(*t);
+  }
+  mission.reference_timing.validate();
+  return mission;
+}
+
+DispatchParams load_dispatch_params(const Scenario& scenario) {
+  DispatchParams params;
+  params.load(scenario.section("groundstation"));
+  if (auto m = scenario.section("agent").optional_child("membership")) params.membership.load(*m);
+  return params;
 }
 
 }  // namespace swarm::groundstation

@@ -15,6 +15,7 @@
 #include "swarm/formation/formation_shape.hpp"
 #include "swarm/groundstation/fleet_mission.hpp"
 #include "swarm/groundstation/planner.hpp"
+#include "swarm/groundstation/poi.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 #include "swarm/trajectory/global_reference.hpp"
 
@@ -127,9 +128,26 @@ void select_fleet(MissionConfig& mission, const SwarmSpec& swarm);
 struct TimedRoute {
   std::vector<RouteWaypoint> waypoints;  // home excluded
   double planned_return_s = 0.0;         // s, mission time, back above home
+  // The planner's result for this tour (prize, bound, optimality, travel
+  // time); absent for hand-written waypoints.
+  std::optional<PlanResult> plan;
 };
 TimedRoute make_route(const MissionConfig& mission, const Eigen::Vector3d& home,
                       double arrival_radius_m);
+// The same with the POIs given instead of read from mission.poi_file (the
+// operator console's edited POIs); messages name input.source. Only the
+// POIs, their area and the start time of `input` are used: the swarm leaves
+// from `home` (the scenario's), as with the file.
+TimedRoute make_route(const MissionConfig& mission, MissionInput input, const Eigen::Vector3d& home,
+                      double arrival_radius_m);
+
+// The scenario's mission as the ground station flies it: section 'mission'
+// (without the fleet selection, select_fleet) and the agents' own reference
+// timing (agent.flight.time_allocation), which the tour is timed with.
+MissionConfig load_mission_config(const Scenario& scenario);
+// Section 'groundstation', with the agents' membership rules
+// (agent.membership).
+DispatchParams load_dispatch_params(const Scenario& scenario);
 
 // The mission's waypoints as the agents receive them (home, the route, home
 // again) with the route's planned arrivals, and the fields the central

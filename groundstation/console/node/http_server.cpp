@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <variant>
@@ -42,6 +43,26 @@ bool is_method(mg_connection* conn, const char* method) {
   return std::strcmp(mg_get_request_info(conn)->request_method, method) == 0;
 }
 
+// The request body, up to `limit` bytes; nullopt (with the 411/413 answer
+// sent) when it has no length or a longer one.
+std::optional<std::string> read_body(mg_connection* conn, size_t limit) {
+  const long long length = mg_get_request_info(conn)->content_length;
+  if (length < 0 || length > static_cast<long long>(limit)) {
+    send_error(conn, length < 0 ? 411 : 413,
+               "the body needs a Content-Length of at most " + std::to_string(limit) + " bytes");
+    return std::nullopt;
+  }
+  std::string body(static_cast<size_t>(length), '\0');
+  size_t got = 0;
+  while (got < body.size()) {
+    const int n = mg_read(conn, body.data() + got, body.size() - got);
+    if (n <= 0) break;
+    got += static_cast<size_t>(n);
+  }
+  body.resize(got);
+  return body;
+}
+
 int log_message(const mg_connection*, const char* message) {
   std::fprintf(stderr, "swarm-console: http: %s\n", message);
   return 1;
@@ -50,8 +71,12 @@ int log_message(const mg_connection*, const char* message) {
 }  // namespace
 
 HttpServer::HttpServer(const ConsoleParams& params, uint32_t domain_id, StateChannel& channel,
-                       CommandSender sender)
-    : params_(params), domain_id_(domain_id), channel_(channel), sender_(std::move(sender)) {
+                       CommandSender sender, MissionEditor* editor)
+    : params_(params),
+      domain_id_(domain_id),
+      channel_(channel),
+      sender_(std::move(sender)),
+      editor_(editor) {
   const std::string listen = params.bind_address + ":" + std::to_string(params.port);
   const std::string threads = std::to_string(params.max_stream_clients + kSpareWorkerThreads);
   const char* options[] = {"listening_ports",          listen.c_str(), "document_root",
@@ -76,6 +101,8 @@ HttpServer::HttpServer(const ConsoleParams& params, uint32_t domain_id, StateCha
   mg_set_request_handler(ctx_, "/api/state$", &HttpServer::handle_state, this);
   mg_set_request_handler(ctx_, "/api/stream$", &HttpServer::handle_stream, this);
   mg_set_request_handler(ctx_, "/api/command$", &HttpServer::handle_command, this);
+  mg_set_request_handler(ctx_, "/api/plan$", &HttpServer::handle_plan, this);
+  mg_set_request_handler(ctx_, "/api/pois/load$", &HttpServer::handle_load, this);
 }
 
 HttpServer::~HttpServer() {
@@ -158,23 +185,10 @@ int HttpServer::handle_command(mg_connection* conn, void* self) {
 }
 
 int HttpServer::command(mg_connection* conn) {
-  const long long length = mg_get_request_info(conn)->content_length;
-  if (length < 0 || length > static_cast<long long>(kMaxCommandBodyBytes)) {
-    send_error(conn, length < 0 ? 411 : 413,
-               "the body needs a Content-Length of at most " +
-                   std::to_string(kMaxCommandBodyBytes) + " bytes");
-    return 413;
-  }
-  std::string body(static_cast<size_t>(length), '\0');
-  size_t got = 0;
-  while (got < body.size()) {
-    const int n = mg_read(conn, body.data() + got, body.size() - got);
-    if (n <= 0) break;
-    got += static_cast<size_t>(n);
-  }
-  body.resize(got);
+  const std::optional<std::string> body = read_body(conn, kMaxCommandBodyBytes);
+  if (!body) return 413;
   const CommandContext ctx = channel_.command_context();
-  const auto parsed = parse_command_request(body, ctx.mission_id);
+  const auto parsed = parse_command_request(*body, ctx.mission_id);
   if (const auto* refusal = std::get_if<CommandRefusal>(&parsed)) {
     send_error(conn, refusal->http_status, refusal->reason);
     return refusal->http_status;
@@ -213,6 +227,56 @@ int HttpServer::command(mg_connection* conn) {
                            {"matched_readers", r.matched_readers}}
                 .dump());
   return status;
+}
+
+int HttpServer::handle_plan(mg_connection* conn, void* self) {
+  auto* s = static_cast<HttpServer*>(self);
+  if (!is_method(conn, "GET") && !is_method(conn, "POST")) {
+    send_error(conn, 405, "use GET or POST");
+    return 405;
+  }
+  if (!s->authorized(conn)) return 401;
+  return s->edit(conn, false);
+}
+
+int HttpServer::handle_load(mg_connection* conn, void* self) {
+  auto* s = static_cast<HttpServer*>(self);
+  if (!is_method(conn, "POST")) {
+    send_error(conn, 405, "use POST");
+    return 405;
+  }
+  if (!s->authorized(conn)) return 401;
+  return s->edit(conn, true);
+}
+
+int HttpServer::edit(mg_connection* conn, bool load) {
+  if (!editor_) {
+    send_error(conn, 404, "no mission to plan: start swarm-console with --scenario");
+    return 404;
+  }
+  const bool post = is_method(conn, "POST");
+  std::optional<std::string> body;
+  if (post) {
+    body = read_body(conn, kMaxPlanBodyBytes);
+    if (!body) return 413;
+  }
+  std::unique_lock lock(editor_mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    send_error(conn, 409, "a plan is being computed; try again when it is done");
+    return 409;
+  }
+  if (!post) {
+    send_json(conn, 200, editor_->state_json().dump());
+    return 200;
+  }
+  const EditorAnswer a = load ? editor_->load_file(*body) : editor_->plan(*body);
+  const char* remote = mg_get_request_info(conn)->remote_addr;
+  channel_.add_note(std::string(load ? "POI file" : "POI edit") + " from " + remote + ": " +
+                    (a.body.value("ok", false)
+                         ? "planned, version " + std::to_string(a.body.value("version", 0))
+                         : "refused: " + a.body.value("error", std::string())));
+  send_json(conn, a.http_status, a.body.dump());
+  return a.http_status;
 }
 
 }  // namespace swarm::console

@@ -14,6 +14,7 @@
 
 #include "command_sender.hpp"
 #include "http_server.hpp"
+#include "mission_config.hpp"
 #include "monitor_node.hpp"
 #include "swarm/common/shutdown.hpp"
 #include "swarm/console/console_model.hpp"
@@ -58,6 +59,8 @@ int main(int argc, char** argv) {
   std::string port_file;
   std::string world_file;
   double duration_s = 0.0;
+  std::string scenario_file;
+  std::optional<int> agents;
   app.add_option("--config", config_path, "Console parameters, YAML (docs/console.md)");
   app.add_option("--domain-id", domain_id, "DDS domain id")
       ->check(CLI::Range(0, 230))
@@ -77,6 +80,12 @@ int main(int argc, char** argv) {
   app.add_option("--duration", duration_s, "Stop after this many seconds (0: until Ctrl-C)")
       ->check(CLI::Range(0.0, 1.0e6))
       ->capture_default_str();
+  app.add_option("--scenario", scenario_file,
+                 "Scenario whose mission the page plans (its POI file first) and dispatches, "
+                 "with the ground station's planner and parameters")
+      ->check(CLI::ExistingFile);
+  app.add_option("--agents", agents, "Number of UAVs (overrides swarm.count of the scenario)")
+      ->check(CLI::Range(1, 64));
   CLI11_PARSE(app, argc, argv);
   try {
     swarm::console::ConsoleParams params;
@@ -90,13 +99,31 @@ int main(int argc, char** argv) {
     std::optional<swarm::world::WorldSpec> world;
     if (!world_file.empty()) world = swarm::world::WorldSpec::load_file(world_file);
 
+    // The mission the page edits: the scenario's, selected and timed as the
+    // ground station does.
+    std::optional<swarm::console::MissionEditor> editor;
+    if (!scenario_file.empty()) {
+      const swarm::Scenario scenario = swarm::Scenario::load(scenario_file, agents);
+      swarm::groundstation::MissionConfig mission =
+          swarm::groundstation::load_mission_config(scenario);
+      swarm::groundstation::select_fleet(mission, scenario.swarm());
+      editor.emplace(std::move(mission), scenario.home(),
+                     swarm::groundstation::load_dispatch_params(scenario).arrival_radius_m);
+      const swarm::console::EditorAnswer first = editor->plan_scenario_file();
+      std::cout << "swarm-console: " << scenario_file << ": "
+                << (first.body.value("ok", false)
+                        ? "planned the POI file"
+                        : "no plan yet: " + first.body.value("error", std::string()))
+                << std::endl;
+    }
     swarm::monitor::MonitorNode node(domain_id, params.monitor, shutdown);
     swarm::console::ConsoleModel model(params);
     if (world) model.set_world(*world, "world file (simulation): " + world->name);
     node.set_observer(&model);
     swarm::console::StateChannel channel;
     swarm::console::HttpServer server(params, domain_id, channel,
-                                      &swarm::groundstation::send_command);
+                                      &swarm::groundstation::send_command,
+                                      editor ? &*editor : nullptr);
     if (!port_file.empty()) {
       std::ofstream(port_file) << server.port() << "\n";
     }
