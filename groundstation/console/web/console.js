@@ -25,6 +25,9 @@ let dirty = false;
 // (a steady frame while the swarm moves).
 let bounds = null;
 let world = null;        // obstacles of a world file, from the full state
+// The map's transform of the last drawing (world metres <-> canvas pixels),
+// for the mission editor's clicks and drags (mission_edit.js).
+let mapView = null;
 
 function uavColor(id) { return UAV_COLORS[(id - 1) % UAV_COLORS.length]; }
 function fmt(v, digits) { return v === null || v === undefined ? "–" : v.toFixed(digits); }
@@ -67,6 +70,7 @@ function drawMap() {
     for (const p of m.tour) extend(p[0], p[1]);
   }
   for (const u of state.uavs) if (u.position) extend(u.position[0], u.position[1]);
+  planExtent(extend);
   if (!bounds) return;
   // One scale for x and y (metres are metres in both directions), y up.
   const w = canvas.width - 2 * MAP_MARGIN_PX, h = canvas.height - 2 * MAP_MARGIN_PX;
@@ -76,6 +80,8 @@ function drawMap() {
   const oy = MAP_MARGIN_PX + (h - (bounds.y1 - bounds.y0) * s) / 2;
   const px = (x) => ox + (x - bounds.x0) * s;
   const py = (y) => canvas.height - oy - (y - bounds.y0) * s;
+  const b0 = { x0: bounds.x0, y0: bounds.y0 };
+  mapView = { px, py, toWorld: (cx, cy) => [b0.x0 + (cx - ox) / s, b0.y0 + (canvas.height - oy - cy) / s] };
   // Grid with labels in metres.
   const step = [1, 2, 5, 10, 20, 50, 100].find((d) => d * s >= 40) || 200;
   g.strokeStyle = "#eee"; g.fillStyle = "#999"; g.font = "10px sans-serif"; g.lineWidth = 1;
@@ -111,6 +117,7 @@ function drawMap() {
       g.fillStyle = "#000"; g.fillText("P" + p.id, px(p.position[0]) + 9, py(p.position[1]) - 6);
     }
   }
+  drawPlan(g, px, py);
   for (const [id, t] of Object.entries(trails)) {
     if (t.length < 2) continue;
     g.strokeStyle = uavColor(Number(id)); g.globalAlpha = 0.5; g.lineWidth = 1.2;

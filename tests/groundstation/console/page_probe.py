@@ -26,7 +26,11 @@ PROBE = """(() => {
     summary: document.getElementById("summary").textContent,
     clock: document.getElementById("mission-clock").textContent,
     rows, events: document.querySelectorAll("#events li").length,
-    pois: document.querySelectorAll("#pois tr.poi-row").length });
+    pois: document.querySelectorAll("#pois tr.poi-row").length,
+    plan: { version: Number(document.getElementById("plan-summary").dataset.version),
+            summary: document.getElementById("plan-summary").textContent,
+            result: document.getElementById("plan-result").textContent,
+            edit_rows: document.querySelectorAll("#edit-pois tr.edit-poi").length } });
 })()"""
 
 
@@ -144,6 +148,13 @@ class Page:
         r = self.call("Runtime.evaluate", expression=PROBE, returnByValue=True)
         value = r.get("result", {}).get("value")
         return json.loads(value) if isinstance(value, str) else None
+
+    def evaluate(self, expression):
+        """The value of a JavaScript expression in the page (JSON-serializable)."""
+        r = self.call("Runtime.evaluate", expression=expression, returnByValue=True)
+        if "exceptionDetails" in r:
+            raise RuntimeError(f"{expression}: {r['exceptionDetails']}")
+        return r.get("result", {}).get("value")
 
     def screenshot(self, path):
         data = self.call("Page.captureScreenshot", format="png")["data"]
