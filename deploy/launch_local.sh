@@ -20,6 +20,9 @@ Usage: deploy/launch_local.sh --agents N [options]
   --domain-id D      DDS domain id                                        (default: 0)
   --build-dir DIR    where the executables are                  (default: build/bin)
   --log-level LEVEL  trace, debug, info, warn, error                    (default: info)
+  --no-groundstation simworld and the agents only: the agents wait for a mission
+                     from another dispatcher (swarm-console --scenario); the run
+                     ends with the simulation
   --secure           DDS Security: authentication, access control and encryption with
                      one identity per process (deploy/security/make_security.sh makes
                      them on first use in $SWARM_SECURITY_DIR, default
@@ -46,6 +49,7 @@ domain_id=0
 bin_dir="$repo/build/bin"
 log_level="info"
 secure=0
+groundstation=1
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -59,6 +63,7 @@ while [ $# -gt 0 ]; do
     --build-dir) bin_dir="${2:-}"; shift 2 ;;
     --log-level) log_level="${2:-}"; shift 2 ;;
     --secure) secure=1; shift ;;
+    --no-groundstation) groundstation=0; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "launch_local.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -121,9 +126,11 @@ for id in $(seq 1 "$agents"); do
     --reference-log "$run_dir/reference-$id.csv" --planner-log "$run_dir/planner-$id.csv" \
     --explored-map "$run_dir/explored-$id.bt" --usage-file "$run_dir/usage-agent-$id.yaml"
 done
-start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
-  --usage-file "$run_dir/usage-groundstation.yaml"
-echo "launch_local.sh: started simworld, groundstation and $agents agents (domain $domain_id, $mode$([ "$secure" -eq 1 ] && echo ", DDS Security")); logs in $run_dir"
+if [ "$groundstation" -eq 1 ]; then
+  start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
+    --usage-file "$run_dir/usage-groundstation.yaml"
+fi
+echo "launch_local.sh: started simworld, $([ "$groundstation" -eq 1 ] && echo "groundstation and ")$agents agents (domain $domain_id, $mode$([ "$secure" -eq 1 ] && echo ", DDS Security")); logs in $run_dir"
 
 declare -A status_of=()
 stopping=0

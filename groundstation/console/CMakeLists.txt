@@ -16,10 +16,11 @@ target_link_libraries(swarm_console_core PUBLIC swarm_monitor_core groundstation
 swarm_target_settings(swarm_console_core)
 
 # swarm-console: the monitor's DDS readers feeding the core, civetweb serving
-# the page, commands through the ground station's command path.
-add_executable(swarm-console node/main.cpp node/http_server.cpp)
+# the page, commands through the ground station's command path, dispatch
+# through its dispatch node.
+add_executable(swarm-console node/main.cpp node/http_server.cpp node/dispatcher.cpp)
 target_link_libraries(swarm-console PRIVATE swarm_console_core swarm_monitor_node
-                      groundstation_command_sender civetweb::civetweb CLI11::CLI11)
+                      groundstation_command_sender groundstation_dispatch civetweb::civetweb CLI11::CLI11)
 swarm_target_settings(swarm-console)
 
 # The page's files next to the executables (main.cpp finds them there).

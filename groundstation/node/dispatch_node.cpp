@@ -93,6 +93,13 @@ const char* to_string(MissionOutcome o) {
 
 DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, DispatchParams params,
                            uint32_t domain_id, ShutdownSignal& shutdown)
+    : DispatchNode(scenario, mission, params, domain_id, shutdown,
+                   make_route(mission, scenario.home(), params.arrival_radius_m),
+                   /*wake_on_signal=*/true) {}
+
+DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, DispatchParams params,
+                           uint32_t domain_id, ShutdownSignal& shutdown, TimedRoute route,
+                           bool wake_on_signal)
     : scenario_(scenario),
       mission_(std::move(mission)),
       params_(params),
@@ -114,7 +121,7 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       odometry_reader_(participant_, odometry_topic_, dds::swarm_limits(scenario.swarm().count)),
       wake_(participant_),
       waitset_(participant_),
-      route_(make_route(mission_, scenario_.home(), params_.arrival_radius_m)),
+      route_(std::move(route)),
       plan_(mission_plan(mission_, scenario_, ids_, route_)),
       sample_(dds::to_msg(plan_, sample_storage_)),
       tracker_(plan_, MissionTrackerParams{params_.arrival_radius_m, params_.membership}),
@@ -127,7 +134,12 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
   waitset_.attach(events_reader_);
   waitset_.attach(odometry_reader_);
   waitset_.attach(wake_);
-  shutdown_.on_signal([this] { wake_.trigger(); });
+  if (wake_on_signal) shutdown_.on_signal([this] { wake_.trigger(); });
+}
+
+void DispatchNode::request_stop() {
+  stop_requested_ = true;
+  wake_.trigger();
 }
 
 double DispatchNode::wall_now() const {
@@ -357,7 +369,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
   const double ready_deadline = wall_now() + params_.ready_timeout_s;
   MissionOutcome outcome = MissionOutcome::kNotStarted;
   double next_progress = wall_now() + params_.progress_period_s;
-  while (!shutdown_.requested() && !sim_ended_) {
+  while (!stopping() && !sim_ended_) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
     if (!following() && mission_in_progress()) {
@@ -399,7 +411,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     // Let the simulation end on its own (it stops a fixed simulated time
     // after the last landing), so that the run's end is deterministic.
     const double until = wall_now() + params_.end_wait_s;
-    while (!shutdown_.requested() && !sim_ended_ && wall_now() < until) {
+    while (!stopping() && !sim_ended_ && wall_now() < until) {
       waitset_.wait(kMaxWaitSlice);
       take_inputs();
     }
@@ -409,9 +421,9 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     outcome = MissionOutcome::kCompleted;
   }
   if (outcome != MissionOutcome::kCompleted && outcome != MissionOutcome::kRejected) {
-    outcome = shutdown_.requested() ? MissionOutcome::kInterrupted
-              : !following()        ? MissionOutcome::kNotStarted
-                                    : MissionOutcome::kIncomplete;
+    outcome = stopping()     ? MissionOutcome::kInterrupted
+              : !following() ? MissionOutcome::kNotStarted
+                             : MissionOutcome::kIncomplete;
   }
   print_progress();
   spdlog::info("groundstation: mission {} {}", mission_.mission_id, to_string(outcome));

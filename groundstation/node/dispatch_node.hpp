@@ -3,6 +3,7 @@
 // heartbeats and simworld's events, and writes the mission report.
 #pragma once
 
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -40,8 +41,17 @@ std::vector<uint16_t> mission_members(const MissionConfig& mission, const Scenar
 
 class DispatchNode {
  public:
+  // Plans the route (make_route) and wakes on the shutdown signal.
   DispatchNode(const Scenario& scenario, MissionConfig mission, DispatchParams params,
                uint32_t domain_id, ShutdownSignal& shutdown);
+  // Flies a route planned before (the operator console's). With
+  // `wake_on_signal` false the node leaves the signal's wake-up callback to
+  // its owner (who set it for its own loop) and notices a shutdown within
+  // one wait slice; request_stop() ends run() from another thread.
+  DispatchNode(const Scenario& scenario, MissionConfig mission, DispatchParams params,
+               uint32_t domain_id, ShutdownSignal& shutdown, TimedRoute route, bool wake_on_signal);
+  // Thread-safe: run() returns (outcome interrupted) at its next wake-up.
+  void request_stop();
   // Runs the mission to its end; returns the outcome (also in the report).
   MissionOutcome run(const std::string& report_path);
   // What this process's DDS readers and writers moved (per topic).
@@ -63,6 +73,7 @@ class DispatchNode {
   // sending EXECUTE again (docs/resilience.md).
   bool mission_in_progress() const;
   bool following() const { return tracker_.following(); }
+  bool stopping() const { return shutdown_.requested() || stop_requested_.load(); }
   void send_command(MissionCommand command);
   void print_progress();
   double prize_collected() const;
@@ -73,6 +84,7 @@ class DispatchNode {
   MissionConfig mission_;
   DispatchParams params_;
   ShutdownSignal& shutdown_;
+  std::atomic<bool> stop_requested_{false};
   std::vector<uint16_t> ids_;
   std::map<uint16_t, AgentStatus> agents_;   // the members
   std::map<uint16_t, AgentStatus> standby_;  // running, not selected

@@ -71,12 +71,13 @@ int log_message(const mg_connection*, const char* message) {
 }  // namespace
 
 HttpServer::HttpServer(const ConsoleParams& params, uint32_t domain_id, StateChannel& channel,
-                       CommandSender sender, MissionEditor* editor)
+                       CommandSender sender, MissionEditor* editor, Dispatcher* dispatcher)
     : params_(params),
       domain_id_(domain_id),
       channel_(channel),
       sender_(std::move(sender)),
-      editor_(editor) {
+      editor_(editor),
+      dispatcher_(dispatcher) {
   const std::string listen = params.bind_address + ":" + std::to_string(params.port);
   const std::string threads = std::to_string(params.max_stream_clients + kSpareWorkerThreads);
   const char* options[] = {"listening_ports",          listen.c_str(), "document_root",
@@ -103,6 +104,7 @@ HttpServer::HttpServer(const ConsoleParams& params, uint32_t domain_id, StateCha
   mg_set_request_handler(ctx_, "/api/command$", &HttpServer::handle_command, this);
   mg_set_request_handler(ctx_, "/api/plan$", &HttpServer::handle_plan, this);
   mg_set_request_handler(ctx_, "/api/pois/load$", &HttpServer::handle_load, this);
+  mg_set_request_handler(ctx_, "/api/dispatch$", &HttpServer::handle_dispatch, this);
 }
 
 HttpServer::~HttpServer() {
@@ -277,6 +279,56 @@ int HttpServer::edit(mg_connection* conn, bool load) {
                          : "refused: " + a.body.value("error", std::string())));
   send_json(conn, a.http_status, a.body.dump());
   return a.http_status;
+}
+
+int HttpServer::handle_dispatch(mg_connection* conn, void* self) {
+  auto* s = static_cast<HttpServer*>(self);
+  if (!is_method(conn, "POST")) {
+    send_error(conn, 405, "use POST");
+    return 405;
+  }
+  if (!s->authorized(conn)) return 401;
+  return s->dispatch(conn);
+}
+
+int HttpServer::dispatch(mg_connection* conn) {
+  if (!editor_ || !dispatcher_) {
+    send_error(conn, 404, "no mission to dispatch: start swarm-console with --scenario");
+    return 404;
+  }
+  const std::optional<std::string> body = read_body(conn, kMaxCommandBodyBytes);
+  if (!body) return 413;
+  std::unique_lock lock(editor_mutex_, std::try_to_lock);
+  if (!lock.owns_lock()) {
+    send_error(conn, 409, "a plan is being computed; dispatch when it is done");
+    return 409;
+  }
+  const auto parsed = parse_dispatch_request(*body, editor_->version());
+  if (const auto* refusal = std::get_if<CommandRefusal>(&parsed)) {
+    send_error(conn, refusal->http_status, refusal->reason);
+    return refusal->http_status;
+  }
+  groundstation::MissionConfig mission = editor_->mission();
+  mission.mission_id =
+      dispatch_mission_id(mission.mission_id, channel_.command_context().mission_id);
+  const uint32_t id = mission.mission_id;
+  if (const std::string why = dispatcher_->start(std::move(mission), *editor_->route());
+      !why.empty()) {
+    send_error(conn, 409, why);
+    return 409;
+  }
+  const char* remote = mg_get_request_info(conn)->remote_addr;
+  channel_.add_note("dispatch of plan " + std::to_string(editor_->version()) + " as mission " +
+                    std::to_string(id) + " from " + remote);
+  send_json(conn, 202,
+            nlohmann::json{{"ok", true},
+                           {"mission_id", id},
+                           {"plan_version", editor_->version()},
+                           {"message", "mission " + std::to_string(id) +
+                                           " is being published; EXECUTE follows once every "
+                                           "agent holds it"}}
+                .dump());
+  return 202;
 }
 
 }  // namespace swarm::console

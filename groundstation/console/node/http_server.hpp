@@ -5,6 +5,7 @@
 //   POST /api/command  ABORT / RETURN_HOME / LAND (command_request.hpp)
 //   GET  /api/plan, POST /api/plan, POST /api/pois/load   the mission editor
 //                      (mission_editor.hpp; 404 without --scenario)
+//   POST /api/dispatch fly the editor's plan (command_request.hpp, dispatcher.hpp)
 // Every /api request passes the token check (access.hpp) when a token is
 // configured. Civetweb runs each request on one of its worker threads; the
 // state comes from the StateChannel, commands go out through `sender`.
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "command_sender.hpp"
+#include "dispatcher.hpp"
 #include "swarm/console/mission_editor.hpp"
 #include "swarm/console/params.hpp"
 #include "swarm/console/state_channel.hpp"
@@ -32,10 +34,10 @@ using CommandSender =
 class HttpServer {
  public:
   // Throws std::runtime_error when the server cannot listen (address in use,
-  // bad address). `editor` may be null (no scenario: no planning); it
-  // outlives the server.
+  // bad address). `editor` and `dispatcher` may be null (no scenario: no
+  // planning, no dispatch); they outlive the server.
   HttpServer(const ConsoleParams& params, uint32_t domain_id, StateChannel& channel,
-             CommandSender sender, MissionEditor* editor);
+             CommandSender sender, MissionEditor* editor, Dispatcher* dispatcher);
   ~HttpServer();
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
@@ -52,6 +54,8 @@ class HttpServer {
   // The editor's answer to a GET (state) or a POST (`load`: a POI file,
   // else an edited POI set); one request at a time.
   int edit(mg_connection* conn, bool load);
+  static int handle_dispatch(mg_connection* conn, void* self);
+  int dispatch(mg_connection* conn);
   // Sends the 401/403 answer and returns false when the token check fails.
   bool authorized(mg_connection* conn) const;
   int stream(mg_connection* conn);
@@ -65,6 +69,7 @@ class HttpServer {
   std::mutex command_mutex_;              // one command at a time
   std::optional<uint32_t> own_last_seq_;  // guarded by command_mutex_
   MissionEditor* editor_;
+  Dispatcher* dispatcher_;
   std::mutex editor_mutex_;  // one editor request at a time (planning takes a while)
   mg_context* ctx_ = nullptr;
   int port_ = 0;

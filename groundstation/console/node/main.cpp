@@ -102,13 +102,14 @@ int main(int argc, char** argv) {
     // The mission the page edits: the scenario's, selected and timed as the
     // ground station does.
     std::optional<swarm::console::MissionEditor> editor;
+    std::optional<swarm::Scenario> scenario;
     if (!scenario_file.empty()) {
-      const swarm::Scenario scenario = swarm::Scenario::load(scenario_file, agents);
+      scenario = swarm::Scenario::load(scenario_file, agents);
       swarm::groundstation::MissionConfig mission =
-          swarm::groundstation::load_mission_config(scenario);
-      swarm::groundstation::select_fleet(mission, scenario.swarm());
-      editor.emplace(std::move(mission), scenario.home(),
-                     swarm::groundstation::load_dispatch_params(scenario).arrival_radius_m);
+          swarm::groundstation::load_mission_config(*scenario);
+      swarm::groundstation::select_fleet(mission, scenario->swarm());
+      editor.emplace(std::move(mission), scenario->home(),
+                     swarm::groundstation::load_dispatch_params(*scenario).arrival_radius_m);
       const swarm::console::EditorAnswer first = editor->plan_scenario_file();
       std::cout << "swarm-console: " << scenario_file << ": "
                 << (first.body.value("ok", false)
@@ -121,9 +122,14 @@ int main(int argc, char** argv) {
     if (world) model.set_world(*world, "world file (simulation): " + world->name);
     node.set_observer(&model);
     swarm::console::StateChannel channel;
-    swarm::console::HttpServer server(params, domain_id, channel,
-                                      &swarm::groundstation::send_command,
-                                      editor ? &*editor : nullptr);
+    std::optional<swarm::console::Dispatcher> dispatcher;
+    if (scenario) {
+      dispatcher.emplace(*scenario, swarm::groundstation::load_dispatch_params(*scenario),
+                         domain_id, shutdown, channel);
+    }
+    swarm::console::HttpServer server(
+        params, domain_id, channel, &swarm::groundstation::send_command,
+        editor ? &*editor : nullptr, dispatcher ? &*dispatcher : nullptr);
     if (!port_file.empty()) {
       std::ofstream(port_file) << server.port() << "\n";
     }

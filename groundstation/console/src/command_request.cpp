@@ -64,4 +64,37 @@ uint32_t next_command_seq(std::optional<uint32_t> newest_seen, std::optional<uin
   return next;
 }
 
+std::variant<DispatchRequest, CommandRefusal> parse_dispatch_request(
+    std::string_view body, uint64_t current_plan_version) {
+  if (body.size() > kMaxCommandBodyBytes) {
+    return refuse(413, "request body over " + std::to_string(kMaxCommandBodyBytes) + " bytes");
+  }
+  const nlohmann::json j = nlohmann::json::parse(body, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded()) return refuse(400, "request body is not valid JSON");
+  if (!j.is_object()) return refuse(400, "request body must be a JSON object");
+  for (const auto& [key, value] : j.items()) {
+    if (key != "plan_version" && key != "confirm")
+      return refuse(400, "unknown field '" + key + "'");
+  }
+  if (!j.contains("confirm") || !j["confirm"].is_boolean() || !j["confirm"].get<bool>()) {
+    return refuse(400, "field 'confirm' must be true (the operator confirms the dispatch)");
+  }
+  if (!j.contains("plan_version") || !j["plan_version"].is_number_unsigned()) {
+    return refuse(400, "field 'plan_version' (unsigned integer) is missing");
+  }
+  const uint64_t version = j["plan_version"].get<uint64_t>();
+  if (current_plan_version == 0) return refuse(409, "there is no plan to dispatch");
+  if (version != current_plan_version) {
+    return refuse(409, "field 'plan_version': " + std::to_string(version) +
+                           " is not the current plan " + std::to_string(current_plan_version) +
+                           " (it changed since the page showed it)");
+  }
+  return DispatchRequest{version};
+}
+
+uint32_t dispatch_mission_id(uint32_t scenario_mission_id, std::optional<uint32_t> observed) {
+  if (!observed) return scenario_mission_id;
+  return std::max(scenario_mission_id, *observed + 1);
+}
+
 }  // namespace swarm::console

@@ -195,12 +195,31 @@ function setupEditing() {
     replan("move POI " + p.id);
   });
   document.getElementById("add-poi").addEventListener("click", () => setAddMode(!addMode));
+  document.getElementById("dispatch").addEventListener("click", dispatchPlan);
   document.getElementById("poi-file").addEventListener("change", async (ev) => {
     const f = ev.target.files[0];
     if (!f) return;
     post("/api/pois/load", { name: f.name, text: await f.text() }, "file " + f.name);
     ev.target.value = "";
   });
+}
+
+// The plan the page shows, flown through the ground station's dispatch
+// (publish, EXECUTE once every agent holds it) after a confirmation; the
+// version makes sure it is the plan the operator saw.
+async function dispatchPlan() {
+  if (!plan || !plan.plan) { showPlanResult("no plan to dispatch", true); return; }
+  if (!confirm("Dispatch plan " + plan.version + " (" + planSummary() + ") and EXECUTE it?")) return;
+  showPlanResult("dispatching plan " + plan.version + "…", false);
+  try {
+    const r = await fetch("/api/dispatch", {
+      method: "POST", headers: apiHeaders(),
+      body: JSON.stringify({ plan_version: plan.version, confirm: true }) });
+    const j = await r.json();
+    showPlanResult(j.ok ? j.message : "dispatch refused: " + j.error, !j.ok);
+  } catch (e) {
+    showPlanResult("dispatch failed: " + e, true);
+  }
 }
 
 function setAddMode(on) {

@@ -74,5 +74,45 @@ TEST(ConsoleCommandRequest, SequenceExceedsEverythingSeenAndSent) {
   EXPECT_EQ(next_command_seq(1200, 1001), 1201u);
 }
 
+TEST(ConsoleDispatchRequest, AcceptsTheConfirmedCurrentPlan) {
+  const auto r = parse_dispatch_request(R"({"plan_version": 3, "confirm": true})", 3);
+  ASSERT_TRUE(std::holds_alternative<DispatchRequest>(r));
+  EXPECT_EQ(std::get<DispatchRequest>(r).plan_version, 3u);
+}
+
+TEST(ConsoleDispatchRequest, RefusesWithTheReason) {
+  struct Case {
+    std::string body;
+    uint64_t current;
+    int status;
+    std::string reason_part;
+  };
+  const Case cases[] = {
+      {"{", 3, 400, "not valid JSON"},
+      {R"({"plan_version": 3})", 3, 400, "'confirm' must be true"},
+      {R"({"plan_version": 3, "confirm": false})", 3, 400, "'confirm' must be true"},
+      {R"({"confirm": true})", 3, 400, "'plan_version'"},
+      {R"({"plan_version": -1, "confirm": true})", 3, 400, "'plan_version'"},
+      {R"({"plan_version": 2, "confirm": true})", 3, 409, "not the current plan 3"},
+      {R"({"plan_version": 0, "confirm": true})", 0, 409, "no plan"},
+      {R"({"plan_version": 3, "confirm": true, "now": 1})", 3, 400, "unknown field 'now'"},
+  };
+  for (const Case& c : cases) {
+    const auto r = parse_dispatch_request(c.body, c.current);
+    ASSERT_TRUE(std::holds_alternative<CommandRefusal>(r)) << c.body;
+    const CommandRefusal& refusal = std::get<CommandRefusal>(r);
+    EXPECT_EQ(refusal.http_status, c.status) << c.body;
+    EXPECT_NE(refusal.reason.find(c.reason_part), std::string::npos)
+        << c.body << ": " << refusal.reason;
+  }
+}
+
+TEST(ConsoleDispatchRequest, MissionIdIsNewToTheSwarm) {
+  EXPECT_EQ(dispatch_mission_id(7, std::nullopt), 7u);
+  EXPECT_EQ(dispatch_mission_id(7, 7), 8u);
+  EXPECT_EQ(dispatch_mission_id(7, 2), 7u);
+  EXPECT_EQ(dispatch_mission_id(7, 12), 13u);
+}
+
 }  // namespace
 }  // namespace swarm::console

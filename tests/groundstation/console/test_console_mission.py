@@ -1,19 +1,26 @@
 #!/usr/bin/env python3
 """swarm-console on a real swarm, driven over HTTP and in headless Chromium.
 
-The swarm hovers on a long mission (tests/integration/data/long_hover.yaml);
-the console observes it with an access token. Checked:
+The swarm runs without a ground station (launch_local.sh --no-groundstation);
+the console, with an access token and the scenario, plans its POI file and
+the operator's edits and dispatches the mission. Checked:
 - off loopback without a token the console refuses to start;
 - /api requests without the token get 401, with a wrong one 403;
-- the state shows every UAV EXECUTING with position, heading and heartbeat
-  age, the mission's home and tour; the page, rendered by Chromium, has one
-  row per UAV (a screenshot is kept);
+- the page shows the plan of the scenario's POI file; a POI moved in the
+  page's table is replanned (a new plan version with the POI where it was
+  put), an edit whose window closes before it opens is refused with the
+  reason and the plan stays;
+- DISPATCH + EXECUTE on the page (confirmed) flies the plan: every UAV
+  EXECUTING mission 7 with position, heading and heartbeat age, the
+  mission's home and tour (with POI 2 where the page put it), the swarm
+  at POI 1 within its window; the page, rendered by Chromium, has one row per
+  UAV (a screenshot is kept);
 - a malformed or unconfirmed command is refused with its reason;
 - a confirmed RETURN_HOME from the console brings the swarm home: every
-  agent logs RETURN_HOME -> LANDING -> LANDED, the mission completes and in
-  simworld's truth log every UAV ends landed at home in formation (the
-  central UAV at home, each member at its formation distance from it, within
-  LAND_RADIUS_M)."""
+  agent logs RETURN_HOME -> LANDING -> LANDED, the dispatched mission
+  completes and in simworld's truth log every UAV ends landed at home in
+  formation (the central UAV at home, each member at its formation distance
+  from it, within LAND_RADIUS_M)."""
 import argparse
 import csv
 import json
@@ -31,8 +38,10 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "integration"))
 from swarm_testlib import REPO, env_with_local_dds, read_file, start_launcher, stop_group, wait_for
 from page_probe import Page
 
-SCENARIO = os.path.join(REPO, "tests", "integration", "data", "long_hover.yaml")
-MISSION_ID = 7  # long_hover.yaml
+SCENARIO = os.path.join(HERE, "data", "console_mission.yaml")
+MISSION_ID = 7  # console_mission.yaml
+# m: where the page moves POI 2 (console_pois.csv has it at (-6, 6)).
+MOVED_POI2_XY = (-8.0, 4.0)
 AGENTS = 5
 # m: a UAV sent home lands at its formation slot around home; the landing
 # holds it well inside this (horizontal distance, truth log).
@@ -88,10 +97,11 @@ def main():
 
     run_dir = os.path.join(work, "run")
     port_file = os.path.join(work, "port")
-    launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, agents=AGENTS)
+    launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, agents=AGENTS,
+                              extra=("--no-groundstation",))
     console = subprocess.Popen(
         [console_bin, "--port", "0", "--port-file", port_file, "--token-file", token_file,
-         "--domain-id", str(args.domain_id)],
+         "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS)],
         env=env_with_local_dds(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
         start_new_session=True)
     try:
@@ -110,6 +120,11 @@ def main():
                                              "confirm": True}))
         assert status == 401, (status, body)
 
+        # The plan of the scenario's POI file, made at the console's start.
+        status, first = http(base + "/api/plan", token=token)
+        assert status == 200 and first["version"] == 1, (status, first)
+        assert sorted(first["plan"]["tour"]) == [1, 2] and first["plan"]["optimal"], first["plan"]
+
         def executing():
             s = http(base + "/api/state", token=token)[1]
             uavs = s["uavs"]
@@ -117,21 +132,63 @@ def main():
                   all(u["state"] == "EXECUTING" and u["position"] and
                       u["heading_rad"] is not None for u in uavs))
             return s if ok else None
-        state = wait_for(executing, 150, period_s=0.5, what=f"{AGENTS} UAVs EXECUTING in the console")
-        assert state["schema"] == "swarm-console/1"
-        assert state["mission"]["mission_id"] == MISSION_ID
-        assert len(state["mission"]["tour"]) >= 2
-        assert state["swarm"]["central_id"] == 1
-        assert len(state["formation_lines"]) == AGENTS - 1
-        for u in state["uavs"]:
-            assert u["heartbeat_age_s"] is not None and u["heartbeat_age_s"] < 2.0, u
-        print("state:", json.dumps(state["swarm"]), state["clock"])
 
-        # The page in a real browser: one row per UAV, all EXECUTING, the
-        # central one marked, the stream connected, the mission's POIs.
+        # The page in a real browser: edit, replan, dispatch; then one row
+        # per UAV, all EXECUTING, the central one marked, the stream
+        # connected, the mission's POIs.
         page = Page(PAGE_TIMEOUT_S)
         try:
             page.open(base + "/#token=" + token)
+            wait_for(lambda: (page.shown() or {}).get("plan", {}).get("edit_rows") == 2,
+                     PAGE_TIMEOUT_S, period_s=0.25, what="the page showing the plan")
+
+            def edit(poi, column, value):
+                page.evaluate(f"""(() => {{
+                  const tr = document.querySelector('#edit-pois tr[data-poi="{poi}"]');
+                  const i = tr.querySelectorAll("input")[{column}];
+                  i.value = "{value}"; i.dispatchEvent(new Event("change")); }})()""")
+            # Columns of the edit table's inputs: name, x, y, prize, opens, closes, sensors.
+            edit(2, 1, MOVED_POI2_XY[0])
+            wait_for(lambda: page.shown()["plan"]["version"] == 2, 30, period_s=0.25,
+                     what="the plan after moving POI 2 in x")
+            edit(2, 2, MOVED_POI2_XY[1])
+            shown = wait_for(lambda: (lambda s: s if s["plan"]["version"] == 3 else None)(page.shown()),
+                             30, period_s=0.25, what="the plan after moving POI 2 in y")
+            print("page plan:", json.dumps(shown["plan"]))
+            planned = http(base + "/api/plan", token=token)[1]
+            poi2 = next(p for p in planned["pois"] if p["id"] == 2)
+            assert poi2["position"][:2] == list(MOVED_POI2_XY), poi2
+            assert [MOVED_POI2_XY[0], MOVED_POI2_XY[1], 2.0] in planned["plan"]["route"], planned["plan"]
+            # Refused on the page with the reason; the plan stays.
+            edit(2, 5, -1)
+            shown = wait_for(lambda: (lambda s: s if "refused" in s["plan"]["result"] else None)(
+                page.shown()), 30, period_s=0.25, what="the refused edit")
+            assert "closes at -1 s, before it opens at 0 s" in shown["plan"]["result"], shown["plan"]
+            assert shown["plan"]["version"] == 3 and shown["plan"]["edit_rows"] == 2, shown["plan"]
+            assert http(base + "/api/plan", token=token)[1]["version"] == 3
+            # Dispatch needs the confirmation and the plan the page shows.
+            status, body = http(base + "/api/dispatch", token=token,
+                                body=json.dumps({"plan_version": 2, "confirm": True}))
+            assert status == 409 and "not the current plan 3" in body["error"], (status, body)
+            page.evaluate('window.confirm = () => true; document.getElementById("dispatch").click()')
+            state = wait_for(executing, 150, period_s=0.5,
+                             what=f"{AGENTS} UAVs EXECUTING the dispatched mission")
+            assert state["schema"] == "swarm-console/1"
+            assert state["mission"]["mission_id"] == MISSION_ID
+            tour_xy = [p[:2] for p in state["mission"]["tour"]]
+            assert list(MOVED_POI2_XY) in tour_xy, tour_xy
+            assert state["swarm"]["central_id"] == 1
+            assert len(state["formation_lines"]) == AGENTS - 1
+            for u in state["uavs"]:
+                assert u["heartbeat_age_s"] is not None and u["heartbeat_age_s"] < 2.0, u
+            print("state:", json.dumps(state["swarm"]), state["clock"])
+
+            def poi1_reached():
+                s = http(base + "/api/state", token=token)[1]
+                p = next(p for p in s["mission"]["pois"] if p["id"] == 1)
+                return p if p["status"] == "reached_in_window" else None
+            print("POI 1:", json.dumps(wait_for(poi1_reached, 90, period_s=0.5,
+                                                what="the swarm at POI 1 in its window")))
 
             def page_shows_swarm():
                 shown = page.shown()
@@ -144,7 +201,7 @@ def main():
             assert sorted(r["id"] for r in shown["rows"]) == list(range(1, AGENTS + 1))
             assert [r["id"] for r in shown["rows"] if "central" in r["cls"]] == [1]
             assert shown["events"] > 0
-            shot = os.path.join(out_dir, "console-long-hover.png")
+            shot = os.path.join(out_dir, "console-dispatched.png")
             page.screenshot(shot)
         finally:
             page.close()
@@ -165,7 +222,11 @@ def main():
         print("command:", status, body)
         assert status == 200 and body["ok"] and body["seq"] >= 1000, body
         code = launcher.wait(timeout=300)
-        final = http(base + "/api/state", token=token)[1]
+        # The dispatch node in the console follows the mission to its end.
+        final = wait_for(lambda: (lambda s: s if any("dispatch: mission 7 completed" in e["text"]
+                                                     for e in s["events"]) else None)(
+            http(base + "/api/state", token=token)[1]), 20, period_s=0.25,
+            what="the dispatched mission completed")
     finally:
         # The console first: stop_group raises when the launcher hangs, and
         # the console must not outlive the test either way.
@@ -176,7 +237,6 @@ def main():
     print(launcher.stdout.read()[-1500:])
     print(console.stdout.read()[-1500:])
     assert code == 0, f"launcher exit code {code}"
-    assert "outcome: completed" in read_file(os.path.join(run_dir, "report.md"))
     assert final["swarm"]["last_command"] == "RETURN_HOME", final["swarm"]
     texts = [e["text"] for e in final["events"]]
     assert any("RETURN_HOME from 127.0.0.1" in t for t in texts), texts[-20:]

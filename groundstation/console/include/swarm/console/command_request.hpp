@@ -42,4 +42,18 @@ std::variant<CommandRequest, CommandRefusal> parse_command_request(
 inline constexpr uint32_t kFirstConsoleSeq = 1000;
 uint32_t next_command_seq(std::optional<uint32_t> newest_seen, std::optional<uint32_t> own_last);
 
+// POST /api/dispatch {"plan_version": 3, "confirm": true}: fly the editor's
+// plan (mission_editor.hpp). The version must be the editor's current one,
+// so that what flies is the plan the operator saw when confirming.
+struct DispatchRequest {
+  uint64_t plan_version = 0;
+};
+std::variant<DispatchRequest, CommandRefusal> parse_dispatch_request(std::string_view body,
+                                                                     uint64_t current_plan_version);
+
+// The id of a dispatched mission: the scenario's, or one above the mission
+// observed on gs/mission (agents that hold a mission take a new one only
+// under a new id).
+uint32_t dispatch_mission_id(uint32_t scenario_mission_id, std::optional<uint32_t> observed);
+
 }  // namespace swarm::console
