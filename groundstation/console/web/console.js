@@ -47,6 +47,7 @@ function merge(msg) {
     for (const e of msg.events) events.push(e);
   }
   if (events.length > MAX_EVENTS) events.splice(0, events.length - MAX_EVENTS);
+  recordDeviation(msg);
   state = msg;
   dirty = true;
 }
@@ -203,6 +204,7 @@ function drawTables() {
 function frame() {
   if (dirty && state) {
     drawMap();
+    drawDeviation();
     drawTables();
     dirty = false;
   }

@@ -30,7 +30,8 @@ PROBE = """(() => {
     plan: { version: Number(document.getElementById("plan-summary").dataset.version),
             summary: document.getElementById("plan-summary").textContent,
             result: document.getElementById("plan-result").textContent,
-            edit_rows: document.querySelectorAll("#edit-pois tr.edit-poi").length } });
+            edit_rows: document.querySelectorAll("#edit-pois tr.edit-poi").length },
+    deviation_series: Object.values(deviations).filter((s) => s.length > 1).length });
 })()"""
 
 
@@ -104,7 +105,7 @@ class Page:
         # --no-sandbox: tests may run as root, where Chromium's sandbox refuses to start.
         self.proc = subprocess.Popen(
             [exe, "--headless", "--no-sandbox", "--disable-gpu", "--no-first-run",
-             "--window-size=1500,900", "--remote-debugging-port=0",
+             "--window-size=1500,1100", "--remote-debugging-port=0",
              f"--user-data-dir={self.profile}", "about:blank"],
             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True, start_new_session=True)
         try:
