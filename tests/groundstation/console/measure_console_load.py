@@ -8,6 +8,10 @@ and tables, performance.now() around each) and its frame interval.
 
   python3 tests/groundstation/console/measure_console_load.py --bin-dir build/bin \\
       --scenario config/scenarios/paper-25.yaml --agents 25 --duration 60 --domain-id 221
+
+With --dispatch the swarm starts without a ground station and the mission is
+planned by the console and dispatched from the page (DISPATCH + EXECUTE,
+confirmed); --shots DIR keeps a screenshot of the page every --shot-period-s.
 """
 import argparse
 import json
@@ -61,17 +65,24 @@ def main():
     ap.add_argument("--agents", type=int, default=25)
     ap.add_argument("--duration", type=float, default=60.0, help="simulated seconds")
     ap.add_argument("--domain-id", type=int, default=221)
-    ap.add_argument("--screenshot", default=None)
+    ap.add_argument("--screenshot", default=None, help="the page at the end")
+    ap.add_argument("--dispatch", action="store_true",
+                    help="plan and dispatch from the page (no ground station process)")
+    ap.add_argument("--shots", default=None, help="folder for screenshots during the run")
+    ap.add_argument("--shot-period-s", type=float, default=30.0)
     args = ap.parse_args()
     work = tempfile.mkdtemp(prefix="console-load-")
     port_file = os.path.join(work, "port")
     launcher = start_launcher(args.bin_dir, args.scenario, os.path.join(work, "run"),
                               args.domain_id, agents=args.agents,
-                              extra=("--duration", str(args.duration)))
+                              extra=("--duration", str(args.duration)) +
+                              (("--no-groundstation",) if args.dispatch else ()))
     world = os.path.join(REPO, "config", "worlds", "paper_forest.yaml")
+    plan_args = (["--scenario", args.scenario, "--agents", str(args.agents)] if args.dispatch
+                 else [])
     console = subprocess.Popen(
         [os.path.join(args.bin_dir, "swarm-console"), "--port", "0", "--port-file", port_file,
-         "--domain-id", str(args.domain_id), "--world", world],
+         "--domain-id", str(args.domain_id), "--world", world, *plan_args],
         env=env_with_local_dds(), stdout=subprocess.DEVNULL, stderr=subprocess.STDOUT)
     page = None
     try:
@@ -80,13 +91,26 @@ def main():
         page = Page(60)
         page.open(f"http://127.0.0.1:{int(read_file(port_file))}/")
         wait_for(lambda: (page.shown() or {}).get("connection") == "live", 60, what="the stream")
+        if args.dispatch:
+            wait_for(lambda: (page.shown() or {}).get("plan", {}).get("version", 0) >= 1, 120,
+                     what="the plan on the page")
+            wait_for(lambda: len((page.shown() or {}).get("rows", [])) == args.agents, 300,
+                     period_s=1.0, what=f"{args.agents} agents waiting")
+            page.evaluate('window.confirm = () => true; document.getElementById("dispatch").click()')
         wait_for(lambda: len((page.shown() or {}).get("rows", [])) == args.agents, 300,
                  period_s=1.0, what=f"{args.agents} UAVs on the page")
         page.evaluate(INSTRUMENT)
         c0, w0 = cpu_s(console.pid), time.monotonic()
+        next_shot = w0
+        if args.shots:
+            os.makedirs(args.shots, exist_ok=True)
         while launcher.poll() is None:
             time.sleep(1.0)
             c1, w1 = cpu_s(console.pid), time.monotonic()
+            if args.shots and w1 >= next_shot:
+                clock = (page.shown() or {}).get("clock", "").replace(" ", "")
+                page.screenshot(os.path.join(args.shots, f"console-{int(w1 - w0):04d}s-{clock}.png"))
+                next_shot += args.shot_period_s
         if args.screenshot:
             page.screenshot(args.screenshot)
         figures = json.loads(page.evaluate(COLLECT))
