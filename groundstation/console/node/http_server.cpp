@@ -317,6 +317,7 @@ int HttpServer::dispatch(mg_connection* conn) {
     send_error(conn, 409, why);
     return 409;
   }
+  editor_->note_dispatched(id);
   const char* remote = mg_get_request_info(conn)->remote_addr;
   channel_.add_note("dispatch of plan " + std::to_string(editor_->version()) + " as mission " +
                     std::to_string(id) + " from " + remote);

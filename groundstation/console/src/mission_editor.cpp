@@ -225,6 +225,15 @@ EditorAnswer MissionEditor::plan(std::string_view body) {
   return accept(std::move(input));
 }
 
+void MissionEditor::note_dispatched(uint32_t mission_id) {
+  nlohmann::json prizes = nlohmann::json::array();
+  if (route_) {
+    for (const groundstation::RouteWaypoint& w : route_->waypoints)
+      prizes.push_back({w.poi_id, w.prize});
+  }
+  dispatched_ = {{"mission_id", mission_id}, {"plan_version", version_}, {"prizes", prizes}};
+}
+
 nlohmann::json MissionEditor::state_json() const {
   nlohmann::json pois = nlohmann::json::array();
   for (const Poi& p : input_.pois) pois.push_back(poi_json(p));
@@ -270,7 +279,8 @@ nlohmann::json MissionEditor::state_json() const {
           {"area", area},
           {"start_time_s", input_.start_time_s},
           {"pois", pois},
-          {"plan", plan}};
+          {"plan", plan},
+          {"dispatched", dispatched_}};
 }
 
 }  // namespace swarm::console

@@ -193,6 +193,10 @@ function drawTables() {
   document.getElementById("mission-clock").textContent = "mission t = " + fmt(c.mission_time_s, 1) + " s";
   document.getElementById("eta").textContent =
       "ETA " + (state.mission ? fmt(state.mission.eta_s, 0) + " s" : "–");
+  const prize = prizeCollected();
+  const prizeOut = document.getElementById("prize");
+  prizeOut.textContent = "prize " + (prize === null ? "–" : prize);
+  prizeOut.dataset.prize = prize === null ? "" : prize;
   const sw = state.swarm;
   const summary = document.getElementById("summary");
   summary.textContent = "mission " + (sw.mission_id ?? "–") + ", " + sw.live + " live, " + sw.lost +

@@ -217,9 +217,21 @@ async function dispatchPlan() {
       body: JSON.stringify({ plan_version: plan.version, confirm: true }) });
     const j = await r.json();
     showPlanResult(j.ok ? j.message : "dispatch refused: " + j.error, !j.ok);
+    if (j.ok) fetchPlan();  // with the dispatched mission's prizes
   } catch (e) {
     showPlanResult("dispatch failed: " + e, true);
   }
+}
+
+// Prize collected on the mission dispatched from this console: the
+// planned prizes of the POIs the swarm reached in their window. Other
+// missions' prizes are unknown here (no topic carries them).
+function prizeCollected() {
+  const d = plan && plan.dispatched;
+  if (!d || !state || !state.mission || state.mission.mission_id !== d.mission_id) return null;
+  const prize = new Map(d.prizes);
+  return state.mission.pois.filter((p) => p.status === "reached_in_window")
+      .reduce((sum, p) => sum + (prize.get(p.id) || 0), 0);
 }
 
 function setAddMode(on) {

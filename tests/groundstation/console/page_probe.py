@@ -31,7 +31,8 @@ PROBE = """(() => {
             summary: document.getElementById("plan-summary").textContent,
             result: document.getElementById("plan-result").textContent,
             edit_rows: document.querySelectorAll("#edit-pois tr.edit-poi").length },
-    deviation_series: Object.values(deviations).filter((s) => s.length > 1).length });
+    deviation_series: Object.values(deviations).filter((s) => s.length > 1).length,
+    prize: document.getElementById("prize").dataset.prize });
 })()"""
 
 

@@ -14,7 +14,7 @@ the operator's edits and dispatches the mission. Checked:
   EXECUTING mission 7 with position, heading and heartbeat age, the
   mission's home and tour (with POI 2 where the page put it), the swarm
   at POI 1 within its window; the page, rendered by Chromium, has one row per
-  UAV and a formation-deviation series per member (a screenshot is kept);
+  UAV, a formation-deviation series per member and the prize collected (a screenshot is kept);
 - a malformed or unconfirmed command is refused with its reason;
 - a confirmed RETURN_HOME from the console brings the swarm home: every
   agent logs RETURN_HOME -> LANDING -> LANDED, the dispatched mission
@@ -203,6 +203,8 @@ def main():
             assert shown["events"] > 0
             # The deviation plot holds a series per member (the central UAV has none).
             assert shown["deviation_series"] == AGENTS - 1, shown["deviation_series"]
+            # POI 1 (prize 10) reached in its window on the dispatched mission.
+            assert shown["prize"] == "10", shown["prize"]
             shot = os.path.join(out_dir, "console-dispatched.png")
             page.screenshot(shot)
         finally:

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "swarm/console/mission_editor.hpp"
@@ -97,6 +98,22 @@ TEST_F(MissionEditorTest, AnEditReplans) {
   // The route the dispatch would fly is the new one.
   ASSERT_TRUE(editor.route());
   EXPECT_EQ(editor.route()->waypoints.size(), 3u);
+}
+
+TEST_F(MissionEditorTest, DispatchedPrizesOutliveLaterEdits) {
+  load_small();
+  EXPECT_TRUE(editor.state_json()["dispatched"].is_null());
+  editor.note_dispatched(7);
+  json edited = pois();
+  edited[0]["prize"] = 30;
+  ASSERT_EQ(editor.plan(json{{"pois", edited}}.dump()).http_status, 200);
+  const json d = editor.state_json()["dispatched"];
+  EXPECT_EQ(d["mission_id"], 7);
+  EXPECT_EQ(d["plan_version"], 1);
+  // A and B as planned then (C was not in the tour), not A's new prize.
+  std::map<uint32_t, double> prizes;
+  for (const json& p : d["prizes"]) prizes[p[0].get<uint32_t>()] = p[1].get<double>();
+  EXPECT_EQ(prizes, (std::map<uint32_t, double>{{1, 10.0}, {2, 7.0}}));
 }
 
 TEST_F(MissionEditorTest, RefusesBadInputWithTheReasonAndKeepsThePlan) {

@@ -56,8 +56,15 @@ class MissionEditor {
   // planned_s: service start, entry_s: within the arrival radius}),
   // "prize", "prize_bound", "gap" (relative), "optimal", "prize_optimal",
   // "travel_time_s", "return_s" (mission time back above home), "method",
-  // "solve_s", "not_planned" (POI ids left out of the tour).
+  // "solve_s", "not_planned" (POI ids left out of the tour); "dispatched"
+  // (note_dispatched) or null.
   nlohmann::json state_json() const;
+
+  // The current plan was dispatched as `mission_id`: its POIs' prizes stay
+  // in the state ("dispatched": {mission_id, plan_version, prizes: [[poi_id,
+  // prize], ...]}), so that the page can add up the prize collected on that
+  // mission (no topic carries prizes) whatever is edited afterwards.
+  void note_dispatched(uint32_t mission_id);
 
   uint64_t version() const { return version_; }
   // The accepted plan's mission and route (what a dispatch would fly);
@@ -76,6 +83,7 @@ class MissionEditor {
   uint64_t version_ = 0;
   groundstation::MissionInput input_;
   std::optional<groundstation::TimedRoute> route_;
+  nlohmann::json dispatched_ = nullptr;
 };
 
 // The POIs of a plan request, checked against `area` (when set): every
