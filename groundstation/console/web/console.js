@@ -25,6 +25,9 @@ let dirty = false;
 // (a steady frame while the swarm moves).
 let bounds = null;
 let world = null;        // obstacles of a world file, from the full state
+// The map's transform of the last drawing (world metres <-> canvas pixels),
+// for the mission editor's clicks and drags (mission_edit.js).
+let mapView = null;
 
 function uavColor(id) { return UAV_COLORS[(id - 1) % UAV_COLORS.length]; }
 function fmt(v, digits) { return v === null || v === undefined ? "–" : v.toFixed(digits); }
@@ -44,6 +47,7 @@ function merge(msg) {
     for (const e of msg.events) events.push(e);
   }
   if (events.length > MAX_EVENTS) events.splice(0, events.length - MAX_EVENTS);
+  recordDeviation(msg);
   state = msg;
   dirty = true;
 }
@@ -67,6 +71,7 @@ function drawMap() {
     for (const p of m.tour) extend(p[0], p[1]);
   }
   for (const u of state.uavs) if (u.position) extend(u.position[0], u.position[1]);
+  planExtent(extend);
   if (!bounds) return;
   // One scale for x and y (metres are metres in both directions), y up.
   const w = canvas.width - 2 * MAP_MARGIN_PX, h = canvas.height - 2 * MAP_MARGIN_PX;
@@ -76,6 +81,8 @@ function drawMap() {
   const oy = MAP_MARGIN_PX + (h - (bounds.y1 - bounds.y0) * s) / 2;
   const px = (x) => ox + (x - bounds.x0) * s;
   const py = (y) => canvas.height - oy - (y - bounds.y0) * s;
+  const b0 = { x0: bounds.x0, y0: bounds.y0 };
+  mapView = { px, py, toWorld: (cx, cy) => [b0.x0 + (cx - ox) / s, b0.y0 + (canvas.height - oy - cy) / s] };
   // Grid with labels in metres.
   const step = [1, 2, 5, 10, 20, 50, 100].find((d) => d * s >= 40) || 200;
   g.strokeStyle = "#eee"; g.fillStyle = "#999"; g.font = "10px sans-serif"; g.lineWidth = 1;
@@ -111,6 +118,7 @@ function drawMap() {
       g.fillStyle = "#000"; g.fillText("P" + p.id, px(p.position[0]) + 9, py(p.position[1]) - 6);
     }
   }
+  drawPlan(g, px, py);
   for (const [id, t] of Object.entries(trails)) {
     if (t.length < 2) continue;
     g.strokeStyle = uavColor(Number(id)); g.globalAlpha = 0.5; g.lineWidth = 1.2;
@@ -185,6 +193,10 @@ function drawTables() {
   document.getElementById("mission-clock").textContent = "mission t = " + fmt(c.mission_time_s, 1) + " s";
   document.getElementById("eta").textContent =
       "ETA " + (state.mission ? fmt(state.mission.eta_s, 0) + " s" : "–");
+  const prize = prizeCollected();
+  const prizeOut = document.getElementById("prize");
+  prizeOut.textContent = "prize " + (prize === null ? "–" : prize);
+  prizeOut.dataset.prize = prize === null ? "" : prize;
   const sw = state.swarm;
   const summary = document.getElementById("summary");
   summary.textContent = "mission " + (sw.mission_id ?? "–") + ", " + sw.live + " live, " + sw.lost +
@@ -196,6 +208,7 @@ function drawTables() {
 function frame() {
   if (dirty && state) {
     drawMap();
+    drawDeviation();
     drawTables();
     dirty = false;
   }
