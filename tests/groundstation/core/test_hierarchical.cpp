@@ -224,9 +224,14 @@ TEST(HierarchicalPlanner, DeterministicForAGivenSeed) {
 // first): there a limit derived from the clock would make the tour depend
 // on the machine's speed [-].
 constexpr int kBindingNodeBudget = 5;
-// The wall limits are scaled up by this factor, and down by it (still far
-// above what the solve takes) [-].
+// The wall limits are scaled up by this factor, and down by it from the
+// base limits below [-].
 constexpr double kWallLimitScale = 4.0;
+// Base wall limits of the comparison [s]: scaled down they stay far above
+// what the solve takes (about 2 s, 12 s on a machine loaded 15x), so that the
+// comparison is never void.
+constexpr double kBaseTimeLimitS = 480.0;
+constexpr double kBaseSubproblemTimeLimitS = 120.0;
 
 // True when a construction in PlanResult::method ("... (proven/total
 // sub-problems proven) ...") left a sub-problem unproven.
@@ -247,6 +252,8 @@ TEST(HierarchicalPlanner, NodeBudgetNotTheWallClockDecidesTheTour) {
   params.minimize_travel_time = false;
   params.use_dssr_bound = false;
   params.hierarchical.subproblem_max_nodes = kBindingNodeBudget;
+  params.time_limit_s = kBaseTimeLimitS;
+  params.hierarchical.subproblem_time_limit_s = kBaseSubproblemTimeLimitS;
   PlannerParams longer = params;
   longer.time_limit_s *= kWallLimitScale;
   longer.hierarchical.subproblem_time_limit_s *= kWallLimitScale;
