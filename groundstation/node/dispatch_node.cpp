@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "swarm/dds/convert/clock.hpp"
@@ -161,6 +162,7 @@ void DispatchNode::take_inputs() {
     }
     a.state = hb.state;
     a.mission_id = hb.mission_id;
+    a.last = hb;
     if (hb.is_central && !a.is_central && execute_sim_time_ >= 0) {
       spdlog::warn("groundstation: t={:.2f} s agent {} reports the central role", sim_time_,
                    hb.uav_id);
@@ -204,7 +206,7 @@ void DispatchNode::take_inputs() {
     for (const std::size_t i : tracker_.on_odometry(o.uav_id, o.stamp, o.position)) {
       const RouteWaypoint& w = route_.waypoints[i];
       const TrackedPoi& p = tracker_.pois()[i];
-      if (tracker_.restarted()) {
+      if (!tracker_.mission_time_known()) {
         spdlog::info(
             "groundstation: POI {} {} reached at t={:.1f} s (simulated; mission time unknown "
             "after the restart)",
@@ -327,6 +329,38 @@ void DispatchNode::send_command(MissionCommand command) {
   }
 }
 
+void DispatchNode::resume_flying_mission() {
+  std::vector<Heartbeat> heartbeats;
+  for (const auto& [id, a] : agents_) heartbeats.push_back(a.last);
+  const std::optional<CommandSample> execute =
+      execute_to_republish(mission_.mission_id, heartbeats);
+  tracker_.on_restart(wall_now(),
+                      execute ? std::optional<double>(execute->effective_time) : std::nullopt);
+  if (!execute) {
+    spdlog::warn(
+        "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
+        "mission, following it; no member reported its EXECUTE, so a member that joins later "
+        "cannot take off",
+        mission_.mission_id, sim_time_);
+    return;
+  }
+  // The same command (effective time, seq) the members took: they drop the
+  // copy by its seq; an agent that joins later takes it from the
+  // transient-local topic. Own commands continue above its seq.
+  CommandSample c = *execute;
+  c.issue_time = have_clock_ ? sim_time_ : c.effective_time;
+  command_seq_ = std::max(command_seq_, c.seq);
+  execute_sim_time_ = c.effective_time;
+  if (const dds_return_t rc = command_writer_.write(dds::to_msg(c)); rc < 0) {
+    spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
+  }
+  spdlog::warn(
+      "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
+      "mission, following it; the members' EXECUTE (seq {}, effective at t={:.2f} s) "
+      "republished for agents that join later",
+      mission_.mission_id, sim_time_, c.seq, c.effective_time);
+}
+
 double DispatchNode::prize_collected() const {
   double prize = 0.0;
   for (std::size_t i = 0; i < route_.waypoints.size(); ++i) {
@@ -360,13 +394,7 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
   while (!shutdown_.requested() && !sim_ended_) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
-    if (!following() && mission_in_progress()) {
-      tracker_.on_restart(wall_now());
-      spdlog::warn(
-          "groundstation: mission {} is already flying (t={:.2f} s): restarted during the "
-          "mission, following it without sending EXECUTE again",
-          mission_.mission_id, sim_time_);
-    }
+    if (!following() && mission_in_progress()) resume_flying_mission();
     if (!following() && !rejections_.empty()) {
       // A member cannot fly the plan: nothing takes off.
       spdlog::error(
@@ -434,7 +462,10 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   for (const std::string& r : rejections_) out << "- mission rejected by " << r << "\n";
   if (tracker_.restarted()) {
     out << "- the ground station was restarted during the mission: POIs before the restart "
-           "are not known, later arrivals are in simulated time (window not judged)\n";
+           "are not known, "
+        << (tracker_.mission_time_known()
+                ? "later arrivals are in mission time (EXECUTE's time from the members)\n"
+                : "later arrivals are in simulated time (window not judged)\n");
   }
   out << "\n";
   out << "| UAV | role | final state |\n|---|---|---|\n";

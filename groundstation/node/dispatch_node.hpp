@@ -32,6 +32,7 @@ struct AgentStatus {
   bool is_central = false;
   double takeoff_stamp = -1.0;  // s, agent clock of the first airborne heartbeat (-1: none)
   double last_stamp = -1.0;     // s, agent clock of the newest heartbeat after it
+  Heartbeat last;               // the newest heartbeat
 };
 
 // The UAVs that fly: the fleet selection's members, or every agent of the
@@ -64,6 +65,9 @@ class DispatchNode {
   bool mission_in_progress() const;
   bool following() const { return tracker_.following(); }
   void send_command(MissionCommand command);
+  // Restarted during the mission: republishes the members' EXECUTE (or
+  // says that none reported one) and follows the mission.
+  void resume_flying_mission();
   void print_progress();
   double prize_collected() const;
   void write_report(const std::string& path, MissionOutcome outcome) const;

@@ -75,6 +75,8 @@ inline swarm_msgs_Heartbeat heartbeat(ByteReader& in) {
   s.mission_id = in.integral<uint32_t>();
   s.flight_time_left = in.number();
   s.last_tick = in.integral<uint64_t>();
+  s.execute_time = in.number();
+  s.execute_seq = in.integral<uint32_t>();
   return s;
 }
 

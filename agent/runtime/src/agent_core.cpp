@@ -210,6 +210,12 @@ Heartbeat AgentCore::heartbeat(double wall) {
   hb.mission_id = fsm_.mission_id();
   hb.flight_time_left = params_.endurance_s - airborne_time_s_;
   hb.last_tick = answered_tick_;
+  // What a restarted ground station needs to republish this EXECUTE for a
+  // member that joins after it (docs/resilience.md, "Ground station loss").
+  if (executed_ && executed_->mission_id == hb.mission_id) {
+    hb.execute_time = executed_->effective_time;
+    hb.execute_seq = executed_->seq;
+  }
   if (hb.state == MissionState::kStandby || hb.state == MissionState::kRejected) {
     hb.detail = detail_.substr(0, Heartbeat::kMaxDetail);
   }

@@ -134,6 +134,8 @@ std::optional<std::string> validate_sample(const swarm_msgs_Heartbeat& s, const 
   c.enumeration("state", s.state, swarm_msgs_AGENT_REJECTED);
   c.that(strnlen(s.detail, sizeof s.detail) < sizeof s.detail, "detail", "is not terminated");
   c.range("flight_time_left", s.flight_time_left, -l.max_time_s, l.max_time_s);
+  // -1 (Heartbeat::kNoExecute): no EXECUTE taken yet.
+  c.range("execute_time", s.execute_time, -1.0, l.max_time_s);
   return c.result();
 }
 

@@ -44,9 +44,30 @@ void MissionTracker::on_execute(double effective_sim_time_s) {
   execute_sim_time_s_ = effective_sim_time_s;
 }
 
-void MissionTracker::on_restart(double wall_now) {
+std::optional<CommandSample> execute_to_republish(uint32_t mission_id,
+                                                  std::span<const Heartbeat> heartbeats) {
+  std::optional<CommandSample> best;
+  for (const Heartbeat& hb : heartbeats) {
+    if (hb.mission_id != mission_id || hb.execute_seq == 0 || hb.execute_time < 0) continue;
+    if (best && hb.execute_seq <= best->seq) continue;
+    CommandSample c;
+    c.mission_id = mission_id;
+    c.command = MissionCommand::kExecute;
+    c.effective_time = hb.execute_time;
+    c.issue_time = hb.execute_time;
+    c.seq = hb.execute_seq;
+    best = c;
+  }
+  return best;
+}
+
+void MissionTracker::on_restart(double wall_now, std::optional<double> execute_sim_time_s) {
   restarted_ = true;
-  arrivals_ = metrics::PoiArrivals(targets(/*judge_windows=*/false));
+  if (execute_sim_time_s) {
+    on_execute(*execute_sim_time_s);
+  } else {
+    arrivals_ = metrics::PoiArrivals(targets(/*judge_windows=*/false));
+  }
   for (const MissionSlot& s : plan_.slots) {
     if (!heard_.count(s.uav_id)) membership_.on_heartbeat(s.uav_id, wall_now);
   }
@@ -75,10 +96,10 @@ std::vector<std::size_t> MissionTracker::on_odometry(uint16_t id, double stamp_s
   if (id != central() || !following()) return {};
   const std::optional<MissionSlot> slot = plan_.slot_of(id);
   const double radius = params_.arrival_radius_m + (slot ? slot->offset.norm() : 0.0);
-  const double t = restarted_ ? stamp_s : stamp_s - execute_sim_time_s_;
+  const double t = executed_ ? stamp_s - execute_sim_time_s_ : stamp_s;
   const std::vector<std::size_t> reached = arrivals_.observe(position, radius, t);
   for (const std::size_t i : reached) {
-    if (restarted_) {
+    if (!executed_) {
       pois_[i].arrival_sim_s = t;
     } else {
       pois_[i].arrival_s = t;

@@ -183,6 +183,22 @@ TEST(Supervision, HeartbeatsTellTheStateTheRoleAndTheFlightTimeLeft) {
   (void)out;
 }
 
+// A ground station restarted during the mission republishes this EXECUTE
+// for agents that join later: every heartbeat says which one was taken.
+TEST(Supervision, HeartbeatsTellTheExecuteTaken) {
+  CoreDriver d;
+  d.take_mission(two_uav_mission());
+  Heartbeat before = d.core.heartbeat(d.wall);
+  EXPECT_EQ(before.execute_time, Heartbeat::kNoExecute);
+  EXPECT_EQ(before.execute_seq, 0u);
+  d.core.accept_command({kMission, MissionCommand::kExecute, 0.0, 4});
+  d.tick(1, {{1, 0}, {2, 0}});
+  ASSERT_EQ(d.core.state(), MissionState::kTakeoff);
+  const Heartbeat hb = d.core.heartbeat(d.wall);
+  EXPECT_DOUBLE_EQ(hb.execute_time, 0.0);
+  EXPECT_EQ(hb.execute_seq, 4u);
+}
+
 TEST(Supervision, SilentInputsWhileFlyingMeanFailsafe) {
   AgentParams params = core_params();
   params.input_timeout_s = 2.0;

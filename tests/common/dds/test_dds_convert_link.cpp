@@ -131,6 +131,8 @@ TEST(ConvertHeartbeat, RoundTripKeepsEveryField) {
   hb.mission_id = 12;
   hb.flight_time_left = 312.5;
   hb.last_tick = 4150;
+  hb.execute_time = 12.25;
+  hb.execute_seq = 3;
   hb.detail = "waypoint 4 outside its window";
   const swarm_msgs_Heartbeat msg = to_msg(hb);
   EXPECT_EQ(msg.state, swarm_msgs_AGENT_RETURN_HOME);
@@ -143,6 +145,8 @@ TEST(ConvertHeartbeat, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.mission_id, hb.mission_id);
   EXPECT_EQ(back.flight_time_left, hb.flight_time_left);
   EXPECT_EQ(back.last_tick, hb.last_tick);
+  EXPECT_EQ(back.execute_time, hb.execute_time);
+  EXPECT_EQ(back.execute_seq, hb.execute_seq);
   EXPECT_EQ(back.detail, hb.detail);
   // A longer reason is cut to the IDL bound, never overrun.
   hb.detail.assign(Heartbeat::kMaxDetail + 40, 'x');

@@ -76,6 +76,21 @@ TEST(SampleValidation, UnknownIds) {
   expect_rejected(validate_sample(h, five_uavs()), "uav_id");
 }
 
+TEST(SampleValidation, HeartbeatExecuteTimeIsNoneOrATime) {
+  swarm_msgs_Heartbeat h{};
+  h.uav_id = 1;
+  h.state = swarm_msgs_AGENT_EXECUTING;
+  h.execute_time = -1.0;  // no EXECUTE taken yet
+  EXPECT_FALSE(validate_sample(h, five_uavs()));
+  h.execute_time = 12.5;
+  h.execute_seq = 1;
+  EXPECT_FALSE(validate_sample(h, five_uavs()));
+  h.execute_time = std::numeric_limits<double>::quiet_NaN();
+  expect_rejected(validate_sample(h, five_uavs()), "execute_time");
+  h.execute_time = -5.0;
+  expect_rejected(validate_sample(h, five_uavs()), "execute_time");
+}
+
 TEST(SampleValidation, UnknownEnumerators) {
   swarm_msgs_Heartbeat h{1, 1, 0.0, static_cast<swarm_msgs_AgentState>(42), false, 0, 0.0, 0, {}};
   expect_rejected(validate_sample(h, five_uavs()), "state");

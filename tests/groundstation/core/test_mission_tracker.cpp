@@ -90,12 +90,69 @@ TEST(MissionTrackerArrivals, OnlyTheCentralAndOnlyWhileFollowing) {
 
 TEST(MissionTrackerArrivals, AfterARestartInSimulatedTimeWithoutWindows) {
   MissionTracker t(square_mission(), MissionTrackerParams{});
-  t.on_restart(100.0);
+  t.on_restart(100.0, std::nullopt);  // no member reported its EXECUTE
   EXPECT_TRUE(t.following());
   EXPECT_EQ(t.on_odometry(1, 80.0, {10, 0, 2}), std::vector<std::size_t>{0});
   EXPECT_DOUBLE_EQ(t.pois()[0].arrival_sim_s, 80.0);
   EXPECT_LT(t.pois()[0].arrival_s, 0.0);
   EXPECT_FALSE(t.pois()[0].in_window());  // not judged
+}
+
+TEST(MissionTrackerArrivals, AfterARestartThatLearnedTheExecuteInMissionTime) {
+  MissionTracker t(square_mission(), MissionTrackerParams{});
+  t.on_restart(100.0, kExecuteAt);
+  EXPECT_TRUE(t.following());
+  EXPECT_TRUE(t.mission_time_known());
+  EXPECT_EQ(t.on_odometry(1, kExecuteAt + 25.0, {10, 0, 2}), std::vector<std::size_t>{0});
+  EXPECT_DOUBLE_EQ(t.pois()[0].arrival_s, 25.0);
+  EXPECT_TRUE(t.pois()[0].in_window());
+}
+
+Heartbeat flying_heartbeat(uint16_t id, uint32_t mission, MissionState state, double execute_time,
+                           uint32_t execute_seq) {
+  Heartbeat hb;
+  hb.uav_id = id;
+  hb.mission_id = mission;
+  hb.state = state;
+  hb.execute_time = execute_time;
+  hb.execute_seq = execute_seq;
+  return hb;
+}
+
+// A restarted ground station republishes the EXECUTE the members took: the
+// same effective time and seq, so that a member that holds it drops the
+// copy and one that joins later (a restarted agent) takes it.
+TEST(ExecuteToRepublish, TheCommandTheMembersReport) {
+  const std::vector<Heartbeat> hbs = {
+      flying_heartbeat(1, 3, MissionState::kExecuting, 12.5, 1),
+      flying_heartbeat(2, 3, MissionState::kExecuting, 12.5, 1),
+      // A restarted agent that holds the mission but no EXECUTE yet.
+      flying_heartbeat(4, 3, MissionState::kMissionReceived, Heartbeat::kNoExecute, 0)};
+  const std::optional<CommandSample> c = execute_to_republish(3, hbs);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->mission_id, 3u);
+  EXPECT_EQ(c->command, MissionCommand::kExecute);
+  EXPECT_DOUBLE_EQ(c->effective_time, 12.5);
+  EXPECT_EQ(c->seq, 1u);
+}
+
+TEST(ExecuteToRepublish, TheNewestOfTheMissionOnly) {
+  const std::vector<Heartbeat> hbs = {
+      flying_heartbeat(1, 3, MissionState::kExecuting, 12.5, 1),
+      flying_heartbeat(2, 3, MissionState::kExecuting, 40.0, 4),
+      flying_heartbeat(3, 9, MissionState::kExecuting, 70.0, 8)};  // another mission
+  const std::optional<CommandSample> c = execute_to_republish(3, hbs);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_EQ(c->seq, 4u);
+  EXPECT_DOUBLE_EQ(c->effective_time, 40.0);
+}
+
+TEST(ExecuteToRepublish, NothingWhenNoMemberReportsOne) {
+  const std::vector<Heartbeat> none = {
+      flying_heartbeat(1, 3, MissionState::kMissionReceived, Heartbeat::kNoExecute, 0),
+      flying_heartbeat(2, 9, MissionState::kExecuting, 12.5, 1)};
+  EXPECT_FALSE(execute_to_republish(3, none).has_value());
+  EXPECT_FALSE(execute_to_republish(3, {}).has_value());
 }
 
 // The tracker and an agent fed the same heartbeats lose a silent peer at the
@@ -198,7 +255,7 @@ TEST(MissionTrackerMembers, HeardAgainRejoinsInRealTime) {
 TEST(MissionTrackerMembers, AfterARestartTheSilentAreLost) {
   MissionTracker t(square_mission(), MissionTrackerParams{});
   for (uint16_t id : {1, 2, 3, 4}) t.on_heartbeat(id, 10.0);
-  t.on_restart(10.0);
+  t.on_restart(10.0, std::nullopt);
   for (uint16_t id : {1, 2, 3, 4}) t.on_heartbeat(id, 10.8);
   EXPECT_TRUE(t.update(10.9).empty());
   const std::vector<MembershipChange> changes = t.update(11.1);

@@ -41,6 +41,8 @@ swarm_msgs_Heartbeat to_msg(const Heartbeat& heartbeat) {
   hb.mission_id = heartbeat.mission_id;
   hb.flight_time_left = heartbeat.flight_time_left;
   hb.last_tick = heartbeat.last_tick;
+  hb.execute_time = heartbeat.execute_time;
+  hb.execute_seq = heartbeat.execute_seq;
   const std::size_t n = std::min(heartbeat.detail.size(), Heartbeat::kMaxDetail);
   std::memcpy(hb.detail, heartbeat.detail.data(), n);
   hb.detail[n] = '\0';
@@ -57,6 +59,8 @@ Heartbeat from_msg(const swarm_msgs_Heartbeat& msg) {
   hb.mission_id = msg.mission_id;
   hb.flight_time_left = msg.flight_time_left;
   hb.last_tick = msg.last_tick;
+  hb.execute_time = msg.execute_time;
+  hb.execute_seq = msg.execute_seq;
   hb.detail.assign(msg.detail, strnlen(msg.detail, Heartbeat::kMaxDetail));
   return hb;
 }

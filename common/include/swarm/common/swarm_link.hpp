@@ -88,6 +88,11 @@ struct Heartbeat {
   uint32_t mission_id = 0;
   double flight_time_left = 0.0;  // s
   uint64_t last_tick = 0;         // the newest tick answered
+  // The EXECUTE taken for mission_id: effective time (s, simulation time)
+  // and gs/command seq; kNoExecute and 0 before one is taken.
+  double execute_time = kNoExecute;
+  uint32_t execute_seq = 0;
+  static constexpr double kNoExecute = -1.0;
   std::string detail;             // why (REJECTED, STANDBY); else empty, <= kMaxDetail chars
   static constexpr std::size_t kMaxDetail = 160;  // idl/swarm.idl Heartbeat.detail bound
 };

@@ -9,8 +9,9 @@
 // so it passes the POIs at that offset from the formation's reference);
 // swarm/metrics/poi_arrivals.hpp keeps the arrivals. POI windows are in
 // mission time, zero at EXECUTE's effective time (on_execute). A ground
-// station restarted during the mission does not know that zero: after
-// on_restart arrivals are kept in simulated time and no window is judged.
+// station restarted during the mission learns that zero from the members'
+// heartbeats (execute_to_republish); when none reported it, arrivals after
+// on_restart are kept in simulated time and no window is judged.
 //
 // Members: the agents' own rules (swarm/membership/swarm_membership.hpp),
 // with the ground station watching as no member. With a lockstep clock the
@@ -23,11 +24,13 @@
 #include <Eigen/Core>
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <span>
 #include <vector>
 
 #include "swarm/common/mission.hpp"
+#include "swarm/common/swarm_link.hpp"
 #include "swarm/membership/swarm_membership.hpp"
 #include "swarm/metrics/poi_arrivals.hpp"
 
@@ -50,6 +53,17 @@ struct TrackedPoi {
   bool in_window() const;
 };
 
+// The EXECUTE of mission `mission_id` that a ground station restarted
+// during the mission republishes (transient-local) for the members that
+// join after it, a restarted agent above all: the EXECUTE is gone with the
+// first ground station's writer, and without it such an agent never takes
+// off. It is the command the members report on their heartbeats (effective
+// time, seq) for that mission; of several, the one with the highest seq.
+// Members that hold it drop the copy by its seq. nullopt when no heartbeat
+// reports one.
+std::optional<CommandSample> execute_to_republish(uint32_t mission_id,
+                                                  std::span<const Heartbeat> heartbeats);
+
 class MissionTracker {
  public:
   // The route's POIs are the plan's waypoints between the first and the
@@ -58,14 +72,18 @@ class MissionTracker {
 
   // Mission time zero is simulated time `effective_sim_time_s`.
   void on_execute(double effective_sim_time_s);
-  // Restarted during the mission, found flying: follows it from now on
-  // with arrivals in simulated time; members not heard yet are counted
-  // as heard at `wall_now`, so that the heartbeat rule finds the ones that
-  // stay silent.
-  void on_restart(double wall_now);
+  // Restarted during the mission, found flying: follows it from now on;
+  // members not heard yet are counted as heard at `wall_now`, so that the
+  // heartbeat rule finds the ones that stay silent. With the EXECUTE's
+  // effective time the members report, arrivals are in mission time and
+  // their windows judged; without it, in simulated time, not judged.
+  void on_restart(double wall_now, std::optional<double> execute_sim_time_s);
   // Arrivals are judged once the mission is executing or found flying.
   bool following() const { return executed_ || restarted_; }
   bool restarted() const { return restarted_; }
+  // Whether arrivals are in mission time (false after a restart that did
+  // not learn the EXECUTE's effective time).
+  bool mission_time_known() const { return executed_; }
 
   // --- members ---------------------------------------------------------
   void on_heartbeat(uint16_t id, double wall_now);
