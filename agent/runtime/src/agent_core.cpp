@@ -66,6 +66,13 @@ void AgentCore::accept_peer_trajectory(uint16_t uav_id, uint32_t seq,
 
 void AgentCore::accept_sim_event(const SimEvent& event) {
   if (event.kind == SimEventKind::kSimEnd) sim_ended_ = true;
+  const bool touched_down =
+      event.kind == SimEventKind::kLanded || event.kind == SimEventKind::kCollisionGround;
+  if ((touched_down || event.kind == SimEventKind::kSpawned) && event.uav_id != id_ &&
+      event.position.allFinite()) {
+    ground_sightings_[event.uav_id] = GroundSighting{event.position, touched_down};
+    sightings_changed_ = true;
+  }
   if (event.kind == SimEventKind::kFailed && event.uav_id == id_) {
     spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, event.detail);
   }

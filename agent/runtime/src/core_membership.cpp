@@ -12,18 +12,23 @@ namespace swarm::agent {
 
 void AgentCore::install_membership(const MissionPlan& plan) {
   membership_.set_mission(mission_members(plan), plan.central_uav_id);
+  update_landing_obstacles();  // the members leave the UAVs on the ground
 }
 
 void AgentCore::update_landing_obstacles() {
-  // Where each lost body comes to rest: nobody lands on it.
+  // Where each lost body comes to rest and where the UAVs on the ground
+  // lie: nobody lands on them.
   constexpr double kLongAfterS = 1.0e3;  // s, the prediction's limit
   const double ground_z = mission_ ? mission_->waypoints.front().position.z() : 0.0;
-  std::vector<Eigen::Vector3d> spots;
+  std::map<uint16_t, Eigen::Vector3d> rest;
   for (const auto& [id, body] : lost_bodies_) {
-    spots.push_back(
-        predict_lost_body(body.position, body.velocity, kLongAfterS, ground_z, params_.membership));
+    rest[id] =
+        predict_lost_body(body.position, body.velocity, kLongAfterS, ground_z, params_.membership);
   }
-  flight_.set_landing_obstacles(std::move(spots), params_.membership.body_landing_clearance_m);
+  const std::vector<uint16_t> live =
+      membership_.has_mission() ? membership_.live_members() : std::vector<uint16_t>{};
+  flight_.set_landing_obstacles(landing_obstacles(id_, live, rest, ground_sightings_),
+                                params_.membership.body_landing_clearance_m);
 }
 
 void AgentCore::update_membership(const ClockTick& tick, double wall) {
@@ -60,10 +65,8 @@ void AgentCore::update_membership(const ClockTick& tick, double wall) {
             if (b.position.allFinite() && b.velocity.allFinite()) body = b;
           }
         }
-        if (body) {
-          lost_bodies_[c.id] = *body;
-          update_landing_obstacles();
-        }
+        if (body) lost_bodies_[c.id] = *body;
+        update_landing_obstacles();  // also without a body: where it lies, if reported
         spdlog::warn(
             "agent {}: t={:.3f} s tick {}: peer {} lost ({}); formation over {} live members{}",
             id_, tick.sim_time, tick.tick, c.id, to_string(c.reason),
@@ -90,6 +93,12 @@ void AgentCore::update_membership(const ClockTick& tick, double wall) {
     }
   }
   update_catch_up(tick);
+  if (sightings_changed_ || !changes.empty()) {
+    // A rejoined member leaves the obstacles once live, a reported
+    // touch-down joins them: at a tick boundary.
+    sightings_changed_ = false;
+    update_landing_obstacles();
+  }
   if (!changes.empty()) queue_heartbeat(wall);
   for (const auto& [id, seq] : tick.live) last_announced_seq_[id] = seq;
 }

@@ -1,5 +1,6 @@
 #include "swarm/runtime/tick_rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "swarm/perception/peer_mask.hpp"
@@ -13,6 +14,20 @@ namespace {
 constexpr double kOdometryGridSlack = 1e-6;
 
 }  // namespace
+
+std::vector<Eigen::Vector3d> landing_obstacles(
+    uint16_t self, std::span<const uint16_t> live_members,
+    const std::map<uint16_t, Eigen::Vector3d>& predicted_rest,
+    const std::map<uint16_t, GroundSighting>& sightings) {
+  std::vector<Eigen::Vector3d> spots;
+  for (const auto& [id, rest] : predicted_rest) spots.push_back(rest);
+  for (const auto& [id, seen] : sightings) {
+    if (id == self || std::find(live_members.begin(), live_members.end(), id) != live_members.end())
+      continue;
+    if (seen.touched_down || !predicted_rest.count(id)) spots.push_back(seen.position);
+  }
+  return spots;
+}
 
 const bspline::UniformBSpline* plan_at_or_below(const PlanHistory& history, uint32_t seq) {
   auto it = history.upper_bound(seq);

@@ -110,6 +110,11 @@ QosPtr make_qos(QosProfile profile, const HeartbeatTiming& timing) {
       dds_qset_history(q.get(), DDS_HISTORY_KEEP_ALL, 0);
       dds_qset_resource_limits(q.get(), kEventsMaxBuffered, DDS_LENGTH_UNLIMITED,
                                DDS_LENGTH_UNLIMITED);
+      // A late joiner (a restarted agent) gets the recent events: who lies
+      // on the ground where.
+      dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
+      dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, kEventsLateJoinerDepth,
+                                  DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
       break;
   }
   return q;

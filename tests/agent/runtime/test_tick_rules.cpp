@@ -167,5 +167,73 @@ TEST(AgentParams, EstimationIsReadFromTheAgentSection) {
   EXPECT_THROW(q.load(ConfigNode::from_string("estimaton: ekf\n", "test")), ConfigError);
 }
 
+// Landing obstacles: every UAV known to be on the ground, not only the lost
+// bodies this agent saw fall (a standby agent on its spawn point; for a
+// restarted agent, a body that came down before it ran).
+bool has_spot(const std::vector<Eigen::Vector3d>& spots, const Eigen::Vector3d& p) {
+  return std::any_of(spots.begin(), spots.end(),
+                     [&](const Eigen::Vector3d& s) { return (s - p).norm() < 1e-12; });
+}
+
+TEST(LandingObstacles, StandbyAndDownedUavsButNotLiveMembers) {
+  const std::vector<uint16_t> live = {1, 2, 6};
+  const std::map<uint16_t, GroundSighting> seen = {
+      {1, {{0, 0, 0.1}, false}},   // self: never its own obstacle
+      {2, {{4, 0, 0.1}, false}},   // a live member's spawn point: it flies
+      {6, {{0, 4, 0.1}, true}},    // a live member that landed: avoided by its plan
+      {5, {{-4, 0, 0.1}, false}},  // standby on its spawn point
+      {3, {{2, 2, 0.1}, true}}};   // lost, came down where reported
+  const std::vector<Eigen::Vector3d> spots = landing_obstacles(1, live, {}, seen);
+  ASSERT_EQ(spots.size(), 2u);
+  EXPECT_TRUE(has_spot(spots, {-4, 0, 0.1}));
+  EXPECT_TRUE(has_spot(spots, {2, 2, 0.1}));
+}
+
+TEST(LandingObstacles, APredictedRestReplacesTheSpawnPointNotATouchDown) {
+  const std::map<uint16_t, Eigen::Vector3d> rest = {{3, {5, 5, 0}}, {4, {7, 7, 0}}};
+  const std::map<uint16_t, GroundSighting> seen = {
+      {3, {{1, 1, 0.1}, false}},      // spawned there, then flew: left it
+      {4, {{7.2, 7.1, 0.1}, true}}};  // landed: both spots count
+  const std::vector<Eigen::Vector3d> spots =
+      landing_obstacles(1, std::vector<uint16_t>{1}, rest, seen);
+  ASSERT_EQ(spots.size(), 3u);
+  EXPECT_TRUE(has_spot(spots, {5, 5, 0}));
+  EXPECT_TRUE(has_spot(spots, {7, 7, 0}));
+  EXPECT_TRUE(has_spot(spots, {7.2, 7.1, 0.1}));
+  EXPECT_FALSE(has_spot(spots, {1, 1, 0.1}));
+}
+
+TEST(LandingObstacles, ARejoinedMemberStillAvoidedUntilItsBodyIsReleased) {
+  // Live again, its body still in the lost bodies until its climb is
+  // announced: the predicted rest counts, its old touch-down does not.
+  const std::map<uint16_t, Eigen::Vector3d> rest = {{3, {5, 5, 0}}};
+  const std::map<uint16_t, GroundSighting> seen = {{3, {{5.1, 5, 0.1}, true}}};
+  const std::vector<Eigen::Vector3d> spots =
+      landing_obstacles(1, std::vector<uint16_t>{1, 3}, rest, seen);
+  ASSERT_EQ(spots.size(), 1u);
+  EXPECT_TRUE(has_spot(spots, {5, 5, 0}));
+}
+
+// The reproductions: a home slot 0.5998 m (fleet.yaml, standby UAV 7) and
+// 0.5995 m (soak mission 18, a body down before the restarted agent ran)
+// from a UAV on the ground, closer than two radii (0.6 m). The landing
+// target keeps the clearance the lost bodies get.
+TEST(LandingObstacles, TheLandingTargetKeepsTheClearanceFromUavsOnTheGround) {
+  const double clearance = MembershipParams{}.body_landing_clearance_m;
+  const Eigen::Vector3d home_slot(3.0, -1.0, 2.0);
+  for (const bool touched_down : {false, true}) {
+    const double gap = touched_down ? 0.5995 : 0.5998;
+    const Eigen::Vector3d ground(home_slot.x() + gap, home_slot.y(), 0.1);
+    const std::map<uint16_t, GroundSighting> seen = {{7, {ground, touched_down}}};
+    const std::vector<Eigen::Vector3d> spots =
+        landing_obstacles(2, std::vector<uint16_t>{1, 2, 3, 4}, {}, seen);
+    const Eigen::Vector3d target = landing_spot_clear_of(home_slot, spots, clearance);
+    EXPECT_GE((target - ground).head<2>().norm(), clearance - 1e-9) << touched_down;
+    EXPECT_NEAR((target - home_slot).head<2>().norm(), clearance - gap,
+                1e-9);  // as little as it takes
+    EXPECT_DOUBLE_EQ(target.z(), home_slot.z());
+  }
+}
+
 }  // namespace
 }  // namespace swarm::agent::test

@@ -262,6 +262,11 @@ class AgentCore {
   // the plan a lost peer is frozen on (the same one on every agent).
   std::map<uint16_t, uint32_t> last_announced_seq_;
   std::map<uint16_t, LostBody> lost_bodies_;
+  // UAVs simworld reported on the ground (sim/events, transient-local so a
+  // restarted agent has them too); taken into the landing obstacles at the
+  // next tick.
+  std::map<uint16_t, GroundSighting> ground_sightings_;
+  bool sightings_changed_ = false;
   // Rejoined peers whose body is still avoided: the trajectory seq the clock
   // listed at the rejoin. The body gives way to the peer's own plans once
   // the clock announces a newer one (the same tick on every agent).

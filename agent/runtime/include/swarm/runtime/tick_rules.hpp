@@ -3,6 +3,7 @@
 // which of a peer's plans a tick uses.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <map>
 #include <span>
@@ -35,6 +36,28 @@ bool maps_depth_in(MissionState state);
 // Returns the number of pixels dropped.
 int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTrajectory> peers,
                double radius_m);
+
+// Where simworld last reported a UAV on the ground (sim/events).
+struct GroundSighting {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  // m, world
+  // Landed or hit the ground (it was in the air before); false: where it
+  // was spawned, which it may have left since.
+  bool touched_down = false;
+};
+
+// The spots a landing keeps agent.membership.body_landing_clearance_m from
+// (FlightManager::set_landing_obstacles), the same for every UAV that is
+// not flying: where each lost body the agent avoids comes to rest
+// (`predicted_rest`, by id), and where simworld reports a UAV other than
+// `self` on the ground while it is no live member (a standby agent on its
+// spawn point, a lost member's body once down). A spawn point counts only
+// for a UAV without a predicted rest: one that was seen flying has left it.
+// Live members are left out: they fly, are avoided through their plans and
+// land in their own slots of the formation.
+std::vector<Eigen::Vector3d> landing_obstacles(
+    uint16_t self, std::span<const uint16_t> live_members,
+    const std::map<uint16_t, Eigen::Vector3d>& predicted_rest,
+    const std::map<uint16_t, GroundSighting>& sightings);
 
 // swarm/odometry on the grid k * period of simulated time, so that every
 // run publishes the same samples whatever the tick times' rounding.

@@ -19,7 +19,7 @@ enum class QosProfile {
   kDepth,             // sim/depth in real time: best-effort, keep-last 1
   kDepthLockstep,     // sim/depth in lockstep: reliable, keep-last 1 (agents wait for it)
   kActuators,         // sim/actuators: reliable, keep-last 1 per UAV
-  kEvents,            // sim/events: reliable, keep-all (bounded by resource limits)
+  kEvents,            // sim/events: reliable, keep-all (bounded), transient-local (last kEventsLateJoinerDepth)
   kMapUpdate,         // swarm/map_update: reliable, keep-last kMapUpdateDepth per UAV
 };
 
@@ -42,6 +42,11 @@ inline constexpr int32_t kMapUpdateDepth = 4;
 // Most sim/events samples a reader buffers before the writer blocks
 // (reliable keep-all needs a bound; one mission produces far fewer).
 inline constexpr int kEventsMaxBuffered = 4096;
+// sim/events served to a late joiner: a restarted agent learns where the
+// UAVs on the ground lie (spawned, landed) from them (docs/resilience.md,
+// "Nobody lands on it"). Every UAV's spawn and landing with room for the
+// failures and contacts of a mission.
+inline constexpr int32_t kEventsLateJoinerDepth = 512;
 
 struct QosDeleter {
   void operator()(dds_qos_t* q) const { dds_delete_qos(q); }
