@@ -63,7 +63,7 @@ DOWN_S = (0.5, 3.0)    # s wall from a kill to the restart (agent or ground stat
 REFORM_DEV_M = 0.3     # m, formation deviation of a re-formed swarm (test_fault.py) ...
 REFORM_HOLD_S = 2.0    # s simulated, held this long
 MAX_RTF = 1.0
-RUN_TIMEOUT_S = 240    # s wall per mission
+RUN_TIMEOUT_S = 240    # s wall per mission (default of --run-timeout-s)
 
 
 def plan_mission(rng, max_faults):
@@ -142,7 +142,7 @@ def fly(args, run_dir, plan):
                 log = open(os.path.join(run_dir, "groundstation-restarted.log"), "w")
                 procs.append(subprocess.Popen(gs_command(args.bin_dir, args.domain_id, run_dir),
                                               stdout=log, stderr=subprocess.STDOUT))
-        launcher.wait(timeout=max(10.0, RUN_TIMEOUT_S - (time.monotonic() - started)))
+        launcher.wait(timeout=max(10.0, args.run_timeout_s - (time.monotonic() - started)))
         for p in procs:
             p.wait(timeout=60)
     finally:
@@ -283,6 +283,9 @@ def main():
     ap.add_argument("--check", action="store_true",
                     help="fail unless every mission completed, without collision, every fault detected")
     ap.add_argument("--keep", action="store_true", help="keep the run directories")
+    ap.add_argument("--run-timeout-s", type=float, default=RUN_TIMEOUT_S,
+                    help="s wall per mission before it is stopped (a loaded machine runs the "
+                         "paced missions slower than real time)")
     args = ap.parse_args()
     results = []
     print("| mission | faults (wall s after EXECUTING: kind victim) | completed | collisions | "
@@ -296,7 +299,9 @@ def main():
         try:
             output, fault_wall, procs = fly(args, run_dir, plan)
             r = analyse(args, run_dir, plan, output, fault_wall, procs)
-        except AssertionError as e:  # a bounded wait ran out: the mission did not start or end
+        # A bounded wait ran out: the mission did not start, or did not end
+        # within --run-timeout-s (its processes are stopped); the soak goes on.
+        except (AssertionError, subprocess.TimeoutExpired) as e:
             r = {"completed": False, "crashed": [], "collisions": None, "detect_s": {}, "reform_s": {},
                  "rejoins_tried": 0, "rejoined": 0, "pois_not_visited": None, "maps_lost": None,
                  "error": str(e)[:200]}

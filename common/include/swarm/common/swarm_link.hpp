@@ -93,7 +93,7 @@ struct Heartbeat {
   double execute_time = kNoExecute;
   uint32_t execute_seq = 0;
   static constexpr double kNoExecute = -1.0;
-  std::string detail;             // why (REJECTED, STANDBY); else empty, <= kMaxDetail chars
+  std::string detail;  // why (REJECTED, STANDBY); else empty, <= kMaxDetail chars
   static constexpr std::size_t kMaxDetail = 160;  // idl/swarm.idl Heartbeat.detail bound
 };
 

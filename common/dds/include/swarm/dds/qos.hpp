@@ -19,7 +19,8 @@ enum class QosProfile {
   kDepth,             // sim/depth in real time: best-effort, keep-last 1
   kDepthLockstep,     // sim/depth in lockstep: reliable, keep-last 1 (agents wait for it)
   kActuators,         // sim/actuators: reliable, keep-last 1 per UAV
-  kEvents,            // sim/events: reliable, keep-all (bounded), transient-local (last kEventsLateJoinerDepth)
+  kEvents,            // sim/events: reliable, keep-all (bounded), transient-local (last
+                      // kEventsLateJoinerDepth)
   kMapUpdate,         // swarm/map_update: reliable, keep-last kMapUpdateDepth per UAV
 };
 
