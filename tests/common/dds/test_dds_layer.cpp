@@ -458,6 +458,9 @@ struct QosExpectation {
   dds_durability_kind_t durability;
   dds_history_kind_t history;
   int32_t depth;  // only for keep-last
+  // Transient-local only: the durability service's keep-last depth, the
+  // samples a late joiner gets.
+  int32_t late_joiner_depth = 1;
 };
 
 class QosProfiles : public ::testing::TestWithParam<QosExpectation> {};
@@ -485,7 +488,7 @@ TEST_P(QosProfiles, MatchDesign) {
     int32_t ds_depth, a, b, c;
     ASSERT_TRUE(dds_qget_durability_service(q.get(), &delay, &ds_hist, &ds_depth, &a, &b, &c));
     EXPECT_EQ(ds_hist, DDS_HISTORY_KEEP_LAST);
-    EXPECT_EQ(ds_depth, 1);
+    EXPECT_EQ(ds_depth, e.late_joiner_depth);
   }
 }
 
@@ -515,7 +518,8 @@ INSTANTIATE_TEST_SUITE_P(
                       QosExpectation{QosProfile::kActuators, DDS_RELIABILITY_RELIABLE,
                                      DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_LAST, 1},
                       QosExpectation{QosProfile::kEvents, DDS_RELIABILITY_RELIABLE,
-                                     DDS_DURABILITY_VOLATILE, DDS_HISTORY_KEEP_ALL, 0}),
+                                     DDS_DURABILITY_TRANSIENT_LOCAL, DDS_HISTORY_KEEP_ALL, 0,
+                                     kEventsLateJoinerDepth}),
     [](const ::testing::TestParamInfo<QosExpectation>& info) {
       std::string n = to_string(info.param.profile);
       for (char& ch : n) ch = ch == '-' ? '_' : ch;
