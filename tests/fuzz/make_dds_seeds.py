@@ -37,7 +37,8 @@ def trajectory():
 
 
 def heartbeat():
-    return u16(2) + u32(3) + num(1.0) + u8(4) + u8(1) + u32(1) + num(100.0) + u64(10)
+    return (u16(2) + u32(3) + num(1.0) + u8(4) + u8(1) + u32(1) + num(100.0) + u64(10) +
+            num(1.0) + u32(1))
 
 
 def mission():
