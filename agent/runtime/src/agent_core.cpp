@@ -66,6 +66,13 @@ void AgentCore::accept_peer_trajectory(uint16_t uav_id, uint32_t seq,
 
 void AgentCore::accept_sim_event(const SimEvent& event) {
   if (event.kind == SimEventKind::kSimEnd) sim_ended_ = true;
+  const bool touched_down =
+      event.kind == SimEventKind::kLanded || event.kind == SimEventKind::kCollisionGround;
+  if ((touched_down || event.kind == SimEventKind::kSpawned) && event.uav_id != id_ &&
+      event.position.allFinite()) {
+    ground_sightings_[event.uav_id] = GroundSighting{event.position, touched_down};
+    sightings_changed_ = true;
+  }
   if (event.kind == SimEventKind::kFailed && event.uav_id == id_) {
     spdlog::warn("agent {}: simworld declared this agent failed ({})", id_, event.detail);
   }
@@ -210,6 +217,12 @@ Heartbeat AgentCore::heartbeat(double wall) {
   hb.mission_id = fsm_.mission_id();
   hb.flight_time_left = params_.endurance_s - airborne_time_s_;
   hb.last_tick = answered_tick_;
+  // What a restarted ground station needs to republish this EXECUTE for a
+  // member that joins after it (docs/resilience.md, "Ground station loss").
+  if (executed_ && executed_->mission_id == hb.mission_id) {
+    hb.execute_time = executed_->effective_time;
+    hb.execute_seq = executed_->seq;
+  }
   if (hb.state == MissionState::kStandby || hb.state == MissionState::kRejected) {
     hb.detail = detail_.substr(0, Heartbeat::kMaxDetail);
   }
