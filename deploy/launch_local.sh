@@ -119,7 +119,8 @@ start simworld "$run_dir/simworld.log" "$bin_dir/simworld" "${sim_args[@]}"
 for id in $(seq 1 "$agents"); do
   start "agent-$id" "$run_dir/agent-$id.log" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
     --reference-log "$run_dir/reference-$id.csv" --planner-log "$run_dir/planner-$id.csv" \
-    --explored-map "$run_dir/explored-$id.bt" --usage-file "$run_dir/usage-agent-$id.yaml"
+    --explored-map "$run_dir/explored-$id.bt" --map-log "$run_dir/map-first-$id.csv" \
+    --usage-file "$run_dir/usage-agent-$id.yaml"
 done
 start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
   --usage-file "$run_dir/usage-groundstation.yaml"

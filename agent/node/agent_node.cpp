@@ -71,7 +71,8 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentParams para
       wake_(participant_),
       waitset_(participant_),
       wall_origin_(std::chrono::steady_clock::now()),
-      explored_map_file_(std::move(files.explored_map)) {
+      explored_map_file_(std::move(files.explored_map)),
+      map_log_file_(std::move(files.map_log)) {
   if (id_ < 1 || id_ > scenario.swarm().count) {
     throw ConfigError("--id " + std::to_string(id_) + " is not a UAV of scenario " +
                       scenario.path() + " (ids 1.." + std::to_string(scenario.swarm().count) + ")");
@@ -89,8 +90,9 @@ AgentNode::AgentNode(uint16_t uav_id, const Scenario& scenario, AgentParams para
     if (!planner_log_)
       throw ConfigError("cannot write the planner log '" + files.planner_log + "'");
     // Format: docs/logs.md. One row per replan.
-    planner_log_ << "time,solve_ms,status,iterations,trigger\n";
+    planner_log_ << "time,solve_ms,status,iterations,trigger,plan_samples,plan_unobserved\n";
   }
+  if (!map_log_file_.empty()) core_.record_map_provenance();
   participant_.rejects().set_process("agent " + std::to_string(id_));
   waitset_.attach(clock_reader_);
   waitset_.attach(state_reader_);
@@ -217,10 +219,13 @@ void AgentNode::run_tick() {
 void AgentNode::write_logs(const TickOutputs& out) {
   if (planner_log_.is_open() && out.replan) {
     const ReplanRecord& r = out.replan->record;
+    const std::optional<PlanCoverage>& c = out.replan->coverage;
     planner_log_ << fmt::format(
-        "{:.4f},{:.4f},{},{},{}\n", out.replan->time, r.solve_ms, planner::to_string(r.status),
-        r.iterations,
-        r.trigger == planner::ReplanTrigger::kNone ? "periodic" : planner::to_string(r.trigger));
+        "{:.4f},{:.4f},{},{},{},{},{}\n", out.replan->time, r.solve_ms,
+        planner::to_string(r.status), r.iterations,
+        r.trigger == planner::ReplanTrigger::kNone ? "periodic" : planner::to_string(r.trigger),
+        c ? std::to_string(c->samples) : std::string(),
+        c ? std::to_string(c->unobserved) : std::string());
   }
   if (reference_log_.is_open()) {
     const ReferenceRow& row = out.reference;
@@ -282,9 +287,19 @@ int AgentNode::run() {
   if (core_.map_share_enabled()) {
     spdlog::info(
         "agent {}: map sharing: {} updates sent ({} stream bytes), {} peers' updates fused ({} "
-        "voxels changed), {} dropped",
+        "voxels changed, {} held outside the window), {} dropped",
         id_, counters.map_updates_sent, counters.map_bytes_sent, counters.map_updates_fused,
-        counters.map_voxels_fused, counters.map_updates_dropped);
+        counters.map_voxels_fused, counters.map_voxels_held, counters.map_updates_dropped);
+    if (!map_log_file_.empty()) {
+      std::ofstream map_log(map_log_file_);
+      core_.map_provenance().write_csv(map_log, core_.map_resolution_m());
+      if (!map_log) {
+        spdlog::error("agent {}: cannot write the map log '{}'", id_, map_log_file_);
+        return 1;
+      }
+      spdlog::info("agent {}: map log ({} voxels) written to {}", id_,
+                   core_.map_provenance().size(), map_log_file_);
+    }
   }
   const exploredmap::ExploredMap& explored = core_.finish_explored_map();
   if (!explored_map_file_.empty()) {

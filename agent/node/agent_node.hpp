@@ -30,6 +30,7 @@ struct AgentOutputFiles {
   std::string reference_log;  // CSV, the per-tick references
   std::string planner_log;    // CSV, one row per replan
   std::string explored_map;   // OctoMap .bt, written at the end of the run
+  std::string map_log;        // CSV, first occupied time per voxel by source (sharing on)
 };
 
 class AgentNode {
@@ -135,6 +136,7 @@ class AgentNode {
   std::ofstream reference_log_;
   std::ofstream planner_log_;
   std::string explored_map_file_;
+  std::string map_log_file_;
 };
 
 }  // namespace swarm::agent

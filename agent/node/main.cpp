@@ -48,6 +48,10 @@ int main(int argc, char** argv) {
       "Write one row per local replan (time, solve time, status) to this CSV file (docs/logs.md)");
   app.add_option("--explored-map", files.explored_map,
                  "Write the explored-area map (OctoMap .bt) to this file at the end of the run");
+  app.add_option("--map-log", files.map_log,
+                 "With agent.map_share on: write, at the end, when each voxel of the local map "
+                 "first turned occupied by a peer's update and by the own camera (CSV, "
+                 "docs/logs.md)");
   std::string usage_file;
   app.add_option("--usage-file", usage_file,
                  "At the end, write CPU time and DDS samples per topic to this YAML file");

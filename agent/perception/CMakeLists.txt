@@ -11,6 +11,8 @@ add_library(agent_perception STATIC
   src/local_map.cpp
   src/peer_mask.cpp
   src/map_share.cpp
+  src/peer_hold.cpp
+  src/map_provenance.cpp
 )
 target_include_directories(agent_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(agent_perception PUBLIC swarm_common swarm_mapshare Eigen3::Eigen)

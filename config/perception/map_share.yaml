@@ -8,3 +8,5 @@ period_s: 0.5          # simulated time between two updates of one UAV [s]
 max_bytes: 8192        # run-stream bytes of one update (<= 16384); the rest waits for the next
 fuse_delay_ticks: 1    # lockstep ticks between an update and the tick that fuses it
 stale_after_s: 2.0     # an update observed longer ago than this when due is dropped [s]
+hold_radius_m: 15.0    # peers' voxels outside the window within this of its centre wait for it [m] (0: dropped)
+max_held_voxels: 262144  # most such voxels held at once

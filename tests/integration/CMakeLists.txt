@@ -26,3 +26,7 @@ swarm_add_process_test(integration.fleet_mission test_fleet_mission.py 158 400 i
 # The lockstep benchmark completes and prints its table (domains 227 and 228:
 # the benchmark uses its domain id and the next one for ddsperf).
 swarm_add_process_test(integration.lockstep_bench test_lockstep_bench.py 227 300 integration --domain-id 227)
+# Collective perception in flight: 3 UAVs, a trunk in UAV 3's map from its
+# peers' updates before its own camera sees it (33 s simulated; the test
+# took 55 s wall with two compilers running on the 2 cores; domain 159).
+swarm_add_process_test(integration.map_share_flight test_map_share_flight.py 159 240 integration --domain-id 159)

@@ -42,6 +42,12 @@ bool LocalMap::move_window(const Eigen::Vector3i& origin) {
   if (origin == occupancy_.geometry().origin()) return false;
   occupancy_.shift_to(origin);
   esdf_.shift_to(origin, edt_occupied(VoxelClass::kUnknown));
+  // The voxels entering the window are unknown, so a held peer voxel among
+  // them always takes its class.
+  const WindowGeometry& geometry = occupancy_.geometry();
+  hold_.release(geometry, [&](const Eigen::Vector3i& g, VoxelClass voxel_class) {
+    apply_peer(geometry.index(g), voxel_class);
+  });
   return true;
 }
 
@@ -71,12 +77,28 @@ void LocalMap::forward_changes() {
   for (const std::uint32_t index : changed_) {
     esdf_.set_occupied(index, edt_occupied(occupancy_.voxel_class(index)));
   }
+  const WindowGeometry& geometry = occupancy_.geometry();
   if (change_log_on_) {
-    const WindowGeometry& geometry = occupancy_.geometry();
     for (const std::uint32_t index : changed_)
       change_log_.push_back(geometry.global_of_index(index));
   }
+  if (occupied_log_on_) {
+    for (const std::uint32_t index : changed_) {
+      if (occupancy_.voxel_class(index) == VoxelClass::kOccupied) {
+        occupied_log_.push_back({geometry.global_of_index(index), false});
+      }
+    }
+  }
   changed_.clear();
+}
+
+bool LocalMap::apply_peer(std::size_t index, VoxelClass voxel_class) {
+  if (!occupancy_.set_peer_class(index, voxel_class)) return false;
+  esdf_.set_occupied(index, edt_occupied(voxel_class));
+  if (occupied_log_on_ && voxel_class == VoxelClass::kOccupied) {
+    occupied_log_.push_back({occupancy_.geometry().global_of_index(index), true});
+  }
+  return true;
 }
 
 FuseStats LocalMap::fuse(const mapshare::DecodedUpdate& voxels, const mapshare::VoxelBox& box,
@@ -93,18 +115,19 @@ FuseStats LocalMap::fuse(const mapshare::DecodedUpdate& voxels, const mapshare::
                   std::to_string(geometry.resolution()) + " m";
     return stats;
   }
+  const Eigen::Vector3d center = geometry.center();
   auto apply = [&](const std::vector<std::uint32_t>& list, VoxelClass voxel_class) {
     for (const std::uint32_t local : list) {
       const Eigen::Vector3i g = box.global(local);
-      if (!geometry.contains(g)) continue;
+      if (!geometry.contains(g)) {
+        if (hold_.hold(g, voxel_class, center, geometry.resolution())) ++stats.held;
+        continue;
+      }
       ++stats.in_window;
       const std::size_t index = geometry.index(g);
       if (occupancy_.own_observed(index)) continue;
       ++stats.applied;
-      if (occupancy_.set_peer_class(index, voxel_class)) {
-        ++stats.changed;
-        esdf_.set_occupied(index, edt_occupied(voxel_class));
-      }
+      if (apply_peer(index, voxel_class)) ++stats.changed;
     }
   };
   apply(voxels.occupied, VoxelClass::kOccupied);

@@ -30,6 +30,10 @@ AgentCore::AgentCore(uint16_t uav_id, const vehicle::VehicleParams& vehicle, Age
       explored_inserter_(explored_),
       map_grid_(params_.map_share.period_s) {
   local_map_.set_change_log(params_.map_share.enabled);
+  if (params_.map_share.enabled) {
+    local_map_.set_peer_hold({params_.map_share.hold_radius_m,
+                              static_cast<std::size_t>(params_.map_share.max_held_voxels)});
+  }
   if (!explored_inserter_.idle_priority()) {
     spdlog::info("agent {}: the explored-map worker runs at normal priority (SCHED_IDLE refused)",
                  id_);

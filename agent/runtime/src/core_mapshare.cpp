@@ -96,9 +96,23 @@ std::size_t AgentCore::fuse_peer_maps(const ClockTick& tick) {
     }
     ++counters_.map_updates_fused;
     counters_.map_voxels_fused += stats.changed;
+    counters_.map_voxels_held += stats.held;
     changed += stats.changed;
   }
   return changed;
+}
+
+void AgentCore::record_map_provenance() {
+  if (!params_.map_share.enabled) return;
+  provenance_on_ = true;
+  local_map_.set_occupied_log(true);
+}
+
+void AgentCore::note_map_provenance(double t_s) {
+  if (!provenance_on_) return;
+  std::vector<perception::OccupiedEvent>& log = local_map_.occupied_log();
+  provenance_.note(log, t_s);
+  log.clear();
 }
 
 std::optional<mapshare::MapUpdate> AgentCore::share_own_map(const ClockTick& tick) {

@@ -18,6 +18,9 @@ constexpr uint64_t kRepeatedWarningEvery = 100;
 // interval (s) will do.
 constexpr int kBodyDegree = 3;
 constexpr double kBodyKnotInterval = 1.0;
+// s: a new plan's coverage is sampled at 0.1 s, 0.2 m at the paper's 2 m/s
+// cruise: two voxels of the 0.1 m local map, finer than a trunk.
+constexpr double kPlanCoverageStepS = 0.1;
 
 void mark(TickStageListener* stages, TickStage stage) {
   if (stages) stages->enter(stage);
@@ -188,6 +191,7 @@ TickOutputs AgentCore::step(double wall, TickStageListener* stages) {
   const uint64_t frames_before = counters_.depth_frames;
   integrate_depth(tick, peers);
   if (fused > 0 && counters_.depth_frames == frames_before) local_map_.update_esdf();
+  note_map_provenance(tick.sim_time);
   std::optional<mapshare::MapUpdate> map_update = share_own_map(tick);
   mark(stages, TickStage::kFlight);
   FlightWorld world;
@@ -205,7 +209,9 @@ TickOutputs AgentCore::step(double wall, TickStageListener* stages) {
   o.map_update = std::move(map_update);
   // Broadcast before answering the tick, so that the answer's
   // trajectory_seq covers it.
+  std::optional<PlanCoverage> coverage;
   if (out.new_plan) {
+    coverage = plan_coverage(local_map_, *out.new_plan, tick.sim_time, kPlanCoverageStepS);
     own_plan_ = *out.new_plan;
     o.new_plan = PlanBroadcast{++trajectory_seq_, std::move(*out.new_plan)};
   }
@@ -222,7 +228,7 @@ TickOutputs AgentCore::step(double wall, TickStageListener* stages) {
           out.plan_check.max_speed_mps, out.plan_check.max_acceleration_mps2);
     }
   }
-  if (out.replan) o.replan = ReplanRow{tick.sim_time, *out.replan};
+  if (out.replan) o.replan = ReplanRow{tick.sim_time, *out.replan, coverage};
   o.reference.time = tick.sim_time;
   o.reference.state = fsm_.state();
   o.reference.reference = out.motors_on ? out.reference.position : est.position;

@@ -1,5 +1,6 @@
 #include "swarm/runtime/tick_rules.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "swarm/perception/peer_mask.hpp"
@@ -18,6 +19,20 @@ const bspline::UniformBSpline* plan_at_or_below(const PlanHistory& history, uint
   auto it = history.upper_bound(seq);
   if (it == history.begin()) return nullptr;
   return &std::prev(it)->second;
+}
+
+PlanCoverage plan_coverage(const perception::LocalMap& map, const bspline::UniformBSpline& plan,
+                           double from_s, double step_s) {
+  PlanCoverage c;
+  if (plan.empty() || !(step_s > 0.0)) return c;
+  const double start = std::max(from_s, plan.start_time());
+  const double end = plan.end_time();
+  for (int k = 0; start + k * step_s <= end + 1e-9; ++k) {
+    ++c.samples;
+    const Eigen::Vector3d p = plan.evaluate(std::min(start + k * step_s, end));
+    if (map.voxel_class(p) == perception::VoxelClass::kUnknown) ++c.unobserved;
+  }
+  return c;
 }
 
 bool maps_depth_in(MissionState state) {

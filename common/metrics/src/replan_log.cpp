@@ -13,8 +13,13 @@
 namespace swarm::metrics {
 namespace {
 
-constexpr const char* kHeader = "time,solve_ms,status,iterations,trigger";
-constexpr std::size_t kFieldCount = 5;
+// The current header, and the one before the plan coverage columns (logs
+// of older runs stay readable).
+constexpr const char* kHeader =
+    "time,solve_ms,status,iterations,trigger,plan_samples,plan_unobserved";
+constexpr std::size_t kFieldCount = 7;
+constexpr const char* kHeaderWithoutCoverage = "time,solve_ms,status,iterations,trigger";
+constexpr std::size_t kFieldCountWithoutCoverage = 5;
 
 bool parse_finite(const std::string& text, double& value) {
   try {
@@ -26,6 +31,18 @@ bool parse_finite(const std::string& text, double& value) {
   }
 }
 
+// A count column: empty (no plan) or a non-negative integer.
+bool parse_count(const std::string& text, std::optional<int>& value) {
+  if (text.empty()) {
+    value.reset();
+    return true;
+  }
+  double v = 0.0;
+  if (!parse_finite(text, v) || v < 0.0 || v != std::floor(v) || v > 1e9) return false;
+  value = static_cast<int>(v);
+  return true;
+}
+
 }  // namespace
 
 std::optional<ReplanLog> read_replan_log(const std::string& path) {
@@ -35,9 +52,10 @@ std::optional<ReplanLog> read_replan_log(const std::string& path) {
   std::string line;
   std::getline(in, line);
   if (!line.empty() && line.back() == '\r') line.pop_back();
-  if (line != kHeader) {
+  if (line != kHeader && line != kHeaderWithoutCoverage) {
     throw std::runtime_error(path + ":1: unexpected header '" + line + "' (want " + kHeader + ")");
   }
+  const std::size_t field_count = line == kHeader ? kFieldCount : kFieldCountWithoutCoverage;
   ReplanLog log;
   while (std::getline(in, line)) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
@@ -45,10 +63,16 @@ std::optional<ReplanLog> read_replan_log(const std::string& path) {
     std::vector<std::string> fields;
     std::stringstream ss(line);
     for (std::string cell; std::getline(ss, cell, ',');) fields.push_back(cell);
+    // getline drops one trailing empty cell: two empty coverage cells read as one.
+    if (line.back() == ',') fields.emplace_back();
     ReplanSample s;
     double iterations = 0.0;
-    if (fields.size() != kFieldCount || !parse_finite(fields[0], s.time) ||
-        !parse_finite(fields[1], s.solve_ms) || !parse_finite(fields[3], iterations)) {
+    if (fields.size() != field_count || !parse_finite(fields[0], s.time) ||
+        !parse_finite(fields[1], s.solve_ms) || !parse_finite(fields[3], iterations) ||
+        (field_count == kFieldCount &&
+         (!parse_count(fields[5], s.plan_samples) || !parse_count(fields[6], s.plan_unobserved) ||
+          s.plan_samples.has_value() != s.plan_unobserved.has_value() ||
+          s.plan_unobserved.value_or(0) > s.plan_samples.value_or(0)))) {
       ++log.malformed_rows;
       continue;
     }
@@ -69,6 +93,10 @@ ReplanStats replan_stats(const std::vector<ReplanLog>& logs) {
     for (const ReplanSample& s : log.samples) {
       times.push_back(s.solve_ms);
       ++st.by_status[s.status];
+      if (s.plan_samples) {
+        st.plan_samples += static_cast<std::size_t>(*s.plan_samples);
+        st.plan_unobserved += static_cast<std::size_t>(*s.plan_unobserved);
+      }
     }
   }
   st.count = times.size();

@@ -37,3 +37,9 @@ swarm_add_test(NAME test_perception_map_fusion
   SOURCES test_map_fusion.cpp
   LIBS agent_perception perception_test_scene
   LABELS unit)
+
+# Peers' voxels beyond the window held for it; the occupied log and provenance.
+swarm_add_test(NAME test_perception_peer_hold
+  SOURCES test_peer_hold.cpp
+  LIBS agent_perception
+  LABELS unit)

@@ -21,6 +21,32 @@ TEST(TickRules, DepthIsMappedFromExecutingOn) {
     EXPECT_TRUE(maps_depth_in(s)) << to_string(s);
 }
 
+TEST(TickRules, PlanCoverageCountsSamplesInUnobservedSpace) {
+  perception::LocalMap map(perception::LocalMapParams{});  // 10 x 10 x 4 m around the origin
+  // Observed: the voxels (0.1 m) from x = 0 to 2 m on the line y = z = 0.05 m,
+  // one free by the own camera's class, one occupied as a peer's would be.
+  for (int k = 0; k < 20; ++k) {
+    map.set_voxel_class({0.1 * k + 0.05, 0.05, 0.05},
+                        k == 7 ? perception::VoxelClass::kOccupied : perception::VoxelClass::kFree);
+  }
+  // 1 m/s along +x from x = 0.05 m for 4.5 s: samples every 0.1 s at voxel
+  // centres 0.05, 0.15, ..., 4.55 m, the first 20 observed.
+  const bspline::UniformBSpline plan = line(10.0, {0.05, 0.05, 0.05}, {1.0, 0.0, 0.0});
+  ASSERT_NEAR(plan.end_time() - plan.start_time(), 4.5, 1e-12);
+  PlanCoverage c = plan_coverage(map, plan, 10.0, 0.1);
+  EXPECT_EQ(c.samples, 46);
+  EXPECT_EQ(c.unobserved, 26);
+  // Only the part ahead of `from_s` counts.
+  c = plan_coverage(map, plan, 12.0, 0.1);
+  EXPECT_EQ(c.samples, 26);
+  EXPECT_EQ(c.unobserved, 26);
+  // Beyond the window (x >= 5 m) counts as unobserved: 2 m/s reaches 9.05 m.
+  c = plan_coverage(map, line(0.0, {0.05, 0.05, 0.05}, {2.0, 0.0, 0.0}), 0.0, 0.1);
+  EXPECT_EQ(c.samples, 46);
+  EXPECT_EQ(c.unobserved, 46 - 10);  // samples at 0.05 .. 1.85 m observed
+  EXPECT_EQ(plan_coverage(map, bspline::UniformBSpline(), 0.0, 0.1).samples, 0);
+}
+
 TEST(TickRules, PeersAreMaskedWhereTheirPlanIsAtTheFrameStamp) {
   // The camera at the origin looks along +x; the frame sees a wall 3 m ahead.
   const perception::DepthImage clean = frame_at(2.0, {0, 0, 0});

@@ -52,6 +52,36 @@ TEST_F(ReplanLogTest, ReadsRowsAndCountsATornLine) {
   EXPECT_EQ(log->malformed_rows, 1u);
 }
 
+TEST_F(ReplanLogTest, ReadsPlanCoverageAndPoolsIt) {
+  const std::string path =
+      write("planner-3.csv",
+            "time,solve_ms,status,iterations,trigger,plan_samples,plan_unobserved\n"
+            "1.0000,2.5000,optimized,30,periodic,40,10\n"
+            "1.1000,2.0000,fallback brake,12,obstacle,,\n"  // no plan broadcast
+            "1.2000,2.0000,optimized,12,periodic,30,31\n"   // more unobserved than samples
+            "1.3000,2.0000,optimized,12,periodic,30,\n"     // one column only
+            "1.4000,2.0000,optimized,12,periodic,-1,0\n"
+            "1.5000,3.0000,optimized,20,peer,20,0\n");
+  const auto log = read_replan_log(path);
+  ASSERT_TRUE(log.has_value());
+  ASSERT_EQ(log->samples.size(), 3u);
+  EXPECT_EQ(log->malformed_rows, 3u);
+  EXPECT_EQ(log->samples[0].plan_samples, 40);
+  EXPECT_EQ(log->samples[0].plan_unobserved, 10);
+  EXPECT_FALSE(log->samples[1].plan_samples.has_value());
+  EXPECT_EQ(log->samples[1].status, "fallback brake");
+  const ReplanStats st = replan_stats({*log});
+  EXPECT_EQ(st.plan_samples, 60u);
+  EXPECT_EQ(st.plan_unobserved, 10u);
+  // A log of the format before the coverage columns still reads.
+  const auto old = read_replan_log(write("planner-4.csv",
+                                         "time,solve_ms,status,iterations,trigger\n"
+                                         "1.0000,2.5000,optimized,30,periodic\n"));
+  ASSERT_TRUE(old.has_value());
+  ASSERT_EQ(old->samples.size(), 1u);
+  EXPECT_FALSE(old->samples[0].plan_samples.has_value());
+}
+
 TEST_F(ReplanLogTest, WrongHeaderThrows) {
   const std::string path = write("planner-2.csv", "t,ms\n1,2\n");
   EXPECT_THROW(read_replan_log(path), std::runtime_error);
@@ -88,7 +118,7 @@ TEST_F(ReplanLogTest, LongestTimeWithoutAnOptimizedPlan) {
   EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(log, 9.0), 2.5);
   EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(log, 12.0), 5.0);
   ReplanLog all_optimized;
-  all_optimized.samples = {{1.0, 1.0, kOptimizedStatus, 1, "periodic"}};
+  all_optimized.samples = {{1.0, 1.0, kOptimizedStatus, 1, "periodic", std::nullopt, std::nullopt}};
   EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(all_optimized, 100.0), 0.0);
   EXPECT_DOUBLE_EQ(longest_without_optimized_plan_s(ReplanLog{}, 100.0), 0.0);
 }

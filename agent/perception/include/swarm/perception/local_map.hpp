@@ -19,6 +19,7 @@
 #include "swarm/perception/depth_integrator.hpp"
 #include "swarm/perception/esdf.hpp"
 #include "swarm/perception/occupancy_grid.hpp"
+#include "swarm/perception/peer_hold.hpp"
 #include "swarm/perception/perception_params.hpp"
 
 namespace swarm::perception {
@@ -38,6 +39,14 @@ struct FuseStats {
   std::size_t in_window = 0;  // voxels of the update inside the window
   std::size_t applied = 0;    // of those, not observed by the own camera: took the peer's class
   std::size_t changed = 0;    // of those, whose class changed
+  std::size_t held = 0;       // outside the window, kept for when the window reaches them
+};
+
+// A voxel that turned occupied, and whether a peer's update or the own
+// camera did it (the occupied log).
+struct OccupiedEvent {
+  Eigen::Vector3i voxel;  // global index
+  bool from_peer = false;
 };
 
 class LocalMap {
@@ -77,10 +86,23 @@ class LocalMap {
   // Takes a peer's voxels (local indices of `box`, as decoded) where the own
   // camera has not observed the voxel: own observations win, and the first
   // own observation of a peer's voxel replaces it. Voxels outside the window
-  // are dropped. Refused (nothing changes) when the resolution differs from
-  // the window's. Takes effect in the ESDF at update_esdf().
+  // are held as set_peer_hold says (dropped without it). Refused (nothing
+  // changes) when the resolution differs from the window's. Takes effect in
+  // the ESDF at update_esdf().
   FuseStats fuse(const mapshare::DecodedUpdate& voxels, const mapshare::VoxelBox& box,
                  double resolution_m);
+
+  // Peers' voxels outside the window are kept (peer_hold.hpp) and fused
+  // when the window moves over them, before the frame that moved it is
+  // integrated (so that frame's own observations win). Off by default.
+  void set_peer_hold(const PeerHoldParams& params) { hold_.set_params(params); }
+  const PeerHold& peer_hold() const { return hold_; }
+
+  // With the occupied log on, every voxel that turns occupied (own frame,
+  // peer update, held peer voxel reached) is appended to occupied_log(),
+  // which the caller drains. Off by default: nothing is recorded.
+  void set_occupied_log(bool on) { occupied_log_on_ = on; }
+  std::vector<OccupiedEvent>& occupied_log() { return occupied_log_; }
 
   // Class of the voxel containing p; kUnknown outside the window.
   VoxelClass voxel_class(const Eigen::Vector3d& p) const;
@@ -101,6 +123,9 @@ class LocalMap {
   }
   void forward_changes();
   bool move_window(const Eigen::Vector3i& origin);
+  // A peer's class into an in-window voxel the own camera has not observed;
+  // returns true when the class changed.
+  bool apply_peer(std::size_t index, VoxelClass voxel_class);
 
   LocalMapParams params_;
   OccupancyGrid occupancy_;
@@ -109,6 +134,9 @@ class LocalMap {
   std::vector<std::uint32_t> changed_;  // scratch: voxels whose class changed
   bool change_log_on_ = false;
   std::vector<Eigen::Vector3i> change_log_;
+  PeerHold hold_;
+  bool occupied_log_on_ = false;
+  std::vector<OccupiedEvent> occupied_log_;
 };
 
 }  // namespace swarm::perception

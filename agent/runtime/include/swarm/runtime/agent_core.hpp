@@ -36,6 +36,7 @@
 #include "swarm/mission/mission_state.hpp"
 #include "swarm/perception/depth_image.hpp"
 #include "swarm/perception/local_map.hpp"
+#include "swarm/perception/map_provenance.hpp"
 #include "swarm/planner/esdf_distance_field.hpp"
 #include "swarm/runtime/agent_params.hpp"
 #include "swarm/runtime/state_estimator.hpp"
@@ -66,6 +67,9 @@ struct ReferenceRow {
 struct ReplanRow {
   double time = 0.0;  // s
   ReplanRecord record;
+  // The plan this replan broadcast, ahead of `time` (tick_rules.hpp
+  // plan_coverage); nullopt when it broadcast none.
+  std::optional<PlanCoverage> coverage;
 };
 
 struct TickOutputs {
@@ -106,6 +110,7 @@ struct CoreCounters {
   uint64_t map_updates_fused = 0;    // peers' updates fused into the local map
   uint64_t map_updates_dropped = 0;  // repeated, stale or malformed
   uint64_t map_voxels_fused = 0;     // peers' voxels that changed the local map
+  uint64_t map_voxels_held = 0;      // peers' voxels outside the window, held for it
   // Commands dropped on arrival: for another mission than the one this
   // agent holds or prepares, for a mission beyond kMaxCommandMissions, or
   // beyond kMaxPendingCommands waiting.
@@ -183,6 +188,11 @@ class AgentCore {
   const StateEstimator& estimator() const { return *estimator_; }
   CoreCounters counters() const { return counters_; }
   bool map_share_enabled() const { return params_.map_share.enabled; }
+  // With sharing on: record when each voxel first turned occupied, by a
+  // peer and by the own camera (call before the first tick).
+  void record_map_provenance();
+  const perception::MapProvenance& map_provenance() const { return provenance_; }
+  double map_resolution_m() const { return local_map_.window().resolution(); }
   bool sim_ended() const { return sim_ended_; }
   // Lets the explored-map worker finish and returns the map (end of run).
   const exploredmap::ExploredMap& finish_explored_map();
@@ -208,6 +218,8 @@ class AgentCore {
   std::size_t fuse_peer_maps(const ClockTick& tick);
   // The own update if one is due at this tick.
   std::optional<mapshare::MapUpdate> share_own_map(const ClockTick& tick);
+  // Drains the local map's occupied log into provenance_ (when recorded).
+  void note_map_provenance(double t_s);
   void queue_heartbeat(double wall);
   void transition_log(const char* cause) const;
   // Failure detection: this tick's view into lost bodies, rejoins and the
@@ -301,6 +313,8 @@ class AgentCore {
   std::map<uint16_t, uint32_t> peer_map_seq_;      // newest seq taken per peer
   std::map<uint16_t, uint64_t> peer_map_tick_;     // its tick
   std::vector<mapshare::MapUpdate> pending_maps_;  // taken, not yet fused
+  bool provenance_on_ = false;
+  perception::MapProvenance provenance_;
   // The newest own frame in the map: its capture time and camera pose go
   // with the next update.
   double map_stamp_ = 0.0;

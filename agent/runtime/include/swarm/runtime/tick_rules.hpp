@@ -13,6 +13,7 @@
 #include "swarm/membership/swarm_membership.hpp"
 #include "swarm/mission/mission_state.hpp"
 #include "swarm/perception/depth_image.hpp"
+#include "swarm/perception/local_map.hpp"
 #include "swarm/planner/peer_prediction.hpp"
 
 namespace swarm::agent {
@@ -35,6 +36,18 @@ bool maps_depth_in(MissionState state);
 // Returns the number of pixels dropped.
 int mask_peers(perception::DepthImage& image, std::span<const planner::PeerTrajectory> peers,
                double radius_m);
+
+// How much of a new plan lies in space the agent has no observation of
+// (own or a peer's): its samples every step_s from `from_s` to its end, and
+// those whose voxel the local map holds as unknown (outside the window
+// counts as unknown). The share unobserved / samples is what collective
+// perception should lower (swarm-eval reports it).
+struct PlanCoverage {
+  int samples = 0;
+  int unobserved = 0;
+};
+PlanCoverage plan_coverage(const perception::LocalMap& map, const bspline::UniformBSpline& plan,
+                           double from_s, double step_s);
 
 // swarm/odometry on the grid k * period of simulated time, so that every
 // run publishes the same samples whatever the tick times' rounding.

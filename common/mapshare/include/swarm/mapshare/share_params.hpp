@@ -31,6 +31,15 @@ struct MapShareParams {
   // would be fused is dropped (a link that lagged this long carries space
   // the receiver's window has left or its own camera covers).
   double stale_after_s = 2.0;
+  // m: a peer's voxel outside the receiver's window is kept while it lies
+  // within this distance of the window centre, and fused when the window
+  // reaches it (a neighbour's update covers the neighbour's window, most of
+  // it beyond the receiver's: 10 m window + 3-6 m formation spacing). 0
+  // drops them, as the window forgets what it leaves.
+  double hold_radius_m = 15.0;
+  // Most peer voxels held at once per agent (about 40 bytes each with the
+  // hash table: 10 MB); new ones are refused beyond it.
+  int max_held_voxels = 262144;
 
   void load(const ConfigNode& node);
 };

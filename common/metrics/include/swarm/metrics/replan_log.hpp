@@ -1,6 +1,7 @@
 // The agents' replan logs, planner-<id>.csv (docs/logs.md): header
-// `time,solve_ms,status,iterations,trigger`, one row per local replan;
-// solve_ms is the wall-clock time of one replan in milliseconds.
+// `time,solve_ms,status,iterations,trigger,plan_samples,plan_unobserved`
+// (logs without the last two columns are read too), one row per local
+// replan; solve_ms is the wall-clock time of one replan in milliseconds.
 #pragma once
 
 #include <cstddef>
@@ -17,6 +18,11 @@ struct ReplanSample {
   std::string status;
   int iterations = 0;
   std::string trigger;
+  // The plan the replan broadcast: its samples ahead and those in space the
+  // agent had no observation of (own or shared); nullopt: no plan (or an
+  // older log).
+  std::optional<int> plan_samples;
+  std::optional<int> plan_unobserved;
 };
 
 struct ReplanLog {
@@ -40,6 +46,9 @@ struct ReplanStats {
   std::map<std::string, std::size_t> by_status;
   std::size_t logs = 0;            // files that existed
   std::size_t malformed_rows = 0;  // summed over the files
+  // Planned samples and the unobserved ones among them, over all plans.
+  std::size_t plan_samples = 0;
+  std::size_t plan_unobserved = 0;
 };
 
 // Statistics of all the logs' solve times together.
