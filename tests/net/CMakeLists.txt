@@ -32,11 +32,14 @@ swarm_add_net_test(net.links_loss20_delay50 120
 # The default mission across 7 namespaces on one bridge.
 swarm_add_net_test(net.multihost 660
   ${netns_swarm} --case plain --run-dir ${SWARM_NET_RUNS}/plain --domain-id 180 --timeout 600)
-# The same with 10 % and 20 % packet loss on every link.
+# The same with 10 % and 20 % packet loss on every link, with collective
+# perception on (net_share.yaml): the map updates cross the lossy links too.
 swarm_add_net_test(net.loss10 960
-  ${netns_swarm} --case loss10 --loss-pct 10 --max-peer-waits 10 --run-dir ${SWARM_NET_RUNS}/loss10 --domain-id 181 --timeout 900)
+  ${netns_swarm} --case loss10 --loss-pct 10 --max-peer-waits 10 --expect-map-share
+  --config ${CMAKE_CURRENT_LIST_DIR}/data/net_share.yaml --run-dir ${SWARM_NET_RUNS}/loss10 --domain-id 181 --timeout 900)
 swarm_add_net_test(net.loss20 1260
-  ${netns_swarm} --case loss20 --loss-pct 20 --max-peer-waits 10 --run-dir ${SWARM_NET_RUNS}/loss20 --domain-id 182 --timeout 1200)
+  ${netns_swarm} --case loss20 --loss-pct 20 --max-peer-waits 10 --expect-map-share
+  --config ${CMAKE_CURRENT_LIST_DIR}/data/net_share.yaml --run-dir ${SWARM_NET_RUNS}/loss20 --domain-id 182 --timeout 1200)
 # 50 ms +- 10 ms on every link: a lockstep tick costs a round trip, so this
 # flies the short out-and-back mission (3300 ticks) instead of the default.
 swarm_add_net_test(net.delay50 1260

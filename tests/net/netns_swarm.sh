@@ -48,6 +48,9 @@ Usage: tests/net/netns_swarm.sh --bin-dir DIR --run-dir DIR [options]
   --max-peer-waits N fail if any agent planned more than N ticks without its peers'
                      trajectories (they were not repaired within
                      agent.peer_sync_timeout_s); default: no check
+  --expect-map-share fail unless every agent shared its map and fused its peers'
+                     updates (the scenario has agent.map_share on); prints what
+                     each agent sent, fused and dropped
   --measure-links N  instead of the swarm: N UDP echoes from the sim namespace to the
                      ground station's, checked against --loss-pct/--delay-ms/--jitter-ms
                      (tests/net/udp_echo.py)
@@ -71,6 +74,7 @@ timeout_s=900
 secure_dir=""
 measure_links=0
 max_peer_waits=""
+expect_map_share=0
 
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -89,6 +93,7 @@ while [ $# -gt 0 ]; do
     --secure) secure_dir="${2:-}"; shift 2 ;;
     --measure-links) measure_links="${2:-}"; shift 2 ;;
     --max-peer-waits) max_peer_waits="${2:-}"; shift 2 ;;
+    --expect-map-share) expect_map_share=1; shift ;;
     -h|--help) usage; exit 0 ;;
     *) echo "netns_swarm: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
@@ -336,9 +341,22 @@ for id in $(seq 1 "$agents"); do
 done
 if [ -n "$max_peer_waits" ]; then
   for id in $(seq 1 "$agents"); do
-    waits="$(grep -c "peers' trajectories missing" "$run_dir/agent-$id.log")"
+    waits="$(grep -c "peers' trajectories or map updates missing" "$run_dir/agent-$id.log")"
     [ "$waits" -le "$max_peer_waits" ] ||
       fail "agent $id planned $waits ticks without its peers' trajectories (at most $max_peer_waits allowed)"
+  done
+fi
+if [ "$expect_map_share" -eq 1 ]; then
+  # The agent's closing line (agent_node.cpp): "map sharing: S updates sent
+  # (B stream bytes), F peers' updates fused (...), D dropped".
+  for id in $(seq 1 "$agents"); do
+    line="$(grep -o "map sharing: .*" "$run_dir/agent-$id.log" | tail -n 1)"
+    [ -n "$line" ] || fail "agent $id logged no map sharing summary (is agent.map_share on in $config?)"
+    echo "netns_swarm: agent $id $line"
+    sent="$(sed -E 's/^map sharing: ([0-9]+) updates sent.*/\1/' <<< "$line")"
+    fused="$(sed -E "s/.*, ([0-9]+) peers' updates fused.*/\1/" <<< "$line")"
+    [[ "$sent" =~ ^[0-9]+$ && "$sent" -gt 0 ]] || fail "agent $id sent no map update ($line)"
+    [[ "$fused" =~ ^[0-9]+$ && "$fused" -gt 0 ]] || fail "agent $id fused no peer's map update ($line)"
   done
 fi
 "$bin_dir/swarm-report" "$run_dir" --config "$config" --json > "$run_dir/metrics.json" ||
