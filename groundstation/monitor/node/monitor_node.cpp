@@ -9,6 +9,7 @@
 #include "swarm/dds/convert/mission.hpp"
 #include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
+#include "swarm/mapshare/map_update.hpp"
 
 namespace swarm::monitor {
 namespace {
@@ -53,6 +54,7 @@ MonitorNode::MonitorNode(uint32_t domain_id, const MonitorParams& params, Shutdo
       command_topic_(participant_),
       clock_topic_(participant_),
       events_topic_(participant_),
+      map_update_topic_(participant_),
       heartbeat_reader_(participant_, heartbeat_topic_, limits(params)),
       odometry_reader_(participant_, odometry_topic_, limits(params)),
       trajectory_reader_(participant_, trajectory_topic_, limits(params)),
@@ -60,6 +62,7 @@ MonitorNode::MonitorNode(uint32_t domain_id, const MonitorParams& params, Shutdo
       command_reader_(participant_, command_topic_, limits(params)),
       clock_reader_(participant_, clock_topic_, limits(params)),
       events_reader_(participant_, events_topic_, limits(params)),
+      map_update_reader_(participant_, map_update_topic_, limits(params)),
       participants_(participant_),
       publications_(participant_, true),
       subscriptions_(participant_, false),
@@ -73,6 +76,7 @@ MonitorNode::MonitorNode(uint32_t domain_id, const MonitorParams& params, Shutdo
   waitset_.attach(command_reader_);
   waitset_.attach(clock_reader_);
   waitset_.attach(events_reader_);
+  waitset_.attach(map_update_reader_);
   waitset_.attach(wake_);
   shutdown_.on_signal([this] { wake_.trigger(); });
 }
@@ -108,6 +112,12 @@ void MonitorNode::take_all() {
   });
   trajectory_reader_.take([&](const swarm_msgs_Trajectory& t, const dds_sample_info_t&) {
     view_.on_trajectory({t.uav_id, t.seq, t.start_time}, now);
+  });
+  map_update_reader_.take([&](const swarm_msgs_MapUpdate& u, const dds_sample_info_t&) {
+    view_.on_map_update(
+        {u.uav_id, u.seq,
+         mapshare::kFixedSampleBytes + u.occupied_runs._length + u.free_runs._length},
+        now);
   });
   mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
     const MissionPlan mission = dds::from_msg(m);
@@ -170,7 +180,7 @@ Snapshot MonitorNode::snapshot() {
   view_.set_own_readers({own_status(heartbeat_reader_), own_status(odometry_reader_),
                          own_status(trajectory_reader_), own_status(mission_reader_),
                          own_status(command_reader_), own_status(clock_reader_),
-                         own_status(events_reader_)});
+                         own_status(events_reader_), own_status(map_update_reader_)});
   return view_.snapshot(now_s());
 }
 

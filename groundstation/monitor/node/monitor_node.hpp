@@ -52,6 +52,7 @@ class MonitorNode {
   dds::Topic<swarm_msgs_Command> command_topic_;
   dds::Topic<swarm_msgs_Clock> clock_topic_;
   dds::Topic<swarm_msgs_SimEvent> events_topic_;
+  dds::Topic<swarm_msgs_MapUpdate> map_update_topic_;
   dds::Reader<swarm_msgs_Heartbeat> heartbeat_reader_;
   dds::Reader<swarm_msgs_Odometry> odometry_reader_;
   dds::Reader<swarm_msgs_Trajectory> trajectory_reader_;
@@ -59,6 +60,7 @@ class MonitorNode {
   dds::Reader<swarm_msgs_Command> command_reader_;
   dds::Reader<swarm_msgs_Clock> clock_reader_;
   dds::Reader<swarm_msgs_SimEvent> events_reader_;
+  dds::Reader<swarm_msgs_MapUpdate> map_update_reader_;
   ParticipantDiscovery participants_;
   EndpointDiscovery publications_;
   EndpointDiscovery subscriptions_;

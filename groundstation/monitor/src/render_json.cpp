@@ -31,6 +31,9 @@ nlohmann::json uav_json(const UavSnapshot& u) {
   j["heartbeat_rate_hz"] = u.heartbeat_rate_hz;
   j["odom_rate_hz"] = u.odometry_rate_hz;
   j["trajectory_rate_hz"] = u.trajectory_rate_hz;
+  j["map_update_rate_hz"] = u.map_update_rate_hz;
+  j["map_update_bytes_per_s"] = u.map_update_bytes_per_s;
+  j["map_updates"] = u.map_updates;
   j["position"] = vec(u.position);
   j["speed_mps"] = opt(u.speed_mps);
   j["odom_stamp"] = opt(u.odometry_stamp);

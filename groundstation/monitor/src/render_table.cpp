@@ -45,20 +45,21 @@ std::string render_table(const Snapshot& snap, bool clear_screen) {
       sw.pois_total, sw.pois_in_window, integer(sw.next_poi).c_str(),
       sw.progress_joined_late ? " (joined late)" : "", fixed(sw.formation_laplacian, 4).c_str(),
       sw.formation_members);
-  out += line("%4s %-6s %-7s %-16s %6s %6s %6s %6s %6s %6s %22s %5s %6s %7s\n", "id", "status",
-              "role", "state", "hb s", "hb Hz", "odomHz", "odom s", "trajHz", "traj s",
-              "position m", "m/s", "form m", "left s");
+  out += line("%4s %-6s %-7s %-16s %6s %6s %6s %6s %6s %6s %6s %7s %22s %5s %6s %7s\n", "id",
+              "status", "role", "state", "hb s", "hb Hz", "odomHz", "odom s", "trajHz", "traj s",
+              "mapHz", "map B/s", "position m", "m/s", "form m", "left s");
   for (const UavSnapshot& u : snap.uavs) {
     const std::string pos =
         u.position ? line("%6.2f %6.2f %6.2f", u.position->x(), u.position->y(), u.position->z())
                    : std::string("-");
     out +=
-        line("%4u %-6s %-7s %-16s %6s %6.1f %6.1f %6s %6.1f %6s %22s %5s %6s %7s\n",
+        line("%4u %-6s %-7s %-16s %6s %6.1f %6.1f %6s %6.1f %6s %6.1f %7.0f %22s %5s %6s %7s\n",
              static_cast<unsigned>(u.id), to_string(u.status), u.is_central ? "central" : "member",
              u.state.c_str(), fixed(u.heartbeat_age_s, 2).c_str(), u.heartbeat_rate_hz,
              u.odometry_rate_hz, fixed(u.odometry_age_s, 2).c_str(), u.trajectory_rate_hz,
-             fixed(u.trajectory_age_s, 2).c_str(), pos.c_str(), fixed(u.speed_mps, 2).c_str(),
-             fixed(u.formation_deviation_m, 2).c_str(), fixed(u.flight_time_left_s, 0).c_str());
+             fixed(u.trajectory_age_s, 2).c_str(), u.map_update_rate_hz, u.map_update_bytes_per_s,
+             pos.c_str(), fixed(u.speed_mps, 2).c_str(), fixed(u.formation_deviation_m, 2).c_str(),
+             fixed(u.flight_time_left_s, 0).c_str());
   }
   out += line("DDS: %zu participants, %d endpoints, %zu QoS mismatches, %llu rejected samples\n",
               snap.dds.participants.size(), snap.dds.endpoints, snap.dds.qos_mismatches.size(),

@@ -81,6 +81,10 @@ void SwarmView::on_trajectory(const TrajectoryInput& traj, double now_s) {
   u.trajectory_rate.record(now_s);
 }
 
+void SwarmView::on_map_update(const MapUpdateInput& update, double now_s) {
+  uav(update.uav_id).map_update_rate.record(now_s, static_cast<double>(update.bytes));
+}
+
 void SwarmView::on_mission(const MissionPlan& mission) {
   if (mission_ && mission_->mission_id == mission.mission_id) return;  // a repeat
   mission_ = mission;
@@ -152,6 +156,9 @@ UavSnapshot SwarmView::uav_snapshot(uint16_t id, const Uav& u, double now_s) con
   s.heartbeat_rate_hz = u.heartbeat_rate.rate_hz(now_s);
   s.odometry_rate_hz = u.odometry_rate.rate_hz(now_s);
   s.trajectory_rate_hz = u.trajectory_rate.rate_hz(now_s);
+  s.map_update_rate_hz = u.map_update_rate.rate_hz(now_s);
+  s.map_update_bytes_per_s = u.map_update_rate.amount_per_s(now_s);
+  s.map_updates = u.map_update_rate.total();
   s.heartbeat_age_s = u.heartbeat_rate.age_s(now_s);
   s.odometry_age_s = u.odometry_rate.age_s(now_s);
   s.trajectory_age_s = u.trajectory_rate.age_s(now_s);

@@ -29,9 +29,7 @@ constexpr double kAltitudeM = 2.5;      // config/scenarios/paper.yaml cruise_al
 constexpr double kTrackLengthM = 60.0;  // the paper world's long side
 constexpr double kCylinderDensity = 110.0 / (60.0 * 25.0);  // paper world [1/m^2]
 constexpr std::uint64_t kSceneSeed = 20250101;
-// CDR bytes of swarm_msgs_MapUpdate besides the two streams (fields,
-// alignment, two sequence lengths); RTPS/UDP/IP headers come on top.
-constexpr std::size_t kFixedSampleBytes = 124;
+using swarm::mapshare::kFixedSampleBytes;
 
 struct Figures {
   std::size_t updates = 0;

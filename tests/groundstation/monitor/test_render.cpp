@@ -31,6 +31,8 @@ Snapshot sample_snapshot() {
     view.on_heartbeat(hb, t);
     view.on_odometry({1, t, {1.0, 2.0, 3.0}, {0.0, 0.0, 1.0}}, t);
   }
+  // UAV 1 shares its map at 2 Hz, 1124 bytes a sample, from t = 0.5 s.
+  for (int k = 1; k <= 4; ++k) view.on_map_update({1, static_cast<uint32_t>(k), 1124}, 0.5 * k);
   view.on_participant({"p1", "vm", "agent", 1234, false});
   return view.snapshot(2.5);  // UAVs 2 and 3 never seen: lost
 }
@@ -57,6 +59,9 @@ TEST(MonitorRender, JsonCarriesEveryDocumentedField) {
                           "heartbeat_rate_hz",
                           "odom_rate_hz",
                           "trajectory_rate_hz",
+                          "map_update_rate_hz",
+                          "map_update_bytes_per_s",
+                          "map_updates",
                           "position",
                           "speed_mps",
                           "odom_stamp",
@@ -77,6 +82,10 @@ TEST(MonitorRender, JsonCarriesEveryDocumentedField) {
   EXPECT_DOUBLE_EQ(a["speed_mps"].get<double>(), 1.0);
   EXPECT_NEAR(a["heartbeat_age_s"].get<double>(), 0.0, 1e-9);
   EXPECT_TRUE(a["trajectory_age_s"].is_null());
+  // The default 2 s window at 2.5 s holds the updates at 1.0, 1.5, 2.0: 3 in 2 s.
+  EXPECT_DOUBLE_EQ(a["map_update_rate_hz"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(a["map_update_bytes_per_s"].get<double>(), 1.5 * 1124);
+  EXPECT_EQ(a["map_updates"], 4);
   const nlohmann::json& unseen = j["agents"][1];
   EXPECT_EQ(unseen["state"], "UNKNOWN");
   EXPECT_EQ(unseen["status"], "lost");
@@ -105,6 +114,10 @@ TEST(MonitorRender, TableShowsEveryUavAndTheAlerts) {
   EXPECT_NE(table.find("central"), std::string::npos);
   EXPECT_NE(table.find("uav_lost"), std::string::npos);
   EXPECT_NE(table.find("agent"), std::string::npos);
+  // The map-update columns and UAV 1's figures (1.5 Hz, 1686 B/s).
+  EXPECT_NE(table.find("mapHz"), std::string::npos);
+  EXPECT_NE(table.find("map B/s"), std::string::npos);
+  EXPECT_NE(table.find("   1.5    1686 "), std::string::npos) << table;
   const std::string plain = render_table(sample_snapshot(), false);
   EXPECT_EQ(plain.find('\033'), std::string::npos);
   // Header + 2 swarm lines + column header + 3 UAV rows at least.

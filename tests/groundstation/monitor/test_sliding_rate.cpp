@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
+#include <utility>
+#include <vector>
 
 #include "swarm/monitor/sliding_rate.hpp"
 
@@ -15,6 +18,33 @@ TEST(MonitorSlidingRate, PeriodicStreamGivesItsFrequency) {
   EXPECT_DOUBLE_EQ(rate.rate_hz(10.0), 5.0);
   EXPECT_NEAR(*rate.age_s(10.0), 0.1, 1e-12);
   EXPECT_EQ(rate.total(), 50u);
+}
+
+TEST(MonitorSlidingRate, AmountPerSecondMatchesBruteForceSum) {
+  std::mt19937_64 rng(7);
+  std::exponential_distribution<double> gap(3.0);
+  std::uniform_int_distribution<int> bytes(124, 124 + 16384);
+  const double window = 2.0;
+  const double start = 1.0;
+  SlidingRate rate(window, start);
+  std::vector<std::pair<double, double>> arrivals;
+  double t = start;
+  for (int i = 0; i < 300; ++i) {
+    t += gap(rng);
+    const double amount = bytes(rng);
+    arrivals.emplace_back(t, amount);
+    rate.record(t, amount);
+    const double now = t + 0.01;
+    double sum = 0.0;
+    for (const auto& [a, b] : arrivals) sum += (a > now - window && a <= now) ? b : 0.0;
+    const double observed = std::min(window, now - start);
+    ASSERT_NEAR(rate.amount_per_s(now), sum / observed, 1e-9 * (1.0 + sum)) << i;
+  }
+  // Arrivals without an amount add nothing.
+  SlidingRate plain(window, 0.0);
+  plain.record(0.5);
+  EXPECT_DOUBLE_EQ(plain.amount_per_s(1.0), 0.0);
+  EXPECT_DOUBLE_EQ(plain.rate_hz(1.0), 1.0);
 }
 
 TEST(MonitorSlidingRate, MatchesBruteForceCountOnRandomArrivals) {

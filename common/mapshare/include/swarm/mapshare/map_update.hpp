@@ -49,6 +49,11 @@ struct VoxelBox {
   }
 };
 
+// CDR bytes of a swarm_msgs_MapUpdate sample besides the two streams'
+// contents (fields, alignment, the two sequence lengths; up to 3 bytes of
+// padding between the streams on top); RTPS/UDP/IP headers come on top.
+inline constexpr std::size_t kFixedSampleBytes = 124;
+
 struct MapUpdate {
   std::uint16_t uav_id = 0;
   std::uint32_t seq = 0;   // per UAV, starts at 1

@@ -38,6 +38,13 @@ struct TrajectoryInput {
   double start_time = 0.0;  // s
 };
 
+// One swarm/map_update sample (collective perception).
+struct MapUpdateInput {
+  uint16_t uav_id = 0;
+  uint32_t seq = 0;
+  std::size_t bytes = 0;  // the sample's size on the wire: fixed fields + run streams
+};
+
 struct CommandInput {
   uint32_t mission_id = 0;
   std::string kind;             // "EXECUTE", "ABORT", "RETURN_HOME", "LAND"

@@ -38,6 +38,10 @@ struct UavSnapshot {
   double heartbeat_rate_hz = 0.0;
   double odometry_rate_hz = 0.0;
   double trajectory_rate_hz = 0.0;
+  // swarm/map_update (collective perception; 0 with sharing off).
+  double map_update_rate_hz = 0.0;
+  double map_update_bytes_per_s = 0.0;      // wire size of the samples (inputs.hpp)
+  std::size_t map_updates = 0;              // seen since the monitor started
   std::optional<Eigen::Vector3d> position;  // m, newest odometry
   std::optional<double> speed_mps;
   std::optional<double> odometry_stamp;  // s, sender time of `position`

@@ -32,6 +32,7 @@ class SwarmView {
   void on_heartbeat(const HeartbeatInput& hb, double now_s);
   void on_odometry(const Odometry& odom, double now_s);
   void on_trajectory(const TrajectoryInput& traj, double now_s);
+  void on_map_update(const MapUpdateInput& update, double now_s);
   void on_mission(const MissionPlan& mission);
   void on_command(const CommandInput& command);
   void on_clock(const ClockInput& clock);
@@ -57,7 +58,8 @@ class SwarmView {
     Uav(double window_s, double start_s)
         : heartbeat_rate(window_s, start_s),
           odometry_rate(window_s, start_s),
-          trajectory_rate(window_s, start_s) {}
+          trajectory_rate(window_s, start_s),
+          map_update_rate(window_s, start_s) {}
     std::optional<HeartbeatInput> heartbeat;
     double first_heartbeat_s = 0.0;
     double state_since_s = 0.0;  // monitor time of the last state change
@@ -66,6 +68,7 @@ class SwarmView {
     SlidingRate heartbeat_rate;
     SlidingRate odometry_rate;
     SlidingRate trajectory_rate;
+    SlidingRate map_update_rate;  // amount: bytes
     uint32_t deadline_missed = 0;
     std::optional<double> last_deadline_miss_s;
     bool failed_by_sim = false;
