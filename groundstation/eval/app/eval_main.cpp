@@ -19,6 +19,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "child_process.hpp"
@@ -63,7 +64,15 @@ struct Options {
   std::string repo = SWARM_SOURCE_DIR;
   std::string figures = "first";
   double timeout_s = 0.0;  // 0: from the scenario
+  // agent.map_share.enabled of every run: "on", "off", or "scenario" (as
+  // the scenario file says).
+  std::string map_share = "scenario";
 };
+
+std::optional<bool> map_share_override(const Options& o) {
+  if (o.map_share == "scenario") return std::nullopt;
+  return o.map_share == "on";
+}
 
 std::string resolve_scenario(const Options& o) {
   if (fs::exists(o.scenario)) return fs::absolute(o.scenario).string();
@@ -249,7 +258,8 @@ class Evaluation {
         if (!code) code = gen.stop(1.0);
         if (*code != 0) throw std::runtime_error("swarm-worldgen failed (see worldgen.log)");
       }
-      swarm::eval::write_run_scenario(scenario_file_, world, a->seed, a->scenario_file.string());
+      swarm::eval::write_run_scenario(scenario_file_, world, a->seed, a->scenario_file.string(),
+                                      map_share_override(o_));
       a->started = std::chrono::steady_clock::now();
       a->launcher = std::make_unique<ChildProcess>(
           std::vector<std::string>{launcher_, "--agents", std::to_string(agents_), "--config",
@@ -375,6 +385,11 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--figures", o.figures, "PNG figures of: first (run 0), all, none")
       ->check(CLI::IsMember({"first", "all", "none"}))
+      ->capture_default_str();
+  app.add_option("--map-share", o.map_share,
+                 "Collective perception in every run: on, off (agent.map_share.enabled), or as "
+                 "the scenario says")
+      ->check(CLI::IsMember({"on", "off", "scenario"}))
       ->capture_default_str();
   app.add_option("--timeout", o.timeout_s,
                  "s wall per run before it is killed (default: from the scenario)");

@@ -105,6 +105,8 @@ nlohmann::json run_to_json(const RunResult& r) {
                     {"mean", metric(r.replan.mean_ms)},
                     {"count", r.replan.count},
                     {"logs", r.replan.logs},
+                    {"plan_samples", r.replan.plan_samples},
+                    {"plan_unobserved", r.replan.plan_unobserved},
                     {"by_status", r.replan.by_status}};
   j["ticks_per_sim_s"] = metric(r.ticks_per_sim_s);
   j["processes"] = nlohmann::json::array();
@@ -163,6 +165,7 @@ nlohmann::json summary_to_json(const EvaluationSummary& s) {
   j["real_time_factor"] = mean_std_json(s.real_time_factor);
   j["replan_median_ms"] = mean_std_json(s.replan_median_ms);
   j["replan_p99_ms"] = mean_std_json(s.replan_p99_ms);
+  j["plan_unobserved_pct"] = mean_std_json(s.plan_unobserved_pct);
   j["cpu_s_per_sim_s"] = {{"simworld", mean_std_json(s.cpu_simworld)},
                           {"groundstation", mean_std_json(s.cpu_groundstation)},
                           {"agent_mean", mean_std_json(s.cpu_agent_mean)},

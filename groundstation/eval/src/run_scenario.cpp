@@ -19,7 +19,7 @@ void make_absolute(YAML::Node node, const std::string& key, const std::filesyste
 }  // namespace
 
 void write_run_scenario(const std::string& source_scenario, const std::string& world_file,
-                        unsigned seed, const std::string& out_path) {
+                        unsigned seed, const std::string& out_path, std::optional<bool> map_share) {
   YAML::Node root;
   try {
     root = YAML::LoadFile(source_scenario);
@@ -35,6 +35,7 @@ void write_run_scenario(const std::string& source_scenario, const std::string& w
   make_absolute(root["evaluation"], "world_generator", base);
   if (!world_file.empty()) root["world"] = std::filesystem::absolute(world_file).string();
   root["simworld"]["simulation"]["seed"] = seed;
+  if (map_share) root["agent"]["map_share"]["enabled"] = *map_share;
   YAML::Emitter out;
   out << root;
   std::ofstream file(out_path);

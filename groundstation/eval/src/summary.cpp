@@ -116,8 +116,8 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   EvaluationSummary s;
   s.worst_min_clearance_m = std::numeric_limits<double>::infinity();
   std::vector<double> clearance, coverage, ratio, prize, prize_planned, pois, pois_planned,
-      completion, rtf, sim, replan_median, replan_p99, replan_count, cpu_sim, cpu_gs, cpu_agent,
-      cpu_agent_max, cpu_total, agent_in, agent_kb_in, out_per_tick, in_per_tick;
+      completion, rtf, sim, replan_median, replan_p99, replan_count, unobserved, cpu_sim, cpu_gs,
+      cpu_agent, cpu_agent_max, cpu_total, agent_in, agent_kb_in, out_per_tick, in_per_tick;
   struct PerUav {
     bool central = false;
     std::vector<double> fm, fp, fx, tm, tx, pl, mc, pm, px, cm, cx, lw;
@@ -146,6 +146,10 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
     rtf.push_back(r.real_time_factor);
     sim.push_back(r.sim_time_s);
     replan_count.push_back(static_cast<double>(r.replan.count));
+    if (r.replan.plan_samples > 0) {
+      unobserved.push_back(100.0 * static_cast<double>(r.replan.plan_unobserved) /
+                           static_cast<double>(r.replan.plan_samples));
+    }
     if (r.replan.count > 0) {
       replan_median.push_back(r.replan.median_ms);
       replan_p99.push_back(r.replan.p99_ms);
@@ -184,6 +188,7 @@ EvaluationSummary summarize(const std::vector<RunResult>& runs) {
   s.replan_median_ms = mean_std(replan_median);
   s.replan_p99_ms = mean_std(replan_p99);
   s.replan_count = mean_std(replan_count);
+  s.plan_unobserved_pct = mean_std(unobserved);
   s.cpu_simworld = mean_std(cpu_sim);
   s.cpu_groundstation = mean_std(cpu_gs);
   s.cpu_agent_mean = mean_std(cpu_agent);
@@ -373,6 +378,8 @@ std::string render_report(const std::string& scenario_name, const EvaluationSumm
   out << "| replans per run | " << format_mean_std(s.replan_count, 0) << " |\n";
   out << "| replan median (ms) | " << format_mean_std(s.replan_median_ms, 2) << " |\n";
   out << "| replan p99 (ms) | " << format_mean_std(s.replan_p99_ms, 2) << " |\n";
+  out << "| planned samples in unobserved space (%) | " << format_mean_std(s.plan_unobserved_pct, 2)
+      << " |\n";
   out << stage_table(s);
   out << schedule_table(runs);
   out << "\n## Runs\n\n| run | seed | completed | collisions | min clearance (m) | coverage (%) | "

@@ -310,6 +310,25 @@ TEST(RunScenario, CopyPointsAtTheRunWorldAndSeed) {
   fs::remove_all(dir);
 }
 
+TEST(EvalRunScenario, MapShareOverrideSetsTheAgentKey) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "eval-run-scenario-map-share";
+  fs::create_directories(dir);
+  const std::string source = std::string(SWARM_SOURCE_DIR) + "/config/scenarios/paper.yaml";
+  for (const bool on : {true, false}) {
+    const std::string copy = (dir / (on ? "on.yaml" : "off.yaml")).string();
+    write_run_scenario(source, "", 7, copy, on);
+    const Scenario s = Scenario::load(copy);
+    bool enabled = !on;
+    s.section("agent").child("map_share").read("enabled", enabled);
+    EXPECT_EQ(enabled, on);
+  }
+  // Without an override the copy keeps the scenario's (no map_share section).
+  const std::string keep = (dir / "keep.yaml").string();
+  write_run_scenario(source, "", 7, keep);
+  EXPECT_FALSE(Scenario::load(keep).section("agent").has("map_share"));
+  fs::remove_all(dir);
+}
+
 // The size variants load, their formation fits the swarm, and every UAV
 // spawns inside the home keep-out disc, clear of the shipped forest.
 class ScenarioVariant : public ::testing::TestWithParam<int> {};

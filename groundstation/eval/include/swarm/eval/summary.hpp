@@ -45,7 +45,11 @@ struct EvaluationSummary {
   double worst_min_clearance_m = 0.0;  // smallest over the runs (+inf: nothing to hit)
   MeanStd min_clearance_m, coverage_efficiency, coverage_area_ratio, prize_collected, prize_planned,
       pois_in_window, pois_planned, completion_time_s, real_time_factor, sim_time_s,
-      replan_median_ms, replan_p99_ms, replan_count;
+      replan_median_ms, replan_p99_ms, replan_count,
+      // Share of the planned trajectory samples (every replan's plan ahead,
+      // all UAVs) in space the agent had no observation of, own or shared,
+      // when it planned them [%] (tick_rules.hpp plan_coverage).
+      plan_unobserved_pct;
   // Machine use per simulated second, over the completed runs with usage
   // files: CPU s of simworld, the ground station, an agent (mean over the
   // agents of a run, and the busiest one), all processes; DDS samples and
