@@ -37,16 +37,22 @@ class RecoveryTest : public ::testing::Test {
     params_.guide.margin_m = 0.0;
     offsets_ << 0, -3, 0, 0, 0, 0;
   }
-  // `times` replans 0.1 s apart from rest, each from the last one's plan;
-  // stops at the first optimized plan. Returns it or the last result, and
-  // the number of replans made.
-  std::pair<PlanResult, int> replan_until_optimized(const PlannerParams& params, int times) {
-    LocalPlanner planner(params, FormationSpec{5, ids_, offsets_});
+  // At rest in the pocket, toward the slot's reference, among the trunks
+  // and the peer.
+  PlannerInputs pocket_inputs() const {
     PlannerInputs in;
     in.state.position = start_;
     in.reference = &slot_;
     in.field = &field_;
     in.peers = peers_;
+    return in;
+  }
+  // `times` replans 0.1 s apart from rest, each from the last one's plan;
+  // stops at the first optimized plan. Returns it or the last result, and
+  // the number of replans made.
+  std::pair<PlanResult, int> replan_until_optimized(const PlannerParams& params, int times) {
+    LocalPlanner planner(params, FormationSpec{5, ids_, offsets_});
+    PlannerInputs in = pocket_inputs();
     PlanResult r;
     bspline::UniformBSpline current;
     for (int k = 1; k <= times; ++k) {
@@ -123,11 +129,7 @@ TEST_F(RecoveryTest, AFailedReplanFliesOnTheUnfinishedHop) {
     PlannerParams params = params_;
     params.recovery.keep_hop = keep_hop;
     Hop hop{std::make_unique<LocalPlanner>(params, FormationSpec{5, ids_, offsets_}), {}, 0.0};
-    PlannerInputs in;
-    in.state.position = start_;
-    in.reference = &slot_;
-    in.field = &field_;
-    in.peers = peers_;
+    PlannerInputs in = pocket_inputs();
     bspline::UniformBSpline current;
     for (int k = 0; k < 8 && hop.trajectory.empty(); ++k) {
       in.now_s = 49.0 + 0.1 * k;
@@ -144,12 +146,9 @@ TEST_F(RecoveryTest, AFailedReplanFliesOnTheUnfinishedHop) {
   // A replan from the hop that gives no new plan: it runs out of its
   // deadline (PlannerInputs::stop_requested) before any guess passes.
   const auto replan_out_of_time = [&](Hop& hop, double t) {
-    PlannerInputs in;
+    PlannerInputs in = pocket_inputs();
     in.now_s = t;
     in.current = &hop.trajectory;
-    in.reference = &slot_;
-    in.field = &field_;
-    in.peers = peers_;
     in.stop_requested = [] { return true; };
     return hop.planner->replan(in);
   };
@@ -178,11 +177,7 @@ TEST_F(RecoveryTest, AHopThatNoLongerPassesTheCheckIsBraked) {
   PlannerParams params = params_;
   params.recovery.keep_hop = true;
   LocalPlanner planner(params, FormationSpec{5, ids_, offsets_});
-  PlannerInputs in;
-  in.state.position = start_;
-  in.reference = &slot_;
-  in.field = &field_;
-  in.peers = peers_;
+  PlannerInputs in = pocket_inputs();
   bspline::UniformBSpline hop;
   double t = 49.0;
   for (int k = 0; k < 8 && hop.empty(); ++k, t += 0.1) {
