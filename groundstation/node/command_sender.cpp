@@ -13,9 +13,14 @@ namespace {
 
 // Poll period of the wait for matched readers and the clock.
 constexpr std::chrono::milliseconds kPollPeriod{20};
-// Time the writer lives after the write, so that reliable delivery to the
-// matched agents completes (transient-local data lives with its writer).
+// Time the writer lives after the write at least, so that agents whose
+// readers match late still get the sample (transient-local data lives with
+// its writer).
 constexpr std::chrono::milliseconds kDeliveryHold{500};
+// Then it waits, at most this long, until every matched reader has
+// acknowledged the sample: a fixed hold alone lets a command die with its
+// writer when one agent's delivery is delayed by a stalled machine [s].
+constexpr double kAckTimeoutS = 5.0;
 
 std::string format(const char* fmt, auto... args) {
   char buf[256];
@@ -60,12 +65,15 @@ CommandSendResult send_command(const CommandSendOptions& o) {
     return result;
   }
   std::this_thread::sleep_for(kDeliveryHold);
+  const dds_return_t acked =
+      dds_wait_for_acks(writer.handle(), static_cast<dds_duration_t>(kAckTimeoutS * 1e9));
   result.delivered = true;
   result.effective_time = c.effective_time;
   result.matched_readers = writer.matched_readers();
   result.message =
-      format("%s sent to mission %u (%d readers), effective at t=%.2f s", to_string(o.command),
-             o.mission_id, result.matched_readers, c.effective_time);
+      format("%s sent to mission %u (%d readers), effective at t=%.2f s%s", to_string(o.command),
+             o.mission_id, result.matched_readers, c.effective_time,
+             acked == DDS_RETCODE_OK ? "" : " (not acknowledged by every reader)");
   return result;
 }
 
