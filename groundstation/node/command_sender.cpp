@@ -65,8 +65,7 @@ CommandSendResult send_command(const CommandSendOptions& o) {
     return result;
   }
   std::this_thread::sleep_for(kDeliveryHold);
-  const dds_return_t acked =
-      dds_wait_for_acks(writer.handle(), static_cast<dds_duration_t>(kAckTimeoutS * 1e9));
+  const dds_return_t acked = writer.wait_for_acks(kAckTimeoutS);
   result.delivered = true;
   result.effective_time = c.effective_time;
   result.matched_readers = writer.matched_readers();

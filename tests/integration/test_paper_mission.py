@@ -78,7 +78,9 @@ def check_reached(run):
             run["completion_time_s"] > REACHED_COMPLETION_S + COMPLETION_MARGIN_S:
         failures.append(f"completion {run['completion_time_s']} s > {REACHED_COMPLETION_S} s + margin")
     keys = ("formation_dev_mean_m", "formation_dev_max_m", "traj_dev_mean_m", "traj_dev_max_m")
-    for u in (u for u in run["uavs"] if u["id"] in REACHED):
+    for u in run["uavs"]:
+        if u["id"] not in REACHED:
+            continue  # reported above as a wrong formation
         for key, reached in zip(keys, REACHED[u["id"]]):
             scale, offset = MAX_MARGIN if key.endswith("max_m") else MEAN_MARGIN
             limit = reached * scale + offset

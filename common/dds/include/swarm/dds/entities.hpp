@@ -115,6 +115,13 @@ class Writer {
   // Marks the sample's instance as gone (e.g. an agent shutting down).
   dds_return_t dispose(const T& sample) const { return dds_dispose(handle_, &sample); }
 
+  // Blocks until every matched reader has acknowledged what was written,
+  // at most `timeout_s`: DDS_RETCODE_OK, DDS_RETCODE_TIMEOUT or the failure.
+  // For a writer that is about to be deleted (transient-local data dies with
+  // it), not for a loop.
+  dds_return_t wait_for_acks(double timeout_s) const {
+    return dds_wait_for_acks(handle_, static_cast<dds_duration_t>(timeout_s * 1e9));
+  }
   // Number of readers currently matched; negative on error.
   int32_t matched_readers() const {
     dds_publication_matched_status_t st;
