@@ -6,7 +6,9 @@ UAV A (1) and of UAV 2 but not of UAV B (3), 3 m south of home; B's camera
 sees it only on the way back, when the turned formation has put B on the
 north side. With agent.map_share on, B's local map holds the trunk from its
 peers' updates before B's own camera observes it, and the mission flies
-without a collision.
+without a collision. Which of A and UAV 2 maps the trunk first depends on
+when their depth frames fall, so the peer that must precede B is the
+earlier of the two.
 
 What is asserted comes from the agents' map logs (map-first-<id>.csv: the
 first simulated time each voxel turned occupied, by a peer's update and by
@@ -28,7 +30,8 @@ SCENARIO = os.path.join(REPO, "tests", "integration", "data", "map_share_flight.
 # The trunk of map_share_world.yaml and the cameras of simworld's defaults.
 TRUNK_X, TRUNK_Y, TRUNK_R = 2.5, 1.5, 0.25
 HALF_HFOV_RAD = math.pi / 4.0
-UAV_A, UAV_B = 1, 3
+UAV_B = 3
+PEERS_OF_B = (1, 2)
 # A voxel (0.1 m) of the trunk: its centre within half a diagonal of the
 # surface; above 0.5 m so that ground voxels, if a window ever reached that
 # low, are not counted.
@@ -99,14 +102,19 @@ def main():
         capture_output=True, text=True, timeout=60, check=True).stdout)
     assert metrics["collisions"] == 0, metrics
 
-    a_peer, a_own, a_voxels = trunk_first_times(os.path.join(run_dir, f"map-first-{UAV_A}.csv"))
+    peers_own = []
+    for uav in PEERS_OF_B:
+        peer, own, voxels = trunk_first_times(os.path.join(run_dir, f"map-first-{uav}.csv"))
+        print(f"UAV {uav}: trunk voxels {voxels}, first own {own} s, first from a peer {peer} s")
+        if own is not None:
+            peers_own.append(own)
     b_peer, b_own, b_voxels = trunk_first_times(os.path.join(run_dir, f"map-first-{UAV_B}.csv"))
-    print(f"UAV {UAV_A}: trunk voxels {a_voxels}, first own {a_own} s, first from a peer {a_peer} s")
     print(f"UAV {UAV_B}: trunk voxels {b_voxels}, first from a peer {b_peer} s, first own {b_own} s")
-    assert a_own is not None, "A's camera never mapped the trunk"
+    assert peers_own, f"no camera of UAVs {PEERS_OF_B} mapped the trunk"
     assert b_peer is not None, "B's map never held the trunk from a peer's update"
     assert b_own is not None, "B's camera never mapped the trunk (the scenario no longer flies past it)"
-    assert a_own < b_peer, (a_own, b_peer)
+    # B cannot hold from a peer what no peer had observed yet.
+    assert min(peers_own) < b_peer, (peers_own, b_peer)
     assert b_peer + MIN_LEAD_S <= b_own, f"B knew the trunk at {b_peer} s, saw it at {b_own} s"
     # Independently of the agents' logs: when B's map first held the trunk,
     # simworld had B's camera pointing more than half its field of view
