@@ -4,6 +4,7 @@
 add_library(groundstation_core STATIC
   src/benchmark_io.cpp
   src/clustering.cpp
+  src/command_sequence.cpp
   src/cost_tables.cpp
   src/dssr_bound.cpp
   src/fleet.cpp

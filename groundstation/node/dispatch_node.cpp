@@ -120,13 +120,15 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
       clock_reader_(participant_, clock_topic_, dds::swarm_limits(scenario.swarm().count)),
       events_reader_(participant_, events_topic_, dds::swarm_limits(scenario.swarm().count)),
       odometry_reader_(participant_, odometry_topic_, dds::swarm_limits(scenario.swarm().count)),
+      command_reader_(participant_, command_topic_, dds::swarm_limits(scenario.swarm().count)),
       wake_(participant_),
       waitset_(participant_),
       route_(std::move(route)),
       plan_(mission_plan(mission_, scenario_, ids_, route_)),
       sample_(dds::to_msg(plan_, sample_storage_)),
       tracker_(plan_, MissionTrackerParams{params_.arrival_radius_m, params_.membership}),
-      wall_origin_(std::chrono::steady_clock::now()) {
+      wall_origin_(std::chrono::steady_clock::now()),
+      command_seq_(mission_.mission_id) {
   participant_.rejects().set_process("groundstation");
   for (uint16_t id : ids_) agents_[id] = AgentStatus{};
   for (uint16_t id : plan_.standby_ids) standby_[id] = AgentStatus{};
@@ -134,6 +136,7 @@ DispatchNode::DispatchNode(const Scenario& scenario, MissionConfig mission, Disp
   waitset_.attach(clock_reader_);
   waitset_.attach(events_reader_);
   waitset_.attach(odometry_reader_);
+  waitset_.attach(command_reader_);
   waitset_.attach(wake_);
   if (wake_on_signal) shutdown_.on_signal([this] { wake_.trigger(); });
 }
@@ -230,6 +233,20 @@ void DispatchNode::take_inputs() {
           "s){}",
           w.poi_id, w.name, p.arrival_s, w.window_open_s, w.window_close_s,
           p.in_window() ? "" : " OUTSIDE ITS WINDOW");
+    }
+  });
+  command_reader_.take([&](const swarm_msgs_Command& msg, const dds_sample_info_t& info) {
+    const std::optional<CommandSample> c = dds::from_msg(msg);
+    if (!c || c->mission_id != mission_.mission_id) return;
+    command_seq_.observe(c->mission_id, c->seq);
+    // Only an ABORT written after this node published the mission: a
+    // restarted node also gets the transient-local commands of the flight
+    // it will follow.
+    if (c->command == MissionCommand::kAbort && !following() && abort_before_execute_seq_ == 0 &&
+        info.source_timestamp >= published_at_) {
+      abort_before_execute_seq_ = c->seq;
+      spdlog::warn("groundstation: mission {} aborted before take-off (ABORT seq {} on gs/command)",
+                   mission_.mission_id, c->seq);
     }
   });
   log_membership(tracker_.update(wall));
@@ -331,7 +348,13 @@ void DispatchNode::send_command(MissionCommand command) {
   // Before the clock runs (lockstep waits for EXECUTE) time 0 is next.
   c.issue_time = have_clock_ ? sim_time_ : 0.0;
   c.effective_time = c.issue_time + params_.execute_margin_s;
-  c.seq = ++command_seq_;
+  const std::optional<uint32_t> seq = command_seq_.next();
+  if (!seq) {
+    spdlog::error("groundstation: no gs/command seq left for mission {} (one carried {})",
+                  mission_.mission_id, command_seq_.newest());
+    return;
+  }
+  c.seq = *seq;
   if (const dds_return_t rc = command_writer_.write(dds::to_msg(c)); rc < 0) {
     spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
   }
@@ -361,7 +384,7 @@ void DispatchNode::resume_flying_mission() {
   // transient-local topic. Own commands continue above its seq.
   CommandSample c = *execute;
   c.issue_time = have_clock_ ? sim_time_ : c.effective_time;
-  command_seq_ = std::max(command_seq_, c.seq);
+  command_seq_.observe(c.mission_id, c.seq);
   execute_sim_time_ = c.effective_time;
   if (const dds_return_t rc = command_writer_.write(dds::to_msg(c)); rc < 0) {
     spdlog::error("groundstation: writing gs/command failed: {}", dds::retcode_text(rc));
@@ -397,6 +420,7 @@ void DispatchNode::print_progress() {
 MissionOutcome DispatchNode::run(const std::string& report_path) {
   spdlog::info("groundstation: publishing mission {} ({} waypoints incl. home) to {} agents",
                mission_.mission_id, plan_.waypoints.size(), ids_.size());
+  published_at_ = dds_time();
   if (const dds_return_t rc = mission_writer_.write(sample_); rc < 0) {
     throw dds::DdsError("publish gs/mission", rc);
   }
@@ -407,6 +431,11 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     waitset_.wait(kMaxWaitSlice);
     take_inputs();
     if (!following() && mission_in_progress()) resume_flying_mission();
+    if (!following() && abort_before_execute_seq_ != 0) {
+      // The operator aborted the mission before take-off: the agents went
+      // back to READY; an EXECUTE now would fly it after all.
+      break;
+    }
     if (!following() && !rejections_.empty()) {
       // A member cannot fly the plan: nothing takes off.
       spdlog::error(
@@ -472,6 +501,10 @@ void DispatchNode::write_report(const std::string& path, MissionOutcome outcome)
   out << "- simulated time at the end: " << sim_time_ << " s\n";
   out << "- collisions reported by simworld: " << collisions_ << "\n";
   for (const std::string& r : rejections_) out << "- mission rejected by " << r << "\n";
+  if (abort_before_execute_seq_ != 0) {
+    out << "- aborted before take-off (ABORT seq " << abort_before_execute_seq_
+        << " on gs/command); EXECUTE not sent\n";
+  }
   if (tracker_.restarted()) {
     out << "- the ground station was restarted during the mission: POIs before the restart "
            "are not known, "

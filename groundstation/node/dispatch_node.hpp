@@ -18,6 +18,7 @@
 #include "swarm/dds/convert/mission.hpp"
 #include "swarm/dds/entities.hpp"
 #include "swarm/dds/log_sink.hpp"
+#include "swarm/groundstation/command_sequence.hpp"
 #include "swarm/groundstation/mission_tracker.hpp"
 
 namespace swarm::groundstation {
@@ -108,6 +109,10 @@ class DispatchNode {
   dds::Reader<swarm_msgs_Clock> clock_reader_;
   dds::Reader<swarm_msgs_SimEvent> events_reader_;
   dds::Reader<swarm_msgs_Odometry> odometry_reader_;
+  // gs/command as every writer sends it (the console, `groundstation
+  // command`): this node's EXECUTE continues above their seqs, and an ABORT
+  // before it ends the mission unflown.
+  dds::Reader<swarm_msgs_Command> command_reader_;
   dds::GuardCondition wake_;
   dds::WaitSet waitset_;
 
@@ -124,7 +129,11 @@ class DispatchNode {
   double sim_time_ = 0.0;
   bool have_clock_ = false;
   bool sim_ended_ = false;
-  uint32_t command_seq_ = 0;
+  CommandSequence command_seq_;
+  // The seq of an ABORT of this mission seen before EXECUTE (0: none).
+  uint32_t abort_before_execute_seq_ = 0;
+  // DDS time at which run() published the mission.
+  dds_time_t published_at_ = DDS_NEVER;
   uint64_t collisions_ = 0;
   double execute_sim_time_ = -1.0;
   std::vector<std::string> event_lines_;

@@ -3,5 +3,6 @@
 add_subdirectory(core)
 add_subdirectory(commands)
 add_subdirectory(monitor)
+add_subdirectory(node)
 add_subdirectory(console)
 add_subdirectory(eval)

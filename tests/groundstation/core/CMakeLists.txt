@@ -1,6 +1,6 @@
 # Unit tests of groundstation/core (groundstation_core): the PC-TSP-TW MILP
 # against brute force, POI input, fleet selection, the hierarchical planner,
-# the mission tracker.
+# the mission tracker, the commands' shared sequence numbers.
 swarm_add_test(NAME test_gs_milp_brute_force
   SOURCES test_milp_brute_force.cpp
   LIBS groundstation_core
@@ -19,6 +19,10 @@ swarm_add_test(NAME test_gs_hierarchical
   LABELS unit)
 swarm_add_test(NAME test_gs_mission_tracker
   SOURCES test_mission_tracker.cpp
+  LIBS groundstation_core
+  LABELS unit)
+swarm_add_test(NAME test_gs_command_sequence
+  SOURCES test_command_sequence.cpp
   LIBS groundstation_core
   LABELS unit)
 # The exact method (bidirectional DSSR) and the heuristic method against

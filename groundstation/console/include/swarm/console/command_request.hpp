@@ -36,9 +36,11 @@ std::variant<CommandRequest, CommandRefusal> parse_command_request(
     std::string_view body, std::optional<uint32_t> observed_mission_id);
 
 // Sequence numbers: the agents act only on a command whose seq exceeds the
-// last they acted on. The console's first is kFirstConsoleSeq (above the
-// dispatcher's own, which count from 1), each next one exceeds both the
-// newest seen on gs/command and the console's previous.
+// last they took for the mission, whoever wrote it
+// (swarm/groundstation/command_sequence.hpp). The console's first is
+// kFirstConsoleSeq, so that an operator's commands stand out in the logs;
+// each next one exceeds both the newest seen on gs/command and the
+// console's previous. The dispatch node's EXECUTE continues above them.
 inline constexpr uint32_t kFirstConsoleSeq = 1000;
 uint32_t next_command_seq(std::optional<uint32_t> newest_seen, std::optional<uint32_t> own_last);
 
