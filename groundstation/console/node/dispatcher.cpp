@@ -1,16 +1,18 @@
 #include "dispatcher.hpp"
 
 #include <exception>
+#include <filesystem>
 
 namespace swarm::console {
 
 Dispatcher::Dispatcher(Scenario scenario, groundstation::DispatchParams params, uint32_t domain_id,
-                       ShutdownSignal& shutdown, StateChannel& channel)
+                       ShutdownSignal& shutdown, StateChannel& channel, std::string run_dir)
     : scenario_(std::move(scenario)),
       params_(params),
       domain_id_(domain_id),
       shutdown_(shutdown),
-      channel_(channel) {}
+      channel_(channel),
+      run_dir_(std::move(run_dir)) {}
 
 Dispatcher::~Dispatcher() {
   {
@@ -31,6 +33,14 @@ std::string Dispatcher::start(groundstation::MissionConfig mission,
   return {};
 }
 
+std::string Dispatcher::report_path(uint32_t id) const {
+  if (run_dir_.empty()) return "";
+  const std::filesystem::path dir(run_dir_);
+  std::error_code ec;
+  if (!std::filesystem::exists(dir / "report.md", ec)) return (dir / "report.md").string();
+  return (dir / ("report-mission-" + std::to_string(id) + ".md")).string();
+}
+
 void Dispatcher::run(groundstation::MissionConfig mission, groundstation::TimedRoute route) {
   const uint32_t id = mission.mission_id;
   try {
@@ -45,13 +55,19 @@ void Dispatcher::run(groundstation::MissionConfig mission, groundstation::TimedR
     }
     channel_.add_note("dispatch: mission " + std::to_string(id) +
                       " published; EXECUTE once every agent holds it");
-    const groundstation::MissionOutcome outcome = node.run("");
+    const std::string report = report_path(id);
+    const groundstation::MissionOutcome outcome = node.run(report);
     {
       std::lock_guard lock(mutex_);
       node_ = nullptr;
     }
+    std::error_code ec;
+    const std::string where = report.empty() ? ""
+                              : std::filesystem::exists(report, ec)
+                                  ? "; report " + report
+                                  : "; the report could not be written to " + report;
     channel_.add_note("dispatch: mission " + std::to_string(id) + " " +
-                      groundstation::to_string(outcome));
+                      groundstation::to_string(outcome) + where);
   } catch (const std::exception& e) {
     {
       std::lock_guard lock(mutex_);

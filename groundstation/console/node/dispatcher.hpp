@@ -2,7 +2,8 @@
 // ground station's own dispatch node (groundstation::DispatchNode: publish
 // the mission, EXECUTE once every agent holds it, follow it to the end) on a
 // thread of its own, so the console keeps observing and serving meanwhile.
-// One dispatch at a time.
+// One dispatch at a time. With a run directory each dispatch writes the
+// ground station's mission report there (DispatchNode::run's report).
 #pragma once
 
 #include <atomic>
@@ -20,8 +21,10 @@ namespace swarm::console {
 
 class Dispatcher {
  public:
+  // `run_dir`: where the mission reports go (an existing directory), or
+  // empty for none.
   Dispatcher(Scenario scenario, groundstation::DispatchParams params, uint32_t domain_id,
-             ShutdownSignal& shutdown, StateChannel& channel);
+             ShutdownSignal& shutdown, StateChannel& channel, std::string run_dir);
   // Stops a running dispatch (its node ends as interrupted) and joins it.
   ~Dispatcher();
   Dispatcher(const Dispatcher&) = delete;
@@ -34,12 +37,18 @@ class Dispatcher {
 
  private:
   void run(groundstation::MissionConfig mission, groundstation::TimedRoute route);
+  // The report file of mission `id`: report.md in the run directory, as the
+  // ground station names it, unless one is there already (an earlier
+  // dispatch's, or a ground station's), then report-mission-ID.md; empty
+  // without a run directory.
+  std::string report_path(uint32_t id) const;
 
   Scenario scenario_;
   groundstation::DispatchParams params_;
   uint32_t domain_id_;
   ShutdownSignal& shutdown_;
   StateChannel& channel_;
+  std::string run_dir_;
   std::atomic<bool> running_{false};
   bool stop_ = false;  // guarded by mutex_: the destructor asked a starting node to stop
   std::mutex mutex_;   // guards node_ and thread_

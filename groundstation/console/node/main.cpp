@@ -61,6 +61,7 @@ int main(int argc, char** argv) {
   double duration_s = 0.0;
   std::string scenario_file;
   std::optional<int> agents;
+  std::string run_dir;
   app.add_option("--config", config_path, "Console parameters, YAML (docs/console.md)");
   app.add_option("--domain-id", domain_id, "DDS domain id")
       ->check(CLI::Range(0, 230))
@@ -86,6 +87,10 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   app.add_option("--agents", agents, "Number of UAVs (overrides swarm.count of the scenario)")
       ->check(CLI::Range(1, 64));
+  app.add_option("--run-dir", run_dir,
+                 "Directory (created if missing) where each dispatched mission's report goes: "
+                 "report.md, as the ground station writes it (report-mission-ID.md when one is "
+                 "there already)");
   CLI11_PARSE(app, argc, argv);
   try {
     swarm::console::ConsoleParams params;
@@ -96,6 +101,14 @@ int main(int argc, char** argv) {
     if (!token_file.empty()) params.access_token = read_token_file(token_file);
     if (web_root) params.web_root = *web_root;
     params.validate();
+    if (!run_dir.empty()) {
+      if (scenario_file.empty()) throw swarm::ConfigError("--run-dir needs --scenario");
+      std::error_code ec;
+      std::filesystem::create_directories(run_dir, ec);
+      if (ec || !std::filesystem::is_directory(run_dir))
+        throw swarm::ConfigError("--run-dir: cannot create the directory '" + run_dir +
+                                 "': " + ec.message());
+    }
     std::optional<swarm::world::WorldSpec> world;
     if (!world_file.empty()) world = swarm::world::WorldSpec::load_file(world_file);
 
@@ -125,7 +138,7 @@ int main(int argc, char** argv) {
     std::optional<swarm::console::Dispatcher> dispatcher;
     if (scenario) {
       dispatcher.emplace(*scenario, swarm::groundstation::load_dispatch_params(*scenario),
-                         domain_id, shutdown, channel);
+                         domain_id, shutdown, channel, run_dir);
     }
     swarm::console::HttpServer server(
         params, domain_id, channel, &swarm::groundstation::send_command,

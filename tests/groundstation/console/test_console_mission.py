@@ -20,11 +20,15 @@ the operator's edits and dispatches the mission. Checked:
   agent logs RETURN_HOME -> LANDING -> LANDED, the dispatched mission
   completes and in simworld's truth log every UAV ends landed at home in
   formation (the central UAV at home, each member at its formation distance
-  from it, within LAND_RADIUS_M)."""
+  from it, within LAND_RADIUS_M);
+- the dispatch wrote the ground station's mission report (report.md in the
+  run directory the console was given): completed, POI 1 in its window,
+  prize 10."""
 import argparse
 import csv
 import json
 import os
+import re
 import secrets
 import subprocess
 import sys
@@ -101,7 +105,8 @@ def main():
                               extra=("--no-groundstation",))
     console = subprocess.Popen(
         [console_bin, "--port", "0", "--port-file", port_file, "--token-file", token_file,
-         "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS)],
+         "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS),
+         "--run-dir", run_dir],
         env=env_with_local_dds(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
         start_new_session=True)
     try:
@@ -261,6 +266,16 @@ def main():
         want = desired[uid] if desired[uid] is not None else 0.0
         print(f"UAV {uid}: landed {last[uid]['landed']}, {d:.2f} m from home (formation distance {want:.2f} m)")
         assert last[uid]["landed"] == "1" and abs(d - want) < LAND_RADIUS_M, (uid, d, want)
+    # The ground station's report, written by the console's dispatch.
+    report_file = os.path.join(run_dir, "report.md")
+    assert any("report " + report_file in t for t in texts), texts[-5:]
+    report = read_file(report_file)
+    print(report[:1200])
+    assert "# Mission 7 report" in report and "- outcome: completed" in report, report
+    # POI 1's row: reached in its window; POI 2 not visited (sent home first).
+    assert re.search(r"^\| 1 \| hover-point \| 10 \| .* \| yes \|", report, re.M), report
+    assert re.search(r"^\| 2 \| corner \| 5 \| .* \| not visited \|", report, re.M), report
+    assert "- prize collected: 10\n" in report, report
     print("PASS")
 
 
