@@ -7,6 +7,7 @@ add_library(swarm_console_core STATIC
   src/access.cpp
   src/command_request.cpp
   src/console_model.cpp
+  src/link_quality.cpp
   src/state_channel.cpp
   src/mission_editor.cpp
 )

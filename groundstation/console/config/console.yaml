@@ -9,6 +9,7 @@ event_log_size: 200       # events kept
 max_stream_clients: 8     # simultaneous pages
 command_margin_s: 0.5     # s sim between the newest clock sample and a command's effect
 command_wait_s: 5.0       # s wall to wait for the agents' readers
+link_window_s: 10.0       # s wall over which each UAV's heartbeat loss is counted
 monitor:                  # the monitor's keys (docs/monitor.md)
   heartbeat_lost_s: 1.0
   arrival_radius_m: 1.0

@@ -11,6 +11,8 @@ namespace {
 // tens of metres and only lengthens the stream.
 constexpr double kCoordinateResolutionM = 0.01;
 constexpr double kAngleResolutionRad = 0.001;
+// A loss fraction to a tenth of a per cent (one heartbeat in a thousand).
+constexpr double kLossResolution = 0.001;
 
 double quantize(double v, double resolution) { return std::round(v / resolution) * resolution; }
 
@@ -115,6 +117,8 @@ void ConsoleModel::on_heartbeat(const monitor::HeartbeatInput& hb, double now_s)
     log(now_s, hb.stamp, "central", hb.uav_id, format("UAV %u is the central UAV", hb.uav_id));
   }
   t.central = hb.is_central;
+  if (!t.link) t.link.emplace(params_.link_window_s);
+  t.link->on_heartbeat(hb.seq, now_s);
 }
 
 void ConsoleModel::on_odometry(const Odometry& odom, double now_s) {
@@ -249,8 +253,8 @@ nlohmann::json ConsoleModel::mission_json(const monitor::Snapshot& snap,
   return j;
 }
 
-nlohmann::json ConsoleModel::uav_json(const monitor::UavSnapshot& u, const Track* track,
-                                      bool full) const {
+nlohmann::json ConsoleModel::uav_json(const monitor::UavSnapshot& u, const Track* track, bool full,
+                                      double now_s) const {
   nlohmann::json j;
   j["id"] = u.id;
   j["status"] = monitor::to_string(u.status);
@@ -270,6 +274,22 @@ nlohmann::json ConsoleModel::uav_json(const monitor::UavSnapshot& u, const Track
   j["formation_deviation_m"] = opt(u.formation_deviation_m);
   j["desired_distance_m"] = opt(u.desired_distance_m);
   j["liveliness_alive"] = opt(u.liveliness_alive);
+  // The link as the console sees it: heartbeats received per second, the
+  // fraction lost (sequence gaps) over link_window_s, DDS liveliness and
+  // missed deadlines of the heartbeat reader.
+  nlohmann::json link;
+  link["heartbeat_rate_hz"] = u.heartbeat_rate_hz;
+  link["window_s"] = params_.link_window_s;
+  const LinkSummary ls = track && track->link ? track->link->summary(now_s) : LinkSummary{};
+  link["heartbeat_loss"] =
+      ls.loss ? nlohmann::json(quantize(*ls.loss, kLossResolution)) : nlohmann::json(nullptr);
+  link["heartbeats_received"] = ls.received_in_window;
+  link["heartbeats_missed"] = ls.missed_in_window;
+  link["heartbeats_missed_total"] = ls.missed_total;
+  link["restarts"] = ls.restarts;
+  link["liveliness_alive"] = opt(u.liveliness_alive);
+  link["deadline_missed"] = u.deadline_missed;
+  j["link"] = std::move(link);
   // The trail: the whole kept trail, or the points added since the previous
   // update; trail_from is the index (over the UAV's whole flight) of the
   // first point sent.
@@ -366,8 +386,8 @@ ConsoleModel::Rendered ConsoleModel::update(const monitor::Snapshot& snap,
   for (const monitor::UavSnapshot& u : snap.uavs) {
     const auto it = tracks_.find(u.id);
     const Track* track = it == tracks_.end() ? nullptr : &it->second;
-    full_uavs.push_back(uav_json(u, track, true));
-    delta_uavs.push_back(uav_json(u, track, false));
+    full_uavs.push_back(uav_json(u, track, true, now));
+    delta_uavs.push_back(uav_json(u, track, false, now));
   }
   r.full["uavs"] = full_uavs;
   r.delta["uavs"] = delta_uavs;

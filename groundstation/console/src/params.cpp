@@ -18,6 +18,7 @@ void ConsoleParams::load(const ConfigNode& node) {
   node.read("max_stream_clients", max_stream_clients, Bounds<int>{1, 256});
   node.read("command_margin_s", command_margin_s, Bounds<double>{0.0, 600.0});
   node.read("command_wait_s", command_wait_s, Bounds<double>{0.1, 600.0});
+  node.read("link_window_s", link_window_s, Bounds<double>{0.5, 3600.0});
   if (const std::optional<ConfigNode> m = node.optional_child("monitor")) monitor.load(*m);
   node.reject_unknown_keys();
 }
@@ -49,10 +50,10 @@ void ConsoleParams::validate() const {
     throw ConfigError("web_root '" + web_root + "' holds no index.html");
   }
   if (push_period_s <= 0.0 || trail_spacing_m <= 0.0 || trail_points < 0 || event_log_size < 1 ||
-      max_stream_clients < 1) {
+      max_stream_clients < 1 || !(link_window_s > 0.0)) {
     throw ConfigError(
-        "push_period_s and trail_spacing_m must be > 0, trail_points >= 0, event_log_size and "
-        "max_stream_clients >= 1");
+        "push_period_s, trail_spacing_m and link_window_s must be > 0, trail_points >= 0, "
+        "event_log_size and max_stream_clients >= 1");
   }
   monitor.validate();
 }

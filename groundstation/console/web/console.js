@@ -150,7 +150,27 @@ function drawMap() {
   }
 }
 
-function cell(tr, text) { const td = document.createElement("td"); td.textContent = text; tr.appendChild(td); }
+function cell(tr, text) {
+  const td = document.createElement("td"); td.textContent = text; tr.appendChild(td); return td;
+}
+
+// The link column: status, heartbeats received per second and the share
+// lost (sequence gaps) over the console's link window; the details on hover.
+function linkText(u) {
+  const l = u.link;
+  if (!l) return u.status;
+  const loss = l.heartbeat_loss === null ? "– lost" : (l.heartbeat_loss * 100).toFixed(1) + " % lost";
+  return u.status + " · " + l.heartbeat_rate_hz.toFixed(1) + " Hz · " + loss;
+}
+
+function linkTitle(u) {
+  const l = u.link;
+  if (!l) return "";
+  return `last ${l.window_s} s: ${l.heartbeats_received} heartbeats received, ` +
+    `${l.heartbeats_missed} missed (${l.heartbeats_missed_total} since the console started); ` +
+    `DDS liveliness ${l.liveliness_alive === null ? "unknown" : l.liveliness_alive ? "alive" : "lost"}, ` +
+    `deadline missed ${l.deadline_missed} times` + (l.restarts ? `, ${l.restarts} agent restarts` : "");
+}
 
 function drawTables() {
   const body = document.querySelector("#uavs tbody");
@@ -161,7 +181,8 @@ function drawTables() {
     tr.dataset.uav = u.id;
     tr.dataset.state = u.state;
     const p = u.position;
-    cell(tr, u.id); cell(tr, u.role); cell(tr, u.state); cell(tr, u.status);
+    cell(tr, u.id); cell(tr, u.role); cell(tr, u.state);
+    cell(tr, linkText(u)).title = linkTitle(u);
     cell(tr, fmt(u.heartbeat_age_s, 2));
     cell(tr, p ? p.map((v) => v.toFixed(1)).join(", ") : "–");
     cell(tr, u.heading_rad === null ? "–" : (u.heading_rad * 180 / Math.PI).toFixed(0));

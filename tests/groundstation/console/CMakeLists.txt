@@ -4,7 +4,7 @@
 # and one process-level test of the executable on a real swarm.
 swarm_add_test(NAME test_console_core
   SOURCES test_access.cpp test_params.cpp test_command_request.cpp test_console_model.cpp
-          test_state_channel.cpp test_mission_editor.cpp
+          test_state_channel.cpp test_mission_editor.cpp test_link_quality.cpp
   LIBS swarm_console_core
   LABELS unit)
 

@@ -11,7 +11,8 @@ the operator's edits and dispatches the mission. Checked:
   put), an edit whose window closes before it opens is refused with the
   reason and the plan stays;
 - DISPATCH + EXECUTE on the page (confirmed) flies the plan: every UAV
-  EXECUTING mission 7 with position, heading and heartbeat age, the
+  EXECUTING mission 7 with position, heading, heartbeat age and link (rate,
+  loss from sequence gaps), the
   mission's home and tour (with POI 2 where the page put it), the swarm
   at POI 1 within its window; the page, rendered by Chromium, has one row per
   UAV, a formation-deviation series per member and the prize collected (a screenshot is kept);
@@ -186,6 +187,11 @@ def main():
             assert len(state["formation_lines"]) == AGENTS - 1
             for u in state["uavs"]:
                 assert u["heartbeat_age_s"] is not None and u["heartbeat_age_s"] < 2.0, u
+                # The link: heartbeats in the window and their loss (a
+                # fraction; loopback loses few if any).
+                link = u["link"]
+                assert link["heartbeats_received"] > 0 and link["heartbeat_rate_hz"] > 0, link
+                assert link["heartbeat_loss"] is not None and 0 <= link["heartbeat_loss"] < 1, link
             print("state:", json.dumps(state["swarm"]), state["clock"])
 
             def poi1_reached():
@@ -205,6 +211,9 @@ def main():
             print("page:", json.dumps(shown)[:1500])
             assert sorted(r["id"] for r in shown["rows"]) == list(range(1, AGENTS + 1))
             assert [r["id"] for r in shown["rows"] if "central" in r["cls"]] == [1]
+            # The link column: status, heartbeat rate and the share lost.
+            for r in shown["rows"]:
+                assert re.fullmatch(r"live · \d+\.\d Hz · \d+\.\d % lost", r["cells"][3]), r
             assert shown["events"] > 0
             # The deviation plot holds a series per member (the central UAV has none).
             assert shown["deviation_series"] == AGENTS - 1, shown["deviation_series"]

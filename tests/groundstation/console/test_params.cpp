@@ -74,10 +74,12 @@ TEST_F(ConsoleParamsTest, WebRootMustHoldThePage) {
 
 TEST_F(ConsoleParamsTest, LoadsYamlWithTheMonitorSection) {
   ConsoleParams p = params();
-  p.load(ConfigNode::from_string(
-      "port: 0\npush_period_s: 0.2\ntrail_points: 10\nmonitor: {heartbeat_lost_s: 2.5}\n",
-      "console.yaml"));
+  p.load(
+      ConfigNode::from_string("port: 0\npush_period_s: 0.2\ntrail_points: 10\nlink_window_s: 30\n"
+                              "monitor: {heartbeat_lost_s: 2.5}\n",
+                              "console.yaml"));
   EXPECT_EQ(p.port, 0);
+  EXPECT_DOUBLE_EQ(p.link_window_s, 30.0);
   EXPECT_DOUBLE_EQ(p.push_period_s, 0.2);
   EXPECT_EQ(p.trail_points, 10);
   EXPECT_DOUBLE_EQ(p.monitor.heartbeat_lost_s, 2.5);
@@ -97,6 +99,7 @@ TEST_F(ConsoleParamsTest, YamlErrorsNameTheKey) {
   EXPECT_NE(load_error("prot: 80\n").find("prot"), std::string::npos);
   EXPECT_NE(load_error("port: 70000\n").find("'port'"), std::string::npos);
   EXPECT_NE(load_error("push_period_s: 0\n").find("'push_period_s'"), std::string::npos);
+  EXPECT_NE(load_error("link_window_s: 0.1\n").find("'link_window_s'"), std::string::npos);
   EXPECT_NE(load_error("monitor: {heartbeat_lost_s: -1}\n").find("monitor.heartbeat_lost_s"),
             std::string::npos)
       << load_error("monitor: {heartbeat_lost_s: -1}\n");

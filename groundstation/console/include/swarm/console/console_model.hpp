@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/console/link_quality.hpp"
 #include "swarm/console/params.hpp"
 #include "swarm/monitor/mission_progress.hpp"
 #include "swarm/monitor/observer.hpp"
@@ -83,6 +84,7 @@ class ConsoleModel : public monitor::SampleObserver {
     std::string state;
     bool central = false;
     std::optional<std::string> status;  // monitor status at the previous update
+    std::optional<LinkQuality> link;    // from the first heartbeat on
   };
 
   void log(double now_s, std::optional<double> sim_time, std::string kind,
@@ -90,7 +92,8 @@ class ConsoleModel : public monitor::SampleObserver {
   nlohmann::json mission_json(const monitor::Snapshot& snap,
                               const std::optional<MissionPlan>& mission,
                               const monitor::MissionProgress& progress) const;
-  nlohmann::json uav_json(const monitor::UavSnapshot& u, const Track* track, bool full) const;
+  nlohmann::json uav_json(const monitor::UavSnapshot& u, const Track* track, bool full,
+                          double now_s) const;
 
   ConsoleParams params_;
   std::map<uint16_t, Track> tracks_;

@@ -40,6 +40,10 @@ struct ConsoleParams {
   // wait for the agents (the values of `groundstation command`).
   double command_margin_s = 0.5;
   double command_wait_s = 5.0;
+  // s (console, wall): the window over which each UAV's heartbeat loss is
+  // counted (link_quality.hpp); the agents send about 5 heartbeats per
+  // second, so 10 s judges some 50.
+  double link_window_s = 10.0;
   // The observation part (rates, loss threshold, arrival radius).
   monitor::MonitorParams monitor;
 
