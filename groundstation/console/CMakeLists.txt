@@ -8,6 +8,7 @@ add_library(swarm_console_core STATIC
   src/command_request.cpp
   src/console_model.cpp
   src/link_quality.cpp
+  src/prize_book.cpp
   src/state_channel.cpp
   src/mission_editor.cpp
 )

@@ -133,6 +133,17 @@ int main(int argc, char** argv) {
     swarm::monitor::MonitorNode node(domain_id, params.monitor, shutdown);
     swarm::console::ConsoleModel model(params);
     if (world) model.set_world(*world, "world file (simulation): " + world->name);
+    // The prizes of missions the console did not dispatch: the scenario's
+    // POI file, which the ground station flies (prize_book.hpp).
+    if (editor && !editor->mission().poi_file.empty()) {
+      const std::string& file = editor->mission().poi_file;
+      try {
+        model.set_prize_book(
+            {"the scenario's POI file " + file, swarm::console::read_poi_file(file).pois});
+      } catch (const std::exception& e) {
+        std::cout << "swarm-console: no prizes for observed missions: " << e.what() << std::endl;
+      }
+    }
     node.set_observer(&model);
     swarm::console::StateChannel channel;
     std::optional<swarm::console::Dispatcher> dispatcher;

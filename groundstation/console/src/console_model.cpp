@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 namespace swarm::console {
 namespace {
@@ -223,6 +224,28 @@ nlohmann::json ConsoleModel::mission_json(const monitor::Snapshot& snap,
     pois.push_back(p);
   }
   j["pois"] = pois;
+  // The prize collected: the prizes of the POIs reached in their window,
+  // when the prize book covers the mission (prize_book.hpp).
+  nlohmann::json prize = {{"collected", nullptr}, {"source", nullptr}, {"unknown_reason", nullptr}};
+  if (!prize_book_) {
+    prize["unknown_reason"] =
+        "no topic carries the prizes, and the console has no POI file to take them from "
+        "(--scenario)";
+  } else {
+    const auto prizes = mission_prizes(*mission, *prize_book_);
+    if (const auto* why = std::get_if<std::string>(&prizes)) {
+      prize["unknown_reason"] = *why;
+    } else {
+      const auto& of = std::get<std::map<uint32_t, double>>(prizes);
+      double collected = 0.0;
+      for (const nlohmann::json& p : pois) {
+        if (p["status"] == "reached_in_window") collected += of.at(p["id"].get<uint32_t>());
+      }
+      prize["collected"] = collected;
+      prize["source"] = prize_book_->source;
+    }
+  }
+  j["prize"] = std::move(prize);
   // ETA: the rest of the route from the central UAV (to the next POI, then
   // along the tour to its end) at the cruise speed. The plan's schedule
   // alone says nothing once the swarm runs late.

@@ -163,13 +163,17 @@ EditorAnswer MissionEditor::accept(MissionInput input) {
   return {200, std::move(body)};
 }
 
+groundstation::MissionInput read_poi_file(const std::string& path) {
+  const std::string ext = std::filesystem::path(path).extension().string();
+  return (ext == ".yaml" || ext == ".yml") ? groundstation::read_poi_yaml(path)
+                                           : groundstation::read_poi_csv(path);
+}
+
 EditorAnswer MissionEditor::plan_scenario_file() {
   if (mission_.poi_file.empty()) return refuse(404, "the scenario's mission has no poi_file");
   MissionInput input;
   try {
-    const std::string ext = std::filesystem::path(mission_.poi_file).extension().string();
-    input = (ext == ".yaml" || ext == ".yml") ? groundstation::read_poi_yaml(mission_.poi_file)
-                                              : groundstation::read_poi_csv(mission_.poi_file);
+    input = read_poi_file(mission_.poi_file);
   } catch (const std::exception& e) {
     return refuse(400, e.what());
   }

@@ -218,6 +218,7 @@ function drawTables() {
   const prizeOut = document.getElementById("prize");
   prizeOut.textContent = "prize " + (prize === null ? "–" : prize);
   prizeOut.dataset.prize = prize === null ? "" : prize;
+  prizeOut.title = prizeNote();
   const sw = state.swarm;
   const summary = document.getElementById("summary");
   summary.textContent = "mission " + (sw.mission_id ?? "–") + ", " + sw.live + " live, " + sw.lost +

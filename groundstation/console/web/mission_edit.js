@@ -223,15 +223,27 @@ async function dispatchPlan() {
   }
 }
 
-// Prize collected on the mission dispatched from this console: the
-// planned prizes of the POIs the swarm reached in their window. Other
-// missions' prizes are unknown here (no topic carries them).
+// The prize collected on the observed mission: on one this console
+// dispatched, the dispatched plan's prizes of the POIs reached in their
+// window; on another, the server's (the scenario's POI file, when the
+// mission's POIs are its POIs), null with the reason otherwise.
 function prizeCollected() {
+  if (!state || !state.mission) return null;
   const d = plan && plan.dispatched;
-  if (!d || !state || !state.mission || state.mission.mission_id !== d.mission_id) return null;
-  const prize = new Map(d.prizes);
-  return state.mission.pois.filter((p) => p.status === "reached_in_window")
-      .reduce((sum, p) => sum + (prize.get(p.id) || 0), 0);
+  if (d && state.mission.mission_id === d.mission_id) {
+    const prize = new Map(d.prizes);
+    return state.mission.pois.filter((p) => p.status === "reached_in_window")
+        .reduce((sum, p) => sum + (prize.get(p.id) || 0), 0);
+  }
+  return state.mission.prize ? state.mission.prize.collected : null;
+}
+
+function prizeNote() {
+  const d = plan && plan.dispatched;
+  if (!state || !state.mission) return "no mission observed";
+  if (d && state.mission.mission_id === d.mission_id) return "prizes of the plan dispatched from this page";
+  const p = state.mission.prize;
+  return p ? (p.source ? "prizes from " + p.source : p.unknown_reason) : "";
 }
 
 function setAddMode(on) {

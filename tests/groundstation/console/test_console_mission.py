@@ -184,6 +184,10 @@ def main():
             tour_xy = [p[:2] for p in state["mission"]["tour"]]
             assert list(MOVED_POI2_XY) in tour_xy, tour_xy
             assert state["swarm"]["central_id"] == 1
+            # The server's prizes come from the scenario's POI file only for
+            # the POIs as the file has them: POI 2 was moved on the page.
+            assert "POI 2 of mission 7 lies elsewhere" in (
+                state["mission"]["prize"]["unknown_reason"] or ""), state["mission"]["prize"]
             assert len(state["formation_lines"]) == AGENTS - 1
             for u in state["uavs"]:
                 assert u["heartbeat_age_s"] is not None and u["heartbeat_age_s"] < 2.0, u
@@ -217,8 +221,10 @@ def main():
             assert shown["events"] > 0
             # The deviation plot holds a series per member (the central UAV has none).
             assert shown["deviation_series"] == AGENTS - 1, shown["deviation_series"]
-            # POI 1 (prize 10) reached in its window on the dispatched mission.
-            assert shown["prize"] == "10", shown["prize"]
+            # POI 1 (prize 10) reached in its window on the dispatched mission
+            # (the page may be a push behind the state read above).
+            shown = wait_for(lambda: (lambda s: s if s["prize"] == "10" else None)(page.shown()),
+                             10, period_s=0.25, what="the page showing prize 10")
             shot = os.path.join(out_dir, "console-dispatched.png")
             page.screenshot(shot)
         finally:

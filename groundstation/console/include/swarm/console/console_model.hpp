@@ -17,6 +17,7 @@
 
 #include "swarm/console/link_quality.hpp"
 #include "swarm/console/params.hpp"
+#include "swarm/console/prize_book.hpp"
 #include "swarm/monitor/mission_progress.hpp"
 #include "swarm/monitor/observer.hpp"
 #include "swarm/monitor/snapshot.hpp"
@@ -58,6 +59,9 @@ class ConsoleModel : public monitor::SampleObserver {
   // not what the swarm has seen); sent in the full state only, as they do
   // not change.
   void set_world(const world::WorldSpec& world, const std::string& label);
+  // Where the prizes of an observed mission come from (prize_book.hpp);
+  // without one the state's prize is unknown.
+  void set_prize_book(PrizeBook book) { prize_book_ = std::move(book); }
   // A line from the console itself (a command it sent and its result).
   void note(const std::string& text, double now_s);
 
@@ -104,6 +108,7 @@ class ConsoleModel : public monitor::SampleObserver {
   std::map<uint32_t, bool> poi_arrived_;  // POI id -> arrival logged
   std::optional<uint32_t> mission_id_;
   nlohmann::json world_ = nullptr;
+  std::optional<PrizeBook> prize_book_;
 };
 
 }  // namespace swarm::console

@@ -86,6 +86,10 @@ class MissionEditor {
   nlohmann::json dispatched_ = nullptr;
 };
 
+// A POI file as the ground station reads it: YAML for .yaml/.yml, else CSV.
+// Throws the reader's error (ConfigError, naming the file and line).
+groundstation::MissionInput read_poi_file(const std::string& path);
+
 // The POIs of a plan request, checked against `area` (when set): every
 // field named with the POI it belongs to. Throws ConfigError with the
 // reason (the editor turns it into a refusal).
