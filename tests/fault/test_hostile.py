@@ -44,7 +44,7 @@ READS = {
     "agent": ["swarm/heartbeat", "swarm/trajectory", "gs/mission", "gs/command", "sim/clock",
               "sim/events", "sim/state", "sim/depth"],
     "simworld": ["swarm/heartbeat", "sim/actuators"],
-    "groundstation": ["swarm/heartbeat", "swarm/odometry", "sim/clock", "sim/events"],
+    "groundstation": ["swarm/heartbeat", "swarm/odometry", "sim/clock", "sim/events", "gs/command"],
 }
 REJECT_LINE = re.compile(r"rejected sample on (\S+): (.*) \(the first of its kind")
 SUMMARY_LINE = re.compile(r"rejected samples on (\S+), (.*): (\d+)$")
