@@ -11,7 +11,8 @@ the operator's edits and dispatches the mission. Checked:
   put), an edit whose window closes before it opens is refused with the
   reason and the plan stays;
 - DISPATCH + EXECUTE on the page (confirmed) flies the plan: every UAV
-  EXECUTING mission 7 with position, heading and heartbeat age, the
+  EXECUTING mission 7 with position, heading, heartbeat age and link (rate,
+  loss from sequence gaps), the
   mission's home and tour (with POI 2 where the page put it), the swarm
   at POI 1 within its window; the page, rendered by Chromium, has one row per
   UAV, a formation-deviation series per member and the prize collected (a screenshot is kept);
@@ -20,11 +21,15 @@ the operator's edits and dispatches the mission. Checked:
   agent logs RETURN_HOME -> LANDING -> LANDED, the dispatched mission
   completes and in simworld's truth log every UAV ends landed at home in
   formation (the central UAV at home, each member at its formation distance
-  from it, within LAND_RADIUS_M)."""
+  from it, within LAND_RADIUS_M);
+- the dispatch wrote the ground station's mission report (report.md in the
+  run directory the console was given): completed, POI 1 in its window,
+  prize 10."""
 import argparse
 import csv
 import json
 import os
+import re
 import secrets
 import subprocess
 import sys
@@ -101,7 +106,8 @@ def main():
                               extra=("--no-groundstation",))
     console = subprocess.Popen(
         [console_bin, "--port", "0", "--port-file", port_file, "--token-file", token_file,
-         "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS)],
+         "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS),
+         "--run-dir", run_dir],
         env=env_with_local_dds(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
         start_new_session=True)
     try:
@@ -178,9 +184,18 @@ def main():
             tour_xy = [p[:2] for p in state["mission"]["tour"]]
             assert list(MOVED_POI2_XY) in tour_xy, tour_xy
             assert state["swarm"]["central_id"] == 1
+            # The server's prizes come from the scenario's POI file only for
+            # the POIs as the file has them: POI 2 was moved on the page.
+            assert "POI 2 of mission 7 lies elsewhere" in (
+                state["mission"]["prize"]["unknown_reason"] or ""), state["mission"]["prize"]
             assert len(state["formation_lines"]) == AGENTS - 1
             for u in state["uavs"]:
                 assert u["heartbeat_age_s"] is not None and u["heartbeat_age_s"] < 2.0, u
+                # The link: heartbeats in the window and their loss (a
+                # fraction; loopback loses few if any).
+                link = u["link"]
+                assert link["heartbeats_received"] > 0 and link["heartbeat_rate_hz"] > 0, link
+                assert link["heartbeat_loss"] is not None and 0 <= link["heartbeat_loss"] < 1, link
             print("state:", json.dumps(state["swarm"]), state["clock"])
 
             def poi1_reached():
@@ -200,11 +215,16 @@ def main():
             print("page:", json.dumps(shown)[:1500])
             assert sorted(r["id"] for r in shown["rows"]) == list(range(1, AGENTS + 1))
             assert [r["id"] for r in shown["rows"] if "central" in r["cls"]] == [1]
+            # The link column: status, heartbeat rate and the share lost.
+            for r in shown["rows"]:
+                assert re.fullmatch(r"live · \d+\.\d Hz · \d+\.\d % lost", r["cells"][3]), r
             assert shown["events"] > 0
             # The deviation plot holds a series per member (the central UAV has none).
             assert shown["deviation_series"] == AGENTS - 1, shown["deviation_series"]
-            # POI 1 (prize 10) reached in its window on the dispatched mission.
-            assert shown["prize"] == "10", shown["prize"]
+            # POI 1 (prize 10) reached in its window on the dispatched mission
+            # (the page may be a push behind the state read above).
+            shown = wait_for(lambda: (lambda s: s if s["prize"] == "10" else None)(page.shown()),
+                             10, period_s=0.25, what="the page showing prize 10")
             shot = os.path.join(out_dir, "console-dispatched.png")
             page.screenshot(shot)
         finally:
@@ -261,6 +281,16 @@ def main():
         want = desired[uid] if desired[uid] is not None else 0.0
         print(f"UAV {uid}: landed {last[uid]['landed']}, {d:.2f} m from home (formation distance {want:.2f} m)")
         assert last[uid]["landed"] == "1" and abs(d - want) < LAND_RADIUS_M, (uid, d, want)
+    # The ground station's report, written by the console's dispatch.
+    report_file = os.path.join(run_dir, "report.md")
+    assert any("report " + report_file in t for t in texts), texts[-5:]
+    report = read_file(report_file)
+    print(report[:1200])
+    assert "# Mission 7 report" in report and "- outcome: completed" in report, report
+    # POI 1's row: reached in its window; POI 2 not visited (sent home first).
+    assert re.search(r"^\| 1 \| hover-point \| 10 \| .* \| yes \|", report, re.M), report
+    assert re.search(r"^\| 2 \| corner \| 5 \| .* \| not visited \|", report, re.M), report
+    assert "- prize collected: 10\n" in report, report
     print("PASS")
 
 
