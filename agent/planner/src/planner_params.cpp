@@ -97,9 +97,6 @@ void RecoveryParams::load(const ConfigNode& node) {
   node.read("max_expansions", max_expansions, Bounds<int>{1, 10000000});
   node.read("min_progress_m", min_progress_m, Bounds<double>{0.0, 100.0});
   node.read("keep_hop", keep_hop);
-  node.read("follow_detour", follow_detour);
-  node.read("detour_max_offset_m", detour_max_offset_m, Bounds<double>{0.0, 100.0});
-  node.read("detour_min_rest_m", detour_min_rest_m, Bounds<double>{0.0, 100.0});
   node.reject_unknown_keys();
 }
 

@@ -58,9 +58,6 @@ TEST(PlannerParams, DefaultFileMatchesCompiledDefaults) {
   EXPECT_EQ(file.recovery.max_expansions, compiled.recovery.max_expansions);
   EXPECT_EQ(file.recovery.min_progress_m, compiled.recovery.min_progress_m);
   EXPECT_EQ(file.recovery.keep_hop, compiled.recovery.keep_hop);
-  EXPECT_EQ(file.recovery.follow_detour, compiled.recovery.follow_detour);
-  EXPECT_EQ(file.recovery.detour_max_offset_m, compiled.recovery.detour_max_offset_m);
-  EXPECT_EQ(file.recovery.detour_min_rest_m, compiled.recovery.detour_min_rest_m);
   EXPECT_DOUBLE_EQ(file.horizon_s(), 3.2);
 }
 
@@ -416,37 +413,6 @@ TEST(GuidePath, PointAlongAnLShapedPolyline) {
   EXPECT_DOUBLE_EQ(polyline_length(l), 4.0);
   EXPECT_LT((point_along(l, 0.5) - Eigen::Vector3d(2, 0, 1)).norm(), 1e-12);
   EXPECT_LT((point_along(l, 0.875) - Eigen::Vector3d(3, 0.5, 1)).norm(), 1e-12);
-}
-
-// rest_of_polyline against a brute force: the nearest of 4001 points
-// sampled along the polyline by arc length, and the arc length left after it.
-TEST(GuidePath, RestOfPolylineStartsAtTheNearestPoint) {
-  const std::vector<Eigen::Vector3d> l = {{0, 0, 1}, {3, 0, 1}, {3, 2, 1}, {1, 3, 1.5}};
-  const double total = polyline_length(l);
-  std::mt19937 rng(20251218);
-  std::uniform_real_distribution<double> coord(-1.0, 4.0);
-  for (int trial = 0; trial < 50; ++trial) {
-    const Eigen::Vector3d position(coord(rng), coord(rng), 1.0 + 0.2 * coord(rng));
-    double best = std::numeric_limits<double>::infinity();
-    double best_s = 0.0;
-    constexpr int kSamples = 4000;
-    for (int k = 0; k <= kSamples; ++k) {
-      const double s = static_cast<double>(k) / kSamples;
-      const double d = (point_along(l, s) - position).norm();
-      if (d < best) best = d, best_s = s;
-    }
-    const PolylineRest rest = rest_of_polyline(l, position);
-    ASSERT_GE(rest.rest.size(), 2u);
-    EXPECT_LT((rest.rest.front() - position).norm(), 1e-12) << "led in from the position";
-    EXPECT_LT((rest.rest.back() - l.back()).norm(), 1e-12) << "ends where the polyline ends";
-    EXPECT_NEAR(rest.offset_m, best, 2e-3);
-    EXPECT_LE(rest.offset_m, best + 1e-12) << "no sample is nearer than the projection";
-    // Arc length after the lead-in: what the brute force leaves of the polyline.
-    const double after = polyline_length(rest.rest) - (rest.rest[1] - position).norm();
-    EXPECT_NEAR(after, (1.0 - best_s) * total, 5e-3) << "trial " << trial;
-  }
-  EXPECT_TRUE(rest_of_polyline({}, Eigen::Vector3d::Zero()).rest.empty());
-  EXPECT_TRUE(std::isinf(rest_of_polyline({}, Eigen::Vector3d::Zero()).offset_m));
 }
 
 TEST(GuidePath, EndsAtTheReachableCellNearestABlockedGoal) {
