@@ -315,6 +315,12 @@ bool DispatchNode::mission_in_progress() const {
       case MissionState::kFailsafe:
       case MissionState::kAborted:
         return true;
+      case MissionState::kLanded:
+        // Landed after taking this mission's EXECUTE: the mission was flown
+        // while no ground station ran. Publishing it again would ask the
+        // landed swarm for a second flight the simulation does not give.
+        if (a.last.execute_seq > 0) return true;
+        break;
       default:
         break;
     }
@@ -329,6 +335,15 @@ bool DispatchNode::all_have_mission() const {
       return false;
   }
   return true;
+}
+
+bool DispatchNode::any_has_mission() const {
+  for (const auto& [id, a] : agents_) {
+    if (!tracker_.is_lost(id) && a.mission_id == mission_.mission_id &&
+        a.state == MissionState::kMissionReceived)
+      return true;
+  }
+  return false;
 }
 
 bool DispatchNode::all_done() const {
@@ -446,6 +461,14 @@ MissionOutcome DispatchNode::run(const std::string& report_path) {
     }
     if (!following()) {
       const bool ready = all_have_mission();
+      if (!ready && wall_now() > ready_deadline && !any_has_mission()) {
+        // An EXECUTE to nobody would leave this node following a mission
+        // no agent flies, until it is stopped.
+        spdlog::error(
+            "groundstation: no agent reported mission {} within {} s; not sending EXECUTE",
+            mission_.mission_id, params_.ready_timeout_s);
+        break;
+      }
       if (ready || wall_now() > ready_deadline) {
         if (!ready)
           spdlog::warn(

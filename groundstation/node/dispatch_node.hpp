@@ -69,6 +69,8 @@ class DispatchNode {
   void record_sorties(MissionOutcome outcome) const;
   void log_membership(const std::vector<MembershipChange>& changes) const;
   bool all_have_mission() const;
+  // Some live member reported the mission and waits for EXECUTE.
+  bool any_has_mission() const;
   bool all_done() const;
   // A restarted ground station finds its mission already flying (heartbeats
   // with its mission id in a flight state): it follows it instead of

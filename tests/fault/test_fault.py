@@ -89,6 +89,11 @@ REJOIN_MAX_S = 25.0
 # 60 s route meanwhile, as a real swarm does not. Pacing changes when ticks
 # are published, not what is simulated.
 RESTART_MAX_RTF = 1.0
+# gs_restart paces lockstep too, for the same reason: the new ground station
+# starts, plans and discovers the agents in wall seconds, and unpaced it
+# could come back after the last landing. Twice real time leaves the 68 s
+# route 34 s of wall time against the at most 3 s down plus its start-up.
+GS_RESTART_MAX_RTF = 2.0
 # m: largest formation deviation of the survivors after a loss. A survivor
 # whose slot path crosses the failed UAV's body detours around it by up to
 # the planner's avoidance distance D_r (1.5 m, config/planner); the planner
@@ -226,7 +231,8 @@ def main():
     if args.case == "realtime_central":
         realtime_central(args, run_dir, survivors, delay_s)
         return
-    extra = ("--max-rtf", str(RESTART_MAX_RTF)) if args.case == "restart_agent" else ()
+    extra = (("--max-rtf", str(RESTART_MAX_RTF)) if args.case == "restart_agent" else
+             ("--max-rtf", str(GS_RESTART_MAX_RTF)) if args.case == "gs_restart" else ())
     launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS, extra)
     output = ""
     restarted_gs = None

@@ -13,10 +13,10 @@ Faults (tests/fault/test_fault.py has each alone with its assertions):
 Each mission draws 1..--max-faults distinct faults (distinct victims) and a
 moment for each in [FAULT_FROM_S, FAULT_TO_S] wall after the route began,
 from random.Random(seed * 1000 + mission index). A mission with a restart
-is paced at real time (--max-rtf 1, as test_fault.py's restart case: a
-restarted process plans for a few wall seconds, and unpaced lockstep would
-fly most of the route meanwhile); the others run unpaced, as the fault
-suite does.
+or a ground-station restart is paced at real time (--max-rtf 1, as
+test_fault.py's restart cases: a restarted process plans for a few wall
+seconds, and unpaced lockstep would fly most of the route meanwhile, or
+all of it); the others run unpaced, as the fault suite does.
 
 Per mission: completed (the ground station's report), collisions
 (swarm-report), detection (wall s from a kill or stop to simworld's failure
@@ -100,7 +100,7 @@ def gs_command(bin_dir, domain_id, run_dir):
 
 def fly(args, run_dir, plan):
     """Flies one mission with its faults; returns (launcher output, fault walls, restarted procs)."""
-    paced = any(kind == "restart_agent" for _, kind, _, _ in plan)
+    paced = any(kind in ("restart_agent", "gs_restart") for _, kind, _, _ in plan)
     launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS,
                               ("--max-rtf", str(MAX_RTF)) if paced else ())
     # (wall time, action, victim); the actions of one fault in order.

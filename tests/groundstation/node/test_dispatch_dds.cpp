@@ -3,7 +3,10 @@
 // process, in parallel): a command another writer sent for the mission
 // before EXECUTE (the operator console's RETURN_HOME) leaves the EXECUTE
 // above its seq, which the agents then take; an ABORT before EXECUTE ends
-// the mission unflown, with no EXECUTE sent and the abort in the report.
+// the mission unflown, with no EXECUTE sent and the abort in the report. A
+// node (re)started after the swarm flew its mission and landed follows it
+// to completion (domain 179); a node no agent answers sends no EXECUTE and
+// ends (domain 174).
 // Label integration: it waits on real DDS discovery (a few seconds).
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -27,7 +30,10 @@ namespace {
 
 uint32_t test_domain() {
   const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  return name.rfind("Abort", 0) == 0 ? 178 : 177;
+  if (name.rfind("Abort", 0) == 0) return 178;
+  if (name.rfind("Landed", 0) == 0) return 179;
+  if (name.rfind("NoAgent", 0) == 0) return 174;
+  return 177;
 }
 
 // The console test's scenario: 5 agents, mission 7, an empty world.
@@ -37,6 +43,8 @@ const std::string kScenario =
 constexpr double kWaitS = 10.0;
 // The seq the console gives its first command (console/command_request.hpp).
 constexpr uint32_t kConsoleSeq = 1000;
+// s (wall): the ready timeout of the test in which no agent answers.
+constexpr double kShortReadyTimeoutS = 1.0;
 
 // One POI 4 m east of home, at cruise altitude, no window.
 TimedRoute one_poi_route(const Scenario& scenario) {
@@ -77,7 +85,10 @@ class DispatchDds : public ::testing::Test {
   }
 
   static DispatchParams fast_params(DispatchParams p) {
-    p.ready_timeout_s = 2.0 * kWaitS;  // EXECUTE only once every agent holds the mission
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    // EXECUTE only once every agent holds the mission; the test without
+    // agents waits out a short timeout.
+    p.ready_timeout_s = name.rfind("NoAgent", 0) == 0 ? kShortReadyTimeoutS : 2.0 * kWaitS;
     p.end_wait_s = 0.5;
     return p;
   }
@@ -114,6 +125,23 @@ class DispatchDds : public ::testing::Test {
     c.effective_time = 0.5;
     ASSERT_EQ(console_writer_.write(dds::to_msg(c)), DDS_RETCODE_OK);
     ASSERT_EQ(console_writer_.wait_for_acks(kWaitS), DDS_RETCODE_OK);
+  }
+
+  // Every member reports itself LANDED after flying the mission, whose
+  // EXECUTE (seq `execute_seq`, effective at 1 s) it took.
+  void report_landed_after(uint32_t execute_seq) {
+    for (auto& [id, writer] : heartbeat_writers_) {
+      swarm_msgs_Heartbeat hb{};
+      hb.uav_id = id;
+      hb.seq = ++heartbeat_seq_;
+      hb.state = swarm_msgs_AGENT_LANDED;
+      hb.is_central = id == scenario_.swarm().central_id;
+      hb.mission_id = mission_.mission_id;
+      hb.flight_time_left = 500.0;
+      hb.execute_time = 1.0;
+      hb.execute_seq = execute_seq;
+      ASSERT_EQ(writer->write(hb), DDS_RETCODE_OK);
+    }
   }
 
   // Every member reports the mission, ready for EXECUTE.
@@ -203,6 +231,38 @@ TEST_F(DispatchDds, AbortBeforeExecuteEndsTheMissionUnflown) {
   EXPECT_NE(text.str().find("aborted before take-off (ABORT seq 1000"), std::string::npos)
       << text.str();
   std::filesystem::remove(report);
+}
+
+TEST_F(DispatchDds, LandedSwarmAfterTheMissionIsFollowedToCompletion) {
+  constexpr uint32_t kMembersExecuteSeq = 3;
+  start("");
+  wait_for_mission();
+  // Heartbeats at the agents' rate until the node ends (it counts members
+  // it has not heard from for a while as lost).
+  const auto until = std::chrono::steady_clock::now() + std::chrono::duration<double>(kWaitS);
+  while (run_.wait_for(std::chrono::milliseconds(100)) != std::future_status::ready &&
+         std::chrono::steady_clock::now() < until) {
+    report_landed_after(kMembersExecuteSeq);
+  }
+  ASSERT_EQ(run_.wait_for(std::chrono::seconds(0)), std::future_status::ready)
+      << "the node did not take the landed swarm's mission as flown";
+  EXPECT_EQ(run_.get(), MissionOutcome::kCompleted);
+  // Nothing new: at most the members' own EXECUTE, republished.
+  for (const CommandSample& c : commands_within(1.0, /*until_execute=*/false)) {
+    EXPECT_EQ(c.command, MissionCommand::kExecute);
+    EXPECT_EQ(c.seq, kMembersExecuteSeq) << "a new command to the landed swarm";
+  }
+}
+
+TEST_F(DispatchDds, NoAgentAnsweringMeansNoExecute) {
+  start("");
+  wait_for_mission();  // the mission is out; no heartbeat ever comes
+  ASSERT_EQ(run_.wait_for(std::chrono::duration<double>(kShortReadyTimeoutS + kWaitS)),
+            std::future_status::ready)
+      << "the node went on waiting for agents that never answered";
+  EXPECT_EQ(run_.get(), MissionOutcome::kNotStarted);
+  for (const CommandSample& c : commands_within(1.0, /*until_execute=*/false))
+    EXPECT_NE(c.command, MissionCommand::kExecute) << "EXECUTE sent to nobody";
 }
 
 }  // namespace
