@@ -204,14 +204,20 @@ void ConfigNode::read(const std::string& key, Eigen::Vector3d& value, Bounds<dou
   if (!has(key)) return;
   std::vector<double> v;
   read(key, v, b);
-  if (v.size() != 3) fail(key, "must be a list of 3 numbers [x, y, z], got " +
-                                   std::to_string(v.size()) + " elements");
+  if (v.size() != 3)
+    fail(key,
+         "must be a list of 3 numbers [x, y, z], got " + std::to_string(v.size()) + " elements");
   value = Eigen::Vector3d(v[0], v[1], v[2]);
 }
 
 void ConfigNode::reject_unknown_keys() const {
   for (const auto& kv : node_) {
-    const std::string k = kv.first.as<std::string>();
+    // A list or a mapping used as a key is not a parameter name.
+    if (!kv.first.IsScalar()) {
+      fail("(key)", "at line " + std::to_string(kv.first.Mark().line + 1) +
+                        " must be a name, not a list or a mapping");
+    }
+    const std::string k = kv.first.Scalar();
     if (!consumed_->count(k)) {
       std::string known;
       for (const auto& c : *consumed_) known += (known.empty() ? "" : ", ") + c;

@@ -49,8 +49,8 @@ TEST(Config, AbsentKeysKeepDefaults) {
 
 TEST(Config, PresentKeysAreRead) {
   ExampleParams p;
-  p.load(ConfigNode::from_string("mass_kg: 1.5\nrotors: 6\ngusts: true\nname: x\nhome: [1, 2, 3]\nmode: b\n",
-                                 "test.yaml"));
+  p.load(ConfigNode::from_string(
+      "mass_kg: 1.5\nrotors: 6\ngusts: true\nname: x\nhome: [1, 2, 3]\nmode: b\n", "test.yaml"));
   EXPECT_DOUBLE_EQ(p.mass_kg, 1.5);
   EXPECT_EQ(p.rotors, 6);
   EXPECT_TRUE(p.gusts);
@@ -65,6 +65,14 @@ TEST(Config, UnknownKeyIsNamed) {
   EXPECT_NE(e.find("'mas_kg'"), std::string::npos) << e;
   EXPECT_NE(e.find("not a known parameter"), std::string::npos) << e;
   EXPECT_NE(e.find("line 2"), std::string::npos) << e;
+}
+
+// A list used as a key (found by the POI YAML fuzz target: it escaped as
+// yaml-cpp's conversion error).
+TEST(Config, AKeyThatIsNotANameIsRefused) {
+  const std::string e = load_error("mass_kg: 1.0\n[1, 2]: 3\n");
+  EXPECT_NE(e.find("test.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("line 2 must be a name"), std::string::npos) << e;
 }
 
 TEST(Config, WrongTypeIsNamed) {

@@ -30,6 +30,11 @@ double number_at(const std::string& origin, std::size_t line, const std::string&
   return v;
 }
 
+// Customers a benchmark file may declare: far above every published OPTW
+// and TSPTW instance (a few hundred), so a larger count is a corrupt file,
+// and (N+1)^2 travel times stay within int and memory.
+constexpr int kMaxBenchmarkCustomers = 10000;
+
 }  // namespace
 
 double truncated_distance(double dx, double dy, int decimals) {
@@ -54,8 +59,9 @@ PlanningProblem parse_toptw(const std::string& text, const std::string& origin,
   const auto header = detail::split_whitespace(lines[0]);
   if (header.size() < 3) fail_at(origin, 1, "header must read 'k v N t'");
   const double n_value = number_at(origin, 1, "N", header[2]);
-  if (n_value < 0 || n_value != std::floor(n_value)) {
-    fail_at(origin, 1, "field 'N' must be a non-negative integer");
+  if (n_value < 0 || n_value != std::floor(n_value) || n_value > kMaxBenchmarkCustomers) {
+    fail_at(origin, 1,
+            "field 'N' must be an integer in [0, " + std::to_string(kMaxBenchmarkCustomers) + "]");
   }
   const int customers = static_cast<int>(n_value);
   PlanningProblem p;
@@ -74,7 +80,10 @@ PlanningProblem parse_toptw(const std::string& text, const std::string& origin,
     // i x y d S f a [a pattern entries] O C
     if (tok.size() < 9) fail_at(origin, line_no, "vertex line needs at least 9 fields");
     const double patterns = number_at(origin, line_no, "a", tok[6]);
-    if (patterns < 0 || tok.size() != 9 + static_cast<std::size_t>(patterns)) {
+    // Bounded before the cast: a count beyond the line's fields cannot match.
+    if (patterns < 0 || patterns != std::floor(patterns) ||
+        patterns > static_cast<double>(tok.size()) ||
+        tok.size() != 9 + static_cast<std::size_t>(patterns)) {
       fail_at(origin, line_no, "field count does not match the pattern count 'a'");
     }
     if (number_at(origin, line_no, "i", tok[0]) != vertex) {
@@ -140,7 +149,12 @@ PlanningProblem parse_tsptw_dzn(const std::string& text, const std::string& orig
   if (!std::regex_search(text, match, n_pattern)) {
     throw ConfigError(origin + ": missing 'N = <customers>;'");
   }
-  const int n = std::stoi(match[1].str()) + 1;
+  // At most 5 digits pass the bound; more cannot be a count in range.
+  const std::string digits = match[1].str();
+  if (digits.size() > 5 || std::stoi(digits) > kMaxBenchmarkCustomers) {
+    throw ConfigError(origin + ": 'N' must be at most " + std::to_string(kMaxBenchmarkCustomers));
+  }
+  const int n = std::stoi(digits) + 1;
   const std::vector<double> travel = array_numbers("TravelTimes");
   const std::vector<double> windows = array_numbers("TimeWindows");
   if (travel.size() != static_cast<std::size_t>(n * n)) {

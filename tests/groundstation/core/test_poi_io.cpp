@@ -174,5 +174,29 @@ TEST(BenchmarkIo, ParsesTsptwDzn) {
             std::string::npos);
 }
 
+// Counts out of range (found by the long fuzz runs: a pattern count of
+// 1.9e75 was cast to an integer, a 20-digit N escaped std::stoi).
+TEST(BenchmarkIo, CountsOutOfRangeAreRefusedWithTheField) {
+  const std::string huge_patterns =
+      "1 1 1 1\n0 200\n 0 0 0 0 0 0 0 0 100\n 1 3 4 10 5 1 1e75 1 10 50\n";
+  EXPECT_NE(error_of([&] { parse_toptw(huge_patterns, "t.txt", 1); }).find("t.txt:4:"),
+            std::string::npos);
+  const std::string fractional =
+      "1 1 1 1\n0 200\n 0 0 0 0 0 0 0 0 100\n 1 3 4 10 5 1 1.5 1 10 50\n";
+  EXPECT_NE(error_of([&] { parse_toptw(fractional, "t.txt", 1); }).find("pattern count"),
+            std::string::npos);
+  EXPECT_NE(error_of([] {
+              parse_toptw("1 1 1e12 1\n0 200\n 0 0 0 0 0 0 0 0 100\n", "t.txt", 1);
+            }).find("field 'N'"),
+            std::string::npos);
+  for (const char* n : {"77777777777777777777", "10001"}) {
+    const std::string msg = error_of([&] {
+      parse_tsptw_dzn(std::string("N = ") + n + ";\nTravelTimes = array2d(0..N, 0..N, [| 0 |]);\n",
+                      "x.dzn");
+    });
+    EXPECT_NE(msg.find("x.dzn: 'N' must be at most"), std::string::npos) << n << ": " << msg;
+  }
+}
+
 }  // namespace
 }  // namespace swarm::groundstation
