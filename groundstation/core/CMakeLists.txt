@@ -1,6 +1,7 @@
 # groundstation_core: mission planning without DDS (POI input, fleet
 # database, swarm selection, cost tables, PC-TSP-TW solver on CBC) and the
-# tracker of a mission in flight (POI arrivals, member failures).
+# tracker of a mission in flight (POI arrivals, member failures), the live
+# explored map fused from the swarm's map updates.
 add_library(groundstation_core STATIC
   src/benchmark_io.cpp
   src/clustering.cpp
@@ -11,6 +12,7 @@ add_library(groundstation_core STATIC
   src/fleet_mission.cpp
   src/heuristic.cpp
   src/hierarchical_planner.cpp
+  src/live_explored_map.cpp
   src/milp_solver.cpp
   src/mission_tracker.cpp
   src/planner.cpp
@@ -27,6 +29,7 @@ add_library(groundstation_core STATIC
 )
 target_include_directories(groundstation_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(groundstation_core
-  PUBLIC swarm_trajectory swarm_common swarm_membership swarm_metrics Eigen3::Eigen spdlog::spdlog
+  PUBLIC swarm_trajectory swarm_common swarm_membership swarm_metrics swarm_exploredmap swarm_mapshare
+         Eigen3::Eigen spdlog::spdlog
   PRIVATE PkgConfig::CBC SQLite::SQLite3)
 swarm_target_settings(groundstation_core)

@@ -1,6 +1,6 @@
 # Unit tests of groundstation/core (groundstation_core): the PC-TSP-TW MILP
 # against brute force, POI input, fleet selection, the hierarchical planner,
-# the mission tracker.
+# the mission tracker, the live explored map.
 swarm_add_test(NAME test_gs_milp_brute_force
   SOURCES test_milp_brute_force.cpp
   LIBS groundstation_core
@@ -37,5 +37,11 @@ swarm_add_test(NAME test_gs_fleet_mission
 # and radius entries against the reference the agents fly).
 swarm_add_test(NAME test_gs_tour_timing
   SOURCES test_tour_timing.cpp
+  LIBS groundstation_core
+  LABELS unit)
+# The live explored map against the merge of per-UAV maps of the same
+# content, and on hostile updates.
+swarm_add_test(NAME test_gs_live_explored_map
+  SOURCES test_live_explored_map.cpp
   LIBS groundstation_core
   LABELS unit)
