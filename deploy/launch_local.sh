@@ -33,8 +33,10 @@ Files in the run directory: simworld.log, groundstation.log, agent-<id>.log,
 pids (name pid per line), truth/ (ground-truth log), reference-<id>.csv
 (each agent's references, docs/logs.md), planner-<id>.csv (one row per
 local replan), explored-<id>.bt (each agent's
-explored-area map, OctoMap), report.md, usage-<name>.yaml (each process's CPU
-time and DDS samples per topic, written when it ends).
+explored-area map, OctoMap), explored-merged.bt (the ground station's live map
+of the agents' map updates, with agent.map_share on; kill -USR1 the ground
+station to write it during the mission), report.md, usage-<name>.yaml (each
+process's CPU time and DDS samples per topic, written when it ends).
 USAGE
 }
 
@@ -129,7 +131,7 @@ for id in $(seq 1 "$agents"); do
 done
 if [ "$groundstation" -eq 1 ]; then
   start groundstation "$run_dir/groundstation.log" "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
-    --usage-file "$run_dir/usage-groundstation.yaml"
+    --explored-map "$run_dir/explored-merged.bt" --usage-file "$run_dir/usage-groundstation.yaml"
 fi
 echo "launch_local.sh: started simworld, $([ "$groundstation" -eq 1 ] && echo "groundstation and ")$agents agents (domain $domain_id, $mode$([ "$secure" -eq 1 ] && echo ", DDS Security")); logs in $run_dir"
 

@@ -1,7 +1,9 @@
 # swarm_exploredmap: OctoMap explored-area map (.bt) written by each agent and
-# merged by the ground station (groundstation merge-maps). No DDS.
+# merged by the ground station (groundstation merge-maps), and compared
+# leaf by leaf (groundstation map-diff). No DDS.
 add_library(swarm_exploredmap STATIC
   src/background_inserter.cpp
+  src/compare.cpp
   src/explored_map.cpp
   src/merge.cpp
 )

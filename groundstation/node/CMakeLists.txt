@@ -22,6 +22,6 @@ target_link_libraries(groundstation_dispatch PUBLIC groundstation_mission ground
 swarm_target_settings(groundstation_dispatch)
 
 # groundstation executable: the thin DDS node around groundstation_core.
-add_executable(groundstation main.cpp command_cli.cpp)
+add_executable(groundstation main.cpp command_cli.cpp live_map_node.cpp)
 target_link_libraries(groundstation PRIVATE groundstation_dispatch groundstation_command_sender groundstation_mission groundstation_commands groundstation_core swarm_formation swarm_exploredmap swarm_metrics swarm_dds CLI11::CLI11)
 swarm_target_settings(groundstation)

@@ -55,6 +55,9 @@ class DispatchNode {
   void request_stop();
   // Runs the mission to its end; returns the outcome (also in the report).
   MissionOutcome run(const std::string& report_path);
+  // The node's DDS participant, for readers that run beside its loop (the
+  // live explored map).
+  const dds::Participant& participant() const { return participant_; }
   // What this process's DDS readers and writers moved (per topic).
   const dds::TrafficLedger& traffic() const { return participant_.traffic(); }
   // The samples this node's readers rejected (logged once per kind).

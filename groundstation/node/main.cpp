@@ -7,11 +7,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "command_cli.hpp"
 #include "dispatch_node.hpp"
+#include "live_map_node.hpp"
 #include "swarm/commands/commands.hpp"
 #include "swarm/common/logging.hpp"
+#include "swarm/exploredmap/compare.hpp"
 #include "swarm/exploredmap/merge.hpp"
 
 namespace {
@@ -59,8 +63,9 @@ void apply_fleet_options(swarm::groundstation::MissionConfig& mission,
 }  // namespace
 
 int main(int argc, char** argv) {
-  // First, before any thread exists (see shutdown.hpp).
-  swarm::ShutdownSignal shutdown;
+  // First, before any thread exists (see shutdown.hpp). SIGUSR1 asks for
+  // the live explored map (--explored-map) to be written now.
+  swarm::ShutdownSignal shutdown(swarm::ShutdownSignal::kUserRequests);
   const auto started = std::chrono::steady_clock::now();
 
   CLI::App app{
@@ -99,6 +104,10 @@ int main(int argc, char** argv) {
                  "Sensors the mission requires, comma-separated (overrides "
                  "mission.fleet.required_sensors)")
       ->delimiter(',');
+  std::string explored_map;
+  app.add_option("--explored-map", explored_map,
+                 "Keep the live explored map of the swarm's swarm/map_update samples and write it "
+                 "(OctoMap .bt) to this file at the end of the mission and on SIGUSR1");
   std::string usage_file;
   app.add_option(
       "--usage-file", usage_file,
@@ -163,6 +172,44 @@ int main(int argc, char** argv) {
       command_exit_code = 1;
     }
   });
+  // map-diff: two explored maps leaf by leaf (e.g. the live map against merge-maps).
+  std::string diff_a;
+  std::string diff_b;
+  swarm::exploredmap::CompareOptions diff_options;
+  CLI::App* diff = app.add_subcommand(
+      "map-diff",
+      "Compare two explored maps (OctoMap .bt, same leaf size) leaf by leaf; prints JSON");
+  diff->add_option("a", diff_a, "First map (.bt)")->required()->check(CLI::ExistingFile);
+  diff->add_option("b", diff_b, "Second map (.bt)")->required()->check(CLI::ExistingFile);
+  diff->add_option("--near", diff_options.near_leaves,
+                   "Count occupied leaves with an occupied leaf of the other map within this many "
+                   "leaves along every axis")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
+  diff->add_option("--min-z", diff_options.min_z_m,
+                   "Count only leaves whose centre lies above this height, m (e.g. above the "
+                   "ground's leaf layer)");
+  diff->callback([&] {
+    try {
+      const auto a = swarm::exploredmap::read_explored_map(diff_a);
+      const auto b = swarm::exploredmap::read_explored_map(diff_b);
+      const swarm::exploredmap::MapComparison c =
+          swarm::exploredmap::compare_explored_maps(*a, *b, diff_options);
+      std::printf(
+          "{\"resolution_m\": %g, \"occupied_a\": %zu, \"occupied_b\": %zu, "
+          "\"occupied_both\": %zu, \"occupied_a_free_b\": %zu, \"occupied_a_unknown_b\": %zu, "
+          "\"free_a_occupied_b\": %zu, \"unknown_a_occupied_b\": %zu, \"free_both\": %zu, "
+          "\"free_a_unknown_b\": %zu, \"unknown_a_free_b\": %zu, \"near_leaves\": %d, "
+          "\"occupied_a_near_b\": %zu, \"occupied_b_near_a\": %zu}\n",
+          c.resolution_m, c.occupied_a(), c.occupied_b(), c.occupied_both, c.occupied_a_free_b,
+          c.occupied_a_unknown_b, c.free_a_occupied_b, c.unknown_a_occupied_b, c.free_both,
+          c.free_a_unknown_b, c.unknown_a_free_b, c.near_leaves, c.occupied_a_near_b,
+          c.occupied_b_near_a);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "error: map-diff: %s\n", e.what());
+      command_exit_code = 1;
+    }
+  });
   swarm::groundstation::add_command_subcommand(app, command_exit_code);
   app.require_subcommand(0, 1);
   CLI11_PARSE(app, argc, argv);
@@ -180,7 +227,27 @@ int main(int argc, char** argv) {
     swarm::groundstation::MissionOutcome outcome;
     {
       swarm::groundstation::DispatchNode node(scenario, mission, params, domain_id, shutdown);
+      std::optional<swarm::groundstation::LiveMapNode> live_map;
+      // Destroyed before live_map: no SIGUSR1 reaches a map that is gone.
+      struct ClearUserRequest {
+        swarm::ShutdownSignal& signal;
+        ~ClearUserRequest() { signal.on_user_request({}); }
+      } clear_user_request{shutdown};
+      if (!explored_map.empty() && !params.map_share_enabled) {
+        spdlog::info(
+            "groundstation: agent.map_share is off in {}: no map updates, no live explored map",
+            scenario.path());
+      } else if (!explored_map.empty()) {
+        // Every agent of the scenario: the standby ones map from the ground,
+        // and their explored-<id>.bt are merged after the run too.
+        const std::vector<uint16_t> ids = scenario.swarm().ids();
+        live_map.emplace(node.participant(), std::set<uint16_t>(ids.begin(), ids.end()),
+                         swarm::dds::swarm_limits(scenario.swarm().count), params.explored_map,
+                         params.live_map, explored_map);
+        shutdown.on_user_request([&live_map] { live_map->request_write(); });
+      }
       outcome = node.run(report);
+      if (live_map) live_map->finish();
       node.rejects().log_summary();
       if (!usage_file.empty())
         swarm::dds::write_usage_report(usage_file, "groundstation", started, node.traffic());

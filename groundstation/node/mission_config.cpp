@@ -7,6 +7,7 @@
 #include "swarm/groundstation/cost_tables.hpp"
 #include "swarm/groundstation/poi_io.hpp"
 #include "swarm/groundstation/tour_timing.hpp"
+#include "swarm/mapshare/share_params.hpp"
 
 namespace swarm::groundstation {
 
@@ -50,6 +51,7 @@ void DispatchParams::load(const ConfigNode& node) {
   node.read("progress_period_s", progress_period_s, Bounds<double>{0.1, 3600.0});
   node.read("end_wait_s", end_wait_s, Bounds<double>{0.0, 600.0});
   node.read("arrival_radius_m", arrival_radius_m, Bounds<double>{0.05, 50.0});
+  if (auto c = node.optional_child("live_map")) live_map.load(*c);
   node.reject_unknown_keys();
 }
 
@@ -256,6 +258,14 @@ DispatchParams load_dispatch_params(const Scenario& scenario) {
   DispatchParams params;
   params.load(scenario.section("groundstation"));
   if (auto m = scenario.section("agent").optional_child("membership")) params.membership.load(*m);
+  if (auto m = scenario.section("agent").optional_child("explored_map")) {
+    params.explored_map.load(*m);
+  }
+  if (auto m = scenario.section("agent").optional_child("map_share")) {
+    mapshare::MapShareParams share;
+    share.load(*m);
+    params.map_share_enabled = share.enabled;
+  }
   return params;
 }
 

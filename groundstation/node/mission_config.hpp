@@ -12,8 +12,10 @@
 
 #include "swarm/common/config.hpp"
 #include "swarm/common/scenario.hpp"
+#include "swarm/exploredmap/explored_map.hpp"
 #include "swarm/formation/formation_shape.hpp"
 #include "swarm/groundstation/fleet_mission.hpp"
+#include "swarm/groundstation/live_explored_map.hpp"
 #include "swarm/groundstation/planner.hpp"
 #include "swarm/groundstation/poi.hpp"
 #include "swarm/membership/swarm_membership.hpp"
@@ -109,6 +111,15 @@ struct DispatchParams {
   // own rules and parameters (scenario section agent.membership), not
   // loaded from the groundstation section.
   MembershipParams membership;
+  // The live explored map (groundstation --explored-map): its bounds
+  // (section groundstation.live_map) and the leaf size and sensor model of
+  // the agents' explored maps (scenario section agent.explored_map, not
+  // loaded from the groundstation section), so that it compares with them.
+  LiveMapParams live_map;
+  exploredmap::ExploredMapParams explored_map;
+  // Whether the agents share map updates (agent.map_share.enabled): without
+  // them there is no live map to keep.
+  bool map_share_enabled = false;
 
   void load(const ConfigNode& node);
 };

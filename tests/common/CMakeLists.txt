@@ -1,6 +1,6 @@
 # Unit tests of common/: swarm_common here, one folder per library below.
 swarm_add_test(NAME test_common_config SOURCES test_config.cpp test_scenario.cpp test_process_usage.cpp
-               test_sim_event.cpp
+               test_sim_event.cpp test_shutdown.cpp
                LIBS swarm_common LABELS unit)
 add_subdirectory(dds)
 add_subdirectory(bspline)

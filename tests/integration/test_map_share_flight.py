@@ -13,18 +13,42 @@ earlier of the two.
 What is asserted comes from the agents' map logs (map-first-<id>.csv: the
 first simulated time each voxel turned occupied, by a peer's update and by
 the own camera) and, independently, from simworld's ground truth: at the
-time B's map first held the trunk, the trunk lay outside B's camera frustum."""
+time B's map first held the trunk, the trunk lay outside B's camera frustum.
+
+The ground station keeps the live explored map of the same updates: it
+writes explored-merged.bt on SIGUSR1 (sent once in flight) and at the end,
+and that map is compared leaf by leaf (groundstation map-diff, 0.4 m leaves)
+with the post-run merge of the agents' explored-<id>.bt (merge-maps). The
+two come from different pipelines of the same depth frames: the updates
+carry the local map's class changes (0.1 m voxels, 5 m range, a 10 x 10 x 4
+m window around the UAV, occlusion padding behind surfaces), the explored
+maps OctoMap ray casting (every 4th pixel, 5 Hz, 8 m). So what is compared:
+- above the ground's leaf layer (leaf centres above 0.4 m; the ground at
+  z = 0 lies in leaves that the window, 0.5-4.5 m high at the 2.5 m cruise,
+  sees only in part), no leaf the live map knows (from received updates) is
+  free where the post-run merge is occupied: every obstacle leaf of the
+  agents' maps that the updates covered is an obstacle of the live map;
+- every occupied leaf of the live map, ground included, is occupied in the
+  post-run merge or next to (within one leaf of) an occupied leaf of it: a
+  live leaf is occupied when any of its 64 voxels is, so a surface that
+  touches a leaf by a few centimetres, or the padding behind it, makes a
+  neighbour of the explored map's leaf occupied.
+Leaves only the explored maps hold (the ground below the window, beyond 5
+m, above 4.5 m, and anything whose update was not received) are counted,
+not compared."""
 import argparse
 import csv
 import json
 import math
 import os
+import re
+import signal
 import subprocess
 import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from swarm_testlib import REPO, launch_mission, read_file
+from swarm_testlib import REPO, read_file, read_pids, start_launcher, stop_group, wait_for
 
 SCENARIO = os.path.join(REPO, "tests", "integration", "data", "map_share_flight.yaml")
 # The trunk of map_share_world.yaml and the cameras of simworld's defaults.
@@ -39,6 +63,10 @@ VOXEL_MARGIN_M = 0.09
 MIN_Z_M = 0.5
 # B must know the trunk from A at least this long before its own camera.
 MIN_LEAD_S = 0.5
+# Leaf size of the explored maps (config/perception/explored_map.yaml); the
+# world's ground (z = 0) lies in the leaf layers up to this height.
+LEAF_M = 0.4
+GROUND_LAYER_TOP_M = LEAF_M
 
 
 def trunk_first_times(path):
@@ -92,9 +120,22 @@ def main():
     ap.add_argument("--run-dir", help="keep the run here (default: a new temporary folder)")
     args = ap.parse_args()
     run_dir = args.run_dir or tempfile.mkdtemp(prefix="swarm-mapshare-")
-    out = launch_mission(args.bin_dir, SCENARIO, run_dir, args.domain_id, agents=3, timeout_s=300)
-    print(out.stdout[-3000:])
-    assert out.returncode == 0, f"launcher exit code {out.returncode}"
+    os.makedirs(run_dir, exist_ok=True)
+    proc = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, agents=3)
+    try:
+        gs_log = os.path.join(run_dir, "groundstation.log")
+        # In flight, once the route's first POI is reached (the trunk is
+        # mapped by then): the live map on request.
+        wait_for(lambda: re.search(r"POI 1 .*reached", read_file(gs_log)), 180, what="POI 1 reached")
+        os.kill(read_pids(run_dir)["groundstation"], signal.SIGUSR1)
+        wait_for(lambda: "(on request)" in read_file(gs_log), 60, what="the live map written on SIGUSR1")
+        assert os.path.getsize(os.path.join(run_dir, "explored-merged.bt")) > 0
+        stdout, _ = proc.communicate(timeout=300)
+    finally:
+        if proc.poll() is None:
+            stop_group(proc, signal.SIGTERM)
+    print(stdout[-3000:])
+    assert proc.returncode == 0, f"launcher exit code {proc.returncode}"
     report = read_file(os.path.join(run_dir, "report.md"))
     assert "outcome: completed" in report, report
     metrics = json.loads(subprocess.run(
@@ -126,7 +167,48 @@ def main():
     assert bearing > HALF_HFOV_RAD, f"the trunk was within B's field of view ({math.degrees(bearing):.1f} deg)"
     # The agent's own summary agrees: it fused A's updates.
     assert "peers' updates fused" in read_file(os.path.join(run_dir, f"agent-{UAV_B}.log"))
+    check_live_map(args.bin_dir, run_dir)
     print("PASS")
+
+
+def map_diff(bin_dir, a, b, *extra):
+    out = subprocess.run([os.path.join(bin_dir, "groundstation"), "map-diff", a, b, "--near", "1", *extra],
+                         capture_output=True, text=True, timeout=120, check=True)
+    return json.loads(out.stdout)
+
+
+def check_live_map(bin_dir, run_dir):
+    """The ground station's explored-merged.bt against the post-run merge of
+    the agents' explored-<id>.bt (see the module comment)."""
+    gs_log = read_file(os.path.join(run_dir, "groundstation.log"))
+    summary = re.search(r"live map summary: (\d+) updates fused .*?, (\d+) rejected", gs_log)
+    assert summary, "no live map summary in groundstation.log"
+    fused, rejected = int(summary.group(1)), int(summary.group(2))
+    sent = sum(int(re.search(r"map sharing: (\d+) updates sent", read_file(
+        os.path.join(run_dir, f"agent-{uav}.log"))).group(1)) for uav in (1, 2, 3))
+    print(f"ground station: {fused} updates fused of {sent} sent, {rejected} refused")
+    assert 0 < fused <= sent and rejected == 0, (fused, sent, rejected)
+    in_flight = re.search(r"\(on request\): (\d+) updates fused \((\d+) voxels", gs_log)
+    print(f"written on SIGUSR1 in flight: {in_flight.group(1)} updates, {in_flight.group(2)} voxels")
+    assert 0 < int(in_flight.group(1)) < fused and int(in_flight.group(2)) > 0, in_flight.group(0)
+    live = os.path.join(run_dir, "explored-merged.bt")
+    post = os.path.join(run_dir, "post-run-merged.bt")
+    subprocess.run([os.path.join(bin_dir, "groundstation"), "merge-maps",
+                    *[os.path.join(run_dir, f"explored-{uav}.bt") for uav in (1, 2, 3)], "-o", post],
+                   capture_output=True, text=True, timeout=120, check=True)
+    above = map_diff(bin_dir, live, post, "--min-z", str(GROUND_LAYER_TOP_M))
+    whole = map_diff(bin_dir, live, post)
+    print(f"live map vs post-run merge above {GROUND_LAYER_TOP_M} m: {json.dumps(above)}")
+    print(f"live map vs post-run merge, whole map: {json.dumps(whole)}")
+    known_both = whole["occupied_both"] + whole["free_both"] + whole["occupied_a_free_b"] + whole["free_a_occupied_b"]
+    print(f"leaves known to both: {known_both}, same class: "
+          f"{(whole['occupied_both'] + whole['free_both']) / known_both:.3f}")
+    assert above["occupied_both"] > 0, "no obstacle leaf in both maps (the trunk)"
+    assert above["free_a_occupied_b"] == 0, \
+        f"{above['free_a_occupied_b']} obstacle leaves of the agents' maps are free in the live map"
+    assert whole["occupied_a_near_b"] == whole["occupied_a"], \
+        f"{whole['occupied_a'] - whole['occupied_a_near_b']} occupied leaves of the live map " \
+        "have no occupied leaf of the post-run merge within one leaf"
 
 
 if __name__ == "__main__":

@@ -14,6 +14,7 @@
 #include <random>
 #include <tuple>
 
+#include "swarm/exploredmap/compare.hpp"
 #include "swarm/exploredmap/merge.hpp"
 #include "swarm/groundstation/live_explored_map.hpp"
 #include "swarm/mapshare/map_update.hpp"
@@ -350,3 +351,63 @@ TEST(LiveMapParams, LoadsItsKeysAndRejectsBadOnes) {
 
 }  // namespace
 }  // namespace swarm::groundstation
+
+namespace swarm::exploredmap {
+namespace {
+
+// Counted by hand: a has leaves A (occupied), B (occupied), C (free); b has
+// A (occupied), B (free), the neighbour of C (occupied) and a leaf far away
+// (free). One pruned block of a (8 free leaves) counts as 8.
+TEST(CompareExploredMaps, CountsEveryClassPairAndTheNearOnes) {
+  const double res = 0.4;
+  octomap::OcTree a(res);
+  octomap::OcTree b(res);
+  const float occ = a.getClampingThresMaxLog();
+  const float fre = a.getClampingThresMinLog();
+  auto at = [&](int i, int j, int k) {
+    return octomap::point3d(static_cast<float>((i + 0.5) * res),
+                            static_cast<float>((j + 0.5) * res),
+                            static_cast<float>((k + 0.5) * res));
+  };
+  a.updateNode(at(0, 0, 5), occ);   // A
+  a.updateNode(at(3, 0, 5), occ);   // B
+  a.updateNode(at(6, 0, 5), fre);   // C
+  b.updateNode(at(0, 0, 5), occ);   // A
+  b.updateNode(at(3, 0, 5), fre);   // B
+  b.updateNode(at(7, 0, 5), occ);   // next to C
+  b.updateNode(at(20, 0, 5), fre);  // far
+  // A block of 2 x 2 x 2 free leaves at heights 0..1, pruned into one node.
+  for (int i = 10; i < 12; ++i)
+    for (int j = 0; j < 2; ++j)
+      for (int k = 0; k < 2; ++k) a.updateNode(at(i, j, k), fre);
+  a.prune();
+  const MapComparison c = compare_explored_maps(a, b, CompareOptions{});
+  EXPECT_EQ(c.occupied_both, 1u);
+  EXPECT_EQ(c.occupied_a_free_b, 1u);
+  EXPECT_EQ(c.occupied_a_unknown_b, 0u);
+  EXPECT_EQ(c.free_a_occupied_b, 0u);
+  EXPECT_EQ(c.unknown_a_occupied_b, 1u);
+  EXPECT_EQ(c.free_both, 0u);
+  EXPECT_EQ(c.free_a_unknown_b, 9u);  // C and the 8 leaves of the block
+  EXPECT_EQ(c.unknown_a_free_b, 1u);
+  EXPECT_EQ(c.occupied_a(), 2u);
+  EXPECT_EQ(c.occupied_b(), 2u);
+  // Near (1 leaf): of a's, A (itself) but not B (A, the nearest occupied
+  // leaf of b, is 3 leaves away); of b's, A but not the one next to C (C
+  // is free in a).
+  EXPECT_EQ(c.occupied_a_near_b, 1u);
+  EXPECT_EQ(c.occupied_b_near_a, 1u);
+  // Within 3 leaves B finds A.
+  CompareOptions wide;
+  wide.near_leaves = 3;
+  EXPECT_EQ(compare_explored_maps(a, b, wide).occupied_a_near_b, 2u);
+  // Above 1 m only the leaves at height 5 count: the block drops out.
+  CompareOptions high;
+  high.min_z_m = 1.0;
+  EXPECT_EQ(compare_explored_maps(a, b, high).free_a_unknown_b, 1u);
+  EXPECT_THROW(compare_explored_maps(a, octomap::OcTree(0.2), CompareOptions{}),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace swarm::exploredmap
