@@ -24,7 +24,8 @@ set(SWARM_FUZZ_TARGETS
     "fleet_csv|fuzz_fleet_csv.cpp|groundstation_core"
     "dds_validate|fuzz_dds_validate.cpp|swarm_dds"
     "dds_convert|fuzz_dds_convert.cpp|swarm_dds"
-    "map_update|fuzz_map_update.cpp|swarm_mapshare")
+    "map_update|fuzz_map_update.cpp|swarm_mapshare"
+    "live_map|fuzz_live_map.cpp|groundstation_core")
 
 set(SWARM_FUZZ_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzz.sh)
 
