@@ -61,6 +61,9 @@ const UavSnapshot* find(const Snapshot& s, uint16_t id) {
       std::find_if(s.uavs.begin(), s.uavs.end(), [id](const UavSnapshot& u) { return u.id == id; });
   return it == s.uavs.end() ? nullptr : &*it;
 }
+// The pointer points into the snapshot: a temporary one would leave it
+// dangling at the end of the statement.
+const UavSnapshot* find(const Snapshot&& s, uint16_t id) = delete;
 
 // UAVs 1 and 2 publish with the swarm's QoS, UAV 2 from its own participant
 // (so that the test can make it vanish); UAV 3's heartbeat writer offers a
@@ -230,7 +233,8 @@ TEST_F(MonitorDds, ObservesTheSwarmRejectsBadSamplesAndFindsQosMismatches) {
 TEST_F(MonitorDds, VanishedWriterIsLostThroughLivelinessBeforeTheHeartbeatTimeout) {
   publish_mission();
   fly(1.0);
-  const UavSnapshot* before = find(node_.snapshot(), 2);
+  const Snapshot first = node_.snapshot();
+  const UavSnapshot* before = find(first, 2);
   ASSERT_NE(before, nullptr);
   ASSERT_EQ(before->status, UavStatus::kLive);
   // UAV 2's process goes away cleanly: its writer is deleted with the
