@@ -1,5 +1,6 @@
 #include "swarm/exploredmap/merge.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -13,7 +14,9 @@ std::unique_ptr<octomap::OcTree> merge_explored_maps(
   apply_sensor_model(params, *merged);
   const double out_res = merged->getResolution();
   MergeStats local;
-  constexpr bool kLazyEval = true;  // inner nodes are updated once at the end
+  // Inner nodes are updated once at the end; search() descends to the
+  // leaves meanwhile, so it sees what was set.
+  constexpr bool kLazyEval = true;
   for (const octomap::OcTree* map : maps) {
     if (map == nullptr) continue;
     ++local.input_maps;
@@ -29,8 +32,14 @@ std::unique_ptr<octomap::OcTree> merge_explored_maps(
         for (int j = 0; j < n; ++j) {
           for (int k = 0; k < n; ++k) {
             const double step = size / n;
-            merged->updateNode(center.x() + first + i * step, center.y() + first + j * step,
-                               center.z() + first + k * step, log_odds, kLazyEval);
+            const octomap::point3d p(center.x() + first + i * step, center.y() + first + j * step,
+                                     center.z() + first + k * step);
+            // The most occupied evidence wins, whatever the order of the
+            // maps: summing clamped values would let two free maps read
+            // before an occupied one keep it occupied, and after it erase it.
+            const octomap::OcTreeNode* known = merged->search(p);
+            const float value = known ? std::max(known->getLogOdds(), log_odds) : log_odds;
+            merged->setNodeValue(p, value, kLazyEval);
           }
         }
       }

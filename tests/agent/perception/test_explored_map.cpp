@@ -1,9 +1,12 @@
 // The explored-area map and its merge on small hand-made scans.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <memory>
 #include <random>
 #include <sstream>
+#include <tuple>
 #include <vector>
 
 #include "swarm/exploredmap/background_inserter.hpp"
@@ -57,6 +60,47 @@ TEST(ExploredMapMerge, ObstaclesFromAnyMapWinAndResolutionsConvert) {
       EXPECT_EQ(state({1.2 + dx, 0.4, 0.4 + dz}), std::optional<bool>(false));
   EXPECT_EQ(state({3.1, 1.5, 0.1}), std::optional<bool>(false));  // only the fine map saw it
   EXPECT_EQ(state({-5.0, -5.0, 0.1}), std::nullopt);
+}
+
+// One map saw an obstacle where two saw free space: every order of the three
+// gives the same merged map, with the obstacle in it.
+TEST(ExploredMapMerge, TheOrderOfTheMapsDoesNotMatter) {
+  ExploredMapParams params;
+  ExploredMap hit(params), miss_a(params), miss_b(params);
+  hit.insert_scan({3.1, 3.1, 0.5}, {Eigen::Vector3d(3.1, 0.1, 0.5)});
+  miss_a.insert_scan({0.1, 0.1, 0.5}, {Eigen::Vector3d(6.1, 0.1, 0.5)});
+  miss_b.insert_scan({0.1, -0.3, 0.5}, {Eigen::Vector3d(6.1, 0.5, 0.5)});
+  ASSERT_EQ(hit.occupied({3.1, 0.1, 0.5}), std::optional<bool>(true));
+  ASSERT_EQ(miss_a.occupied({3.1, 0.1, 0.5}), std::optional<bool>(false));
+  ASSERT_EQ(miss_b.occupied({3.1, 0.1, 0.5}), std::optional<bool>(false));
+  const auto leaves = [](const octomap::OcTree& tree) {
+    std::vector<std::tuple<double, double, double, unsigned, float>> out;
+    for (auto it = tree.begin_leafs(), end = tree.end_leafs(); it != end; ++it)
+      out.emplace_back(it.getX(), it.getY(), it.getZ(), it.getDepth(), it->getLogOdds());
+    std::sort(out.begin(), out.end());
+    return out;
+  };
+  // As written to and read from .bt files: maximum-likelihood values (the
+  // clamping thresholds), where one hit no longer outweighs two misses.
+  const auto as_written = [](const ExploredMap& m) {
+    auto tree = std::make_unique<octomap::OcTree>(m.tree());
+    tree->toMaxLikelihood();
+    return tree;
+  };
+  const auto hit_bt = as_written(hit), miss_a_bt = as_written(miss_a),
+             miss_b_bt = as_written(miss_b);
+  const octomap::OcTree* a = hit_bt.get();
+  const octomap::OcTree* b = miss_a_bt.get();
+  const octomap::OcTree* c = miss_b_bt.get();
+  const auto first = merge_explored_maps({a, b, c}, params);
+  const octomap::OcTreeNode* n = first->search(3.1, 0.1, 0.5);
+  ASSERT_NE(n, nullptr);
+  EXPECT_TRUE(first->isNodeOccupied(n)) << "the obstacle was erased by the free maps";
+  const auto reference = leaves(*first);
+  for (const auto& order : std::vector<std::vector<const octomap::OcTree*>>{
+           {b, c, a}, {c, a, b}, {b, a, c}, {c, b, a}, {a, c, b}}) {
+    EXPECT_EQ(leaves(*merge_explored_maps(order, params)), reference);
+  }
 }
 
 TEST(ExploredMap, ParamsLoadAndReject) {

@@ -1,9 +1,10 @@
 // Merging the swarm's explored-area maps into one (groundstation merge-maps).
 //
-// Leaves are fused by adding their log-odds (independent evidence), clamped.
-// Maps read from .bt files carry maximum-likelihood values (the clamping
-// thresholds), so a voxel one UAV saw occupied and another saw free ends up
-// occupied: an obstacle seen by anyone stays in the merged map. Inputs may
+// Each output leaf takes the largest log-odds any input gives it (clamped
+// to the output's sensor model): a voxel one UAV saw occupied and others saw
+// free ends up occupied, in any order of the inputs, so an obstacle seen by
+// anyone stays in the merged map, and a voxel seen only free stays free.
+// Inputs may
 // have other resolutions than the output: a coarser (or pruned) leaf updates
 // every output leaf it covers, a finer one the output leaf containing its
 // centre.
