@@ -13,12 +13,7 @@
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "violated: %s\n", what);
-    std::abort();
-  }
-}
+using swarm::fuzz::require;
 
 bool same(const swarm_msgs_Vec3& a, const swarm_msgs_Vec3& b) {
   return a.x == b.x && a.y == b.y && a.z == b.z;

@@ -12,14 +12,9 @@
 
 namespace {
 
-using swarm::fuzz::ByteReader;
+using swarm::fuzz::require;
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "violated: %s\n", what);
-    std::abort();
-  }
-}
+using swarm::fuzz::ByteReader;
 
 bool finite(const swarm_msgs_Vec3& v) {
   return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);

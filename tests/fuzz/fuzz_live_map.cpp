@@ -10,26 +10,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_support.hpp"
 #include "swarm/groundstation/live_explored_map.hpp"
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "violated: %s\n", what);
-    std::abort();
-  }
-}
-
-template <class T>
-T take(const uint8_t*& data, std::size_t& size) {
-  T v{};
-  const std::size_t n = size < sizeof v ? size : sizeof v;
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
-}
+using swarm::fuzz::require;
+using swarm::fuzz::take;
 
 // Voxel edges the agents use and some they do not (a leaf is 0.4 m).
 constexpr double kResolutions[] = {0.1, 0.2, 0.4, 0.1333, 0.05, 0.8, 0.0, -0.1};

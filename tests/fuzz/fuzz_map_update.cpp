@@ -7,26 +7,13 @@
 #include <cstdlib>
 #include <cstring>
 
+#include "fuzz_support.hpp"
 #include "swarm/mapshare/map_update.hpp"
 
 namespace {
 
-void require(bool ok, const char* what) {
-  if (!ok) {
-    std::fprintf(stderr, "violated: %s\n", what);
-    std::abort();
-  }
-}
-
-template <class T>
-T take(const uint8_t*& data, std::size_t& size) {
-  T v{};
-  const std::size_t n = size < sizeof v ? size : sizeof v;
-  std::memcpy(&v, data, n);
-  data += n;
-  size -= n;
-  return v;
-}
+using swarm::fuzz::require;
+using swarm::fuzz::take;
 
 void strictly_increasing_below(const std::vector<std::uint32_t>& v, std::uint64_t count) {
   for (std::size_t i = 0; i < v.size(); ++i) {

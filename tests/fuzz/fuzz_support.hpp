@@ -21,6 +21,27 @@
 
 namespace swarm::fuzz {
 
+// A property the target checks: a violation aborts, so libFuzzer reports
+// the input that broke it.
+inline void require(bool ok, const char* what) {
+  if (!ok) {
+    std::fprintf(stderr, "violated: %s\n", what);
+    std::abort();
+  }
+}
+
+// The next sizeof(T) bytes of the input as a T (zero-filled past its end),
+// consumed.
+template <class T>
+T take(const uint8_t*& data, std::size_t& size) {
+  T v{};
+  const std::size_t n = size < sizeof v ? size : sizeof v;
+  std::memcpy(&v, data, n);
+  data += n;
+  size -= n;
+  return v;
+}
+
 // A private temporary directory, removed with everything in it when the
 // object goes; `write` puts the input into a file there.
 class TempDir {

@@ -127,37 +127,30 @@ class DispatchDds : public ::testing::Test {
     ASSERT_EQ(console_writer_.wait_for_acks(kWaitS), DDS_RETCODE_OK);
   }
 
-  // Every member reports itself LANDED after flying the mission, whose
-  // EXECUTE (seq `execute_seq`, effective at 1 s) it took.
-  void report_landed_after(uint32_t execute_seq) {
+  // One heartbeat of every member in `state`; `execute_seq` 0: no EXECUTE
+  // taken yet.
+  void report(swarm_msgs_AgentState state, uint32_t execute_seq, double execute_time,
+              double flight_time_left) {
     for (auto& [id, writer] : heartbeat_writers_) {
       swarm_msgs_Heartbeat hb{};
       hb.uav_id = id;
       hb.seq = ++heartbeat_seq_;
-      hb.state = swarm_msgs_AGENT_LANDED;
+      hb.state = state;
       hb.is_central = id == scenario_.swarm().central_id;
       hb.mission_id = mission_.mission_id;
-      hb.flight_time_left = 500.0;
-      hb.execute_time = 1.0;
+      hb.flight_time_left = flight_time_left;
+      hb.execute_time = execute_time;
       hb.execute_seq = execute_seq;
       ASSERT_EQ(writer->write(hb), DDS_RETCODE_OK);
     }
   }
-
-  // Every member reports the mission, ready for EXECUTE.
-  void report_mission_received() {
-    for (auto& [id, writer] : heartbeat_writers_) {
-      swarm_msgs_Heartbeat hb{};
-      hb.uav_id = id;
-      hb.seq = ++heartbeat_seq_;
-      hb.state = swarm_msgs_AGENT_MISSION_RECEIVED;
-      hb.is_central = id == scenario_.swarm().central_id;
-      hb.mission_id = mission_.mission_id;
-      hb.flight_time_left = 600.0;
-      hb.execute_time = -1.0;
-      ASSERT_EQ(writer->write(hb), DDS_RETCODE_OK);
-    }
+  // Every member reports itself LANDED after flying the mission, whose
+  // EXECUTE (seq `execute_seq`, effective at 1 s) it took.
+  void report_landed_after(uint32_t execute_seq) {
+    report(swarm_msgs_AGENT_LANDED, execute_seq, 1.0, 500.0);
   }
+  // Every member reports the mission, ready for EXECUTE.
+  void report_mission_received() { report(swarm_msgs_AGENT_MISSION_RECEIVED, 0, -1.0, 600.0); }
 
   // The commands of the mission seen on gs/command within `seconds`, or
   // until an EXECUTE is among them when `until_execute`.
