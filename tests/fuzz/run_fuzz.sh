@@ -37,7 +37,7 @@ while [[ $# -gt 0 ]]; do
   esac
 done
 if [[ ${#targets[@]} -eq 0 ]]; then
-  targets=(scenario world vehicle planner poi_csv poi_yaml toptw tsptw fleet_csv dds_validate dds_convert map_update)
+  targets=(scenario world vehicle planner poi_csv poi_yaml toptw tsptw fleet_csv dds_validate dds_convert map_update live_map)
 fi
 
 clangxx="$(command -v clang++ || command -v clang++-14 || true)"
