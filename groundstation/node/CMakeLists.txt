@@ -23,5 +23,5 @@ swarm_target_settings(groundstation_dispatch)
 
 # groundstation executable: the thin DDS node around groundstation_core.
 add_executable(groundstation main.cpp command_cli.cpp live_map_node.cpp)
-target_link_libraries(groundstation PRIVATE groundstation_dispatch groundstation_command_sender groundstation_mission groundstation_commands groundstation_core swarm_formation swarm_exploredmap swarm_metrics swarm_dds CLI11::CLI11)
+target_link_libraries(groundstation PRIVATE groundstation_dispatch groundstation_command_sender groundstation_mission groundstation_commands groundstation_core swarm_formation swarm_exploredmap swarm_metrics swarm_dds CLI11::CLI11 nlohmann_json::nlohmann_json)
 swarm_target_settings(groundstation)

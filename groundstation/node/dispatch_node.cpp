@@ -328,22 +328,20 @@ bool DispatchNode::mission_in_progress() const {
   return false;
 }
 
+bool DispatchNode::holds_mission(const AgentStatus& a) const {
+  return a.mission_id == mission_.mission_id && a.state == MissionState::kMissionReceived;
+}
+
 bool DispatchNode::all_have_mission() const {
-  for (const auto& [id, a] : agents_) {
-    if (tracker_.is_lost(id)) continue;
-    if (a.mission_id != mission_.mission_id || a.state != MissionState::kMissionReceived)
-      return false;
-  }
-  return true;
+  return std::all_of(agents_.begin(), agents_.end(), [&](const auto& entry) {
+    return tracker_.is_lost(entry.first) || holds_mission(entry.second);
+  });
 }
 
 bool DispatchNode::any_has_mission() const {
-  for (const auto& [id, a] : agents_) {
-    if (!tracker_.is_lost(id) && a.mission_id == mission_.mission_id &&
-        a.state == MissionState::kMissionReceived)
-      return true;
-  }
-  return false;
+  return std::any_of(agents_.begin(), agents_.end(), [&](const auto& entry) {
+    return !tracker_.is_lost(entry.first) && holds_mission(entry.second);
+  });
 }
 
 bool DispatchNode::all_done() const {

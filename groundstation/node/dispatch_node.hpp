@@ -71,6 +71,8 @@ class DispatchNode {
   // the fleet source is one).
   void record_sorties(MissionOutcome outcome) const;
   void log_membership(const std::vector<MembershipChange>& changes) const;
+  // The agent reported this mission and waits for EXECUTE.
+  bool holds_mission(const AgentStatus& a) const;
   bool all_have_mission() const;
   // Some live member reported the mission and waits for EXECUTE.
   bool any_has_mission() const;

@@ -39,12 +39,13 @@ LiveMapNode::LiveMapNode(const dds::Participant& participant, std::set<std::uint
       path_);
 }
 
-LiveMapNode::~LiveMapNode() {
-  if (worker_.joinable()) {
-    stop_ = true;
-    wake_.trigger();
-    worker_.join();
-  }
+LiveMapNode::~LiveMapNode() { stop_thread(); }
+
+void LiveMapNode::stop_thread() {
+  if (!worker_.joinable()) return;
+  stop_ = true;
+  wake_.trigger();
+  worker_.join();
 }
 
 void LiveMapNode::request_write() {
@@ -98,11 +99,7 @@ bool LiveMapNode::write(const char* why) {
 }
 
 bool LiveMapNode::finish() {
-  if (worker_.joinable()) {
-    stop_ = true;
-    wake_.trigger();
-    worker_.join();
-  }
+  stop_thread();
   take();  // what came after the thread's last look
   const bool ok = write("mission end");
   const dds::RejectCounter& dds_rejects = reader_.rejects();

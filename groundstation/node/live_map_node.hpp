@@ -39,6 +39,7 @@ class LiveMapNode {
 
  private:
   void work();
+  void stop_thread();  // joins the thread once; later calls do nothing
   void take();
   // Writes to a temporary file and renames it over `path_`, so that a
   // reader of the file never sees half a map; logs the result.

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <vector>
@@ -195,16 +196,21 @@ int main(int argc, char** argv) {
       const auto b = swarm::exploredmap::read_explored_map(diff_b);
       const swarm::exploredmap::MapComparison c =
           swarm::exploredmap::compare_explored_maps(*a, *b, diff_options);
-      std::printf(
-          "{\"resolution_m\": %g, \"occupied_a\": %zu, \"occupied_b\": %zu, "
-          "\"occupied_both\": %zu, \"occupied_a_free_b\": %zu, \"occupied_a_unknown_b\": %zu, "
-          "\"free_a_occupied_b\": %zu, \"unknown_a_occupied_b\": %zu, \"free_both\": %zu, "
-          "\"free_a_unknown_b\": %zu, \"unknown_a_free_b\": %zu, \"near_leaves\": %d, "
-          "\"occupied_a_near_b\": %zu, \"occupied_b_near_a\": %zu}\n",
-          c.resolution_m, c.occupied_a(), c.occupied_b(), c.occupied_both, c.occupied_a_free_b,
-          c.occupied_a_unknown_b, c.free_a_occupied_b, c.unknown_a_occupied_b, c.free_both,
-          c.free_a_unknown_b, c.unknown_a_free_b, c.near_leaves, c.occupied_a_near_b,
-          c.occupied_b_near_a);
+      const nlohmann::ordered_json out = {{"resolution_m", c.resolution_m},
+                                          {"occupied_a", c.occupied_a()},
+                                          {"occupied_b", c.occupied_b()},
+                                          {"occupied_both", c.occupied_both},
+                                          {"occupied_a_free_b", c.occupied_a_free_b},
+                                          {"occupied_a_unknown_b", c.occupied_a_unknown_b},
+                                          {"free_a_occupied_b", c.free_a_occupied_b},
+                                          {"unknown_a_occupied_b", c.unknown_a_occupied_b},
+                                          {"free_both", c.free_both},
+                                          {"free_a_unknown_b", c.free_a_unknown_b},
+                                          {"unknown_a_free_b", c.unknown_a_free_b},
+                                          {"near_leaves", c.near_leaves},
+                                          {"occupied_a_near_b", c.occupied_a_near_b},
+                                          {"occupied_b_near_a", c.occupied_b_near_a}};
+      std::printf("%s\n", out.dump().c_str());
     } catch (const std::exception& e) {
       std::fprintf(stderr, "error: map-diff: %s\n", e.what());
       command_exit_code = 1;

@@ -91,8 +91,12 @@ std::optional<bool> ExploredMap::occupied(const Eigen::Vector3d& p) const {
 }
 
 bool ExploredMap::write_binary(const std::string& path, std::string* error) const {
+  return write_explored_map(*tree_, path, error);
+}
+
+bool write_explored_map(const octomap::OcTree& tree, const std::string& path, std::string* error) {
   std::ofstream out(path, std::ios_base::out | std::ios_base::binary);
-  if (!out || !tree_->writeBinaryConst(out) || !out.good()) {
+  if (!out || !tree.writeBinaryConst(out) || !out.good()) {
     if (error != nullptr) *error = path + ": cannot write the explored map";
     return false;
   }

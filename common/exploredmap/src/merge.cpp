@@ -63,10 +63,8 @@ MergeStats merge_explored_map_files(const std::vector<std::string>& input_paths,
   }
   MergeStats stats;
   std::unique_ptr<octomap::OcTree> merged = merge_explored_maps(views, params, &stats);
-  std::ofstream out(output_path, std::ios_base::out | std::ios_base::binary);
-  if (!out || !merged->writeBinaryConst(out) || !out.good()) {
-    throw std::runtime_error(output_path + ": cannot write the merged explored map");
-  }
+  std::string error;
+  if (!write_explored_map(*merged, output_path, &error)) throw std::runtime_error(error);
   return stats;
 }
 

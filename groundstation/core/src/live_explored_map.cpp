@@ -1,7 +1,6 @@
 #include "swarm/groundstation/live_explored_map.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <sstream>
 #include <unordered_set>
 #include <utility>
@@ -246,13 +245,7 @@ std::unique_ptr<octomap::OcTree> LiveExploredMap::merged() const {
 }
 
 bool LiveExploredMap::write_binary(const std::string& path, std::string* error) const {
-  const std::unique_ptr<octomap::OcTree> tree = merged();
-  std::ofstream out(path, std::ios_base::out | std::ios_base::binary);
-  if (!out || !tree->writeBinaryConst(out) || !out.good()) {
-    if (error != nullptr) *error = path + ": cannot write the live explored map";
-    return false;
-  }
-  return true;
+  return exploredmap::write_explored_map(*merged(), path, error);
 }
 
 std::string LiveExploredMap::summary() const {

@@ -82,4 +82,9 @@ void apply_sensor_model(const ExploredMapParams& params, octomap::OcTree& tree);
 // Reads a .bt file; throws std::runtime_error naming the file if it cannot.
 std::unique_ptr<octomap::OcTree> read_explored_map(const std::string& path);
 
+// Writes `tree` (its maximum-likelihood form) as a .bt file; false, and a
+// message naming the file in `error`, on I/O failure.
+bool write_explored_map(const octomap::OcTree& tree, const std::string& path,
+                        std::string* error = nullptr);
+
 }  // namespace swarm::exploredmap
