@@ -4,6 +4,17 @@ project(uav_swarm VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# The default build (RelWithDebInfo) keeps line tables only (-g1): file and
+# line in crash, sanitizer and profiler backtraces, without the variable
+# and type information of -g, which made the objects 4-8 times larger and
+# cost 10-30 % more compile time. A Debug build has everything; flags given
+# on the command line are kept. Debug information never changes the code.
+foreach(_lang C CXX)
+  if(CMAKE_${_lang}_FLAGS_RELWITHDEBINFO STREQUAL "-O2 -g -DNDEBUG")
+    set(CMAKE_${_lang}_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG" CACHE STRING
+        "Flags of the RelWithDebInfo build (line tables only)" FORCE)
+  endif()
+endforeach()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
@@ -13,6 +24,7 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 # -DSWARM_SANITIZE=address,undefined or =thread instruments every target.
 include(Sanitize)
+include(Linker)
 include(Dependencies)
 include(SwarmTarget)
 include(GoogleTest)
