@@ -308,7 +308,12 @@ for id in $(seq 1 "$agents"); do
   start "agent-$id" "a$id" "agent$id" "$bin_dir/agent" --id "$id" --mode "$mode" "${common[@]}" \
     --reference-log "$run_dir/reference-$id.csv" --explored-map "$run_dir/explored-$id.bt"
 done
-start groundstation gs groundstation "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md"
+gs_extra=()
+# With sharing on, the ground station keeps the live explored map of the
+# updates that crossed the lossy links (checked after the mission).
+[ "$expect_map_share" -eq 1 ] && gs_extra=(--explored-map "$run_dir/explored-merged.bt")
+start groundstation gs groundstation "$bin_dir/groundstation" "${common[@]}" --report "$run_dir/report.md" \
+  "${gs_extra[@]}"
 echo "netns_swarm: case $case_name: $agents agents in namespaces ${ns_base}-*, links: $impairment," \
   "mode $mode, security $([ -n "$secure_dir" ] && echo on || echo off); logs in $run_dir"
 
@@ -347,6 +352,7 @@ if [ -n "$max_peer_waits" ]; then
   done
 fi
 if [ "$expect_map_share" -eq 1 ]; then
+  sent_total=0
   # The agent's closing line (agent_node.cpp): "map sharing: S updates sent
   # (B stream bytes), F peers' updates fused (...), D dropped".
   for id in $(seq 1 "$agents"); do
@@ -357,7 +363,19 @@ if [ "$expect_map_share" -eq 1 ]; then
     fused="$(sed -E "s/.*, ([0-9]+) peers' updates fused.*/\1/" <<< "$line")"
     [[ "$sent" =~ ^[0-9]+$ && "$sent" -gt 0 ]] || fail "agent $id sent no map update ($line)"
     [[ "$fused" =~ ^[0-9]+$ && "$fused" -gt 0 ]] || fail "agent $id fused no peer's map update ($line)"
+    sent_total=$((sent_total + sent))
   done
+  # The ground station's closing line (live_map_node.cpp): "live map
+  # summary: F updates fused (...)". Reliable delivery repairs most losses;
+  # keep-last 4 may drop updates a slow reader had not taken yet, so the
+  # check is that the map was written from at least half of what was sent.
+  [ -s "$run_dir/explored-merged.bt" ] || fail "the ground station wrote no explored-merged.bt"
+  line="$(grep -o "live map summary: .*" "$run_dir/groundstation.log" | tail -n 1)"
+  [ -n "$line" ] || fail "the ground station logged no live map summary"
+  echo "netns_swarm: groundstation $line"
+  gs_fused="$(sed -E 's/^live map summary: ([0-9]+) updates fused.*/\1/' <<< "$line")"
+  [[ "$gs_fused" =~ ^[0-9]+$ && $((2 * gs_fused)) -ge "$sent_total" ]] ||
+    fail "the ground station fused $gs_fused of the $sent_total map updates sent ($line)"
 fi
 "$bin_dir/swarm-report" "$run_dir" --config "$config" --json > "$run_dir/metrics.json" ||
   fail "swarm-report failed on $run_dir"
