@@ -62,7 +62,7 @@ FREEZE_S = (2.5, 4.0)  # s wall stopped, as test_fault.py
 DOWN_S = (0.5, 3.0)    # s wall from a kill to the restart (agent or ground station)
 REFORM_DEV_M = 0.3     # m, formation deviation of a re-formed swarm (test_fault.py) ...
 REFORM_HOLD_S = 2.0    # s simulated, held this long
-MAX_RTF = 1.0
+MAX_RTF = 1.0          # default of --max-rtf
 RUN_TIMEOUT_S = 240    # s wall per mission (default of --run-timeout-s)
 
 
@@ -102,7 +102,7 @@ def fly(args, run_dir, plan):
     """Flies one mission with its faults; returns (launcher output, fault walls, restarted procs)."""
     paced = any(kind in ("restart_agent", "gs_restart") for _, kind, _, _ in plan)
     launcher = start_launcher(args.bin_dir, SCENARIO, run_dir, args.domain_id, AGENTS,
-                              ("--max-rtf", str(MAX_RTF)) if paced else ())
+                              ("--max-rtf", str(args.max_rtf)) if paced else ())
     # (wall time, action, victim); the actions of one fault in order.
     actions = []
     for t, kind, v, extra in plan:
@@ -283,10 +283,15 @@ def main():
     ap.add_argument("--check", action="store_true",
                     help="fail unless every mission completed, without collision, every fault detected")
     ap.add_argument("--keep", action="store_true", help="keep the run directories")
+    ap.add_argument("--max-rtf", type=float, default=MAX_RTF,
+                    help="pace of the missions with a restart: at most this many times real time "
+                         "(the CI check flies them at 2, as fault.gs_restart)")
     ap.add_argument("--run-timeout-s", type=float, default=RUN_TIMEOUT_S,
                     help="s wall per mission before it is stopped (a loaded machine runs the "
                          "paced missions slower than real time)")
     args = ap.parse_args()
+    if not math.isfinite(args.max_rtf) or args.max_rtf <= 0:
+        ap.error(f"--max-rtf must be a positive number of times real time, not {args.max_rtf}")
     results = []
     print("| mission | faults (wall s after EXECUTING: kind victim) | completed | collisions | "
           "detect max s | reform max s | rejoined | POIs not visited | maps lost | wall s |")
