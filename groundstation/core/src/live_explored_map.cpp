@@ -1,7 +1,9 @@
 #include "swarm/groundstation/live_explored_map.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <tuple>
 #include <unordered_set>
 #include <utility>
 #include <vector>
@@ -242,6 +244,24 @@ std::unique_ptr<octomap::OcTree> LiveExploredMap::merged() const {
     views.push_back(trees.back().get());
   }
   return exploredmap::merge_explored_maps(views, map_params_);
+}
+
+std::vector<Eigen::Vector3i> LiveExploredMap::occupied_leaves() const {
+  std::vector<Eigen::Vector3i> out;
+  for (const auto& [id, s] : shares_) {
+    for (const auto& [key, cells] : s.leaves) {
+      if (cells.occupied == 0) continue;
+      out.emplace_back(static_cast<int>(key[0]) - static_cast<int>(kKeyOffset),
+                       static_cast<int>(key[1]) - static_cast<int>(kKeyOffset),
+                       static_cast<int>(key[2]) - static_cast<int>(kKeyOffset));
+    }
+  }
+  const auto less = [](const Eigen::Vector3i& a, const Eigen::Vector3i& b) {
+    return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+  };
+  std::sort(out.begin(), out.end(), less);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
 }
 
 bool LiveExploredMap::write_binary(const std::string& path, std::string* error) const {

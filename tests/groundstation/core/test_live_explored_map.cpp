@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <functional>
@@ -165,6 +166,29 @@ TEST(LiveExploredMap, FusingUpdatesEqualsTheMergeOfTheSameContent) {
     expect_same_map(*written, *reference);
     // The in-memory tree is the written one.
     expect_same_map(*live.merged(), *reference);
+    // occupied_leaves() lists exactly the reference's occupied leaves, as
+    // leaf indices (OctoMap's key of the leaf centre, 2^15 at 0).
+    std::vector<Eigen::Vector3i> expected;
+    const double res = reference->getResolution();
+    for (auto it = reference->begin_leafs(), end = reference->end_leafs(); it != end; ++it) {
+      if (!reference->isNodeOccupied(*it)) continue;
+      // A pruned leaf stands for n^3 finest ones.
+      const int n = static_cast<int>(std::lround(it.getSize() / res));
+      const octomap::point3d c = it.getCoordinate();
+      const double first = -0.5 * it.getSize() + 0.5 * res;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          for (int k = 0; k < n; ++k) {
+            const octomap::OcTreeKey key = reference->coordToKey(
+                c.x() + first + i * res, c.y() + first + j * res, c.z() + first + k * res);
+            expected.emplace_back(key[0] - 32768, key[1] - 32768, key[2] - 32768);
+          }
+    }
+    std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) {
+      return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
+    });
+    EXPECT_GT(expected.size(), 100u);
+    EXPECT_EQ(live.occupied_leaves(), expected);
     for (const std::string& f : files) std::filesystem::remove(f);
     std::filesystem::remove(merged_path);
     std::filesystem::remove(live_path);

@@ -21,6 +21,7 @@
 
 #include <octomap/OcTree.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -30,6 +31,7 @@
 #include <set>
 #include <string>
 #include <unordered_map>
+#include <vector>
 
 #include "swarm/common/config.hpp"
 #include "swarm/exploredmap/explored_map.hpp"
@@ -96,6 +98,11 @@ class LiveExploredMap {
   std::unique_ptr<octomap::OcTree> merged() const;
   // One UAV's share as a maximum-likelihood tree (an empty tree when none).
   std::unique_ptr<octomap::OcTree> share(std::uint16_t uav_id) const;
+  // The leaves occupied in merged() (occupied in some UAV's share), as leaf
+  // indices: leaf (i, j, k) covers [i, i + 1) x [j, j + 1) x [k, k + 1)
+  // times the leaf edge. Sorted, without repeats. Walks the shares only, so
+  // an observer can ask for it often without building the merged tree.
+  std::vector<Eigen::Vector3i> occupied_leaves() const;
   // Writes merged() as an OctoMap .bt file; false and the reason on failure.
   bool write_binary(const std::string& path, std::string* error = nullptr) const;
 
