@@ -11,7 +11,7 @@ add_library(swarm_monitor_core STATIC
   src/render_table.cpp
 )
 target_include_directories(swarm_monitor_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_monitor_core PUBLIC swarm_common swarm_formation swarm_metrics Eigen3::Eigen
+target_link_libraries(swarm_monitor_core PUBLIC swarm_common swarm_formation swarm_metrics swarm_mapshare Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
 swarm_target_settings(swarm_monitor_core)
 

@@ -6,6 +6,7 @@
 #include "swarm/dds/convert/clock.hpp"
 #include "swarm/dds/convert/command.hpp"
 #include "swarm/dds/convert/heartbeat.hpp"
+#include "swarm/dds/convert/map_update.hpp"
 #include "swarm/dds/convert/mission.hpp"
 #include "swarm/dds/convert/odometry.hpp"
 #include "swarm/dds/convert/sim_event.hpp"
@@ -118,6 +119,8 @@ void MonitorNode::take_all() {
         {u.uav_id, u.seq,
          mapshare::kFixedSampleBytes + u.occupied_runs._length + u.free_runs._length},
         now);
+    // The run streams are copied only for an observer.
+    if (observer_) observer_->on_map_update(dds::from_msg(u), now);
   });
   mission_reader_.take([&](const swarm_msgs_Mission& m, const dds_sample_info_t&) {
     const MissionPlan mission = dds::from_msg(m);

@@ -9,6 +9,7 @@
 #include "swarm/common/mission.hpp"
 #include "swarm/common/sim_event.hpp"
 #include "swarm/common/swarm_link.hpp"
+#include "swarm/mapshare/map_update.hpp"
 #include "swarm/monitor/inputs.hpp"
 
 namespace swarm::monitor {
@@ -21,6 +22,9 @@ class SampleObserver {
   virtual void on_mission(const MissionPlan& /*mission*/) {}
   virtual void on_command(const CommandInput& /*command*/) {}
   virtual void on_sim_event(const SimEvent& /*event*/) {}
+  // A swarm/map_update sample as the DDS layer validated it (fields and
+  // sizes; what its voxels mean is the observer's to check).
+  virtual void on_map_update(const mapshare::MapUpdate& /*update*/, double /*now_s*/) {}
 };
 
 }  // namespace swarm::monitor
