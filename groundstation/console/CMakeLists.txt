@@ -1,19 +1,21 @@
 # swarm_console_core: the console's logic without DDS or HTTP (parameters,
 # access rule and token check, command request validation, the page's JSON
 # state, the hand-over between the DDS and HTTP threads, the mission editor
-# that plans with the ground station's route making).
+# that plans with the ground station's route making, the explored-map layer
+# over the ground station's live map).
 add_library(swarm_console_core STATIC
   src/params.cpp
   src/access.cpp
   src/command_request.cpp
   src/console_model.cpp
+  src/explored_layer.cpp
   src/link_quality.cpp
   src/prize_book.cpp
   src/state_channel.cpp
   src/mission_editor.cpp
 )
 target_include_directories(swarm_console_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(swarm_console_core PUBLIC swarm_monitor_core groundstation_mission swarm_world swarm_common Eigen3::Eigen
+target_link_libraries(swarm_console_core PUBLIC swarm_monitor_core groundstation_mission groundstation_core swarm_world swarm_common Eigen3::Eigen
                       nlohmann_json::nlohmann_json)
 swarm_target_settings(swarm_console_core)
 

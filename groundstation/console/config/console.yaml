@@ -13,3 +13,10 @@ link_window_s: 10.0       # s wall over which each UAV's heartbeat loss is count
 monitor:                  # the monitor's keys (docs/monitor.md)
   heartbeat_lost_s: 1.0
   arrival_radius_m: 1.0
+explored:                 # the explored-map layer (docs/console.md)
+  enabled: true
+  period_s: 1.0           # s wall between two projections of the live map
+  max_cells_per_push: 500 # columns changed in one push at most; the rest follow
+  max_cells: 20000        # columns drawn at most
+  min_z_m: 0.5            # m: leaves whose centre lies lower (the ground) are not drawn
+  max_z_m: 100.0          # m: nor those whose centre lies higher

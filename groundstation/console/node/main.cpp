@@ -11,6 +11,8 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <set>
+#include <vector>
 
 #include "command_sender.hpp"
 #include "http_server.hpp"
@@ -143,6 +145,33 @@ int main(int argc, char** argv) {
       } catch (const std::exception& e) {
         std::cout << "swarm-console: no prizes for observed missions: " << e.what() << std::endl;
       }
+    }
+    // The explored layer: the map updates of the scenario's UAVs at its
+    // agents' leaf edge and the ground station's live-map bounds, as
+    // `groundstation --explored-map` fuses them; without a scenario, of
+    // every UAV id the monitor accepts, at the default leaf edge.
+    if (params.explored.enabled) {
+      std::set<uint16_t> ids;
+      swarm::exploredmap::ExploredMapParams leaf;
+      swarm::groundstation::LiveMapParams live;
+      std::string note;
+      if (scenario) {
+        const std::vector<uint16_t> v = scenario->swarm().ids();
+        ids.insert(v.begin(), v.end());
+        const swarm::groundstation::DispatchParams dispatch =
+            swarm::groundstation::load_dispatch_params(*scenario);
+        leaf = dispatch.explored_map;
+        live = dispatch.live_map;
+        if (!dispatch.map_share_enabled) {
+          note = "agent.map_share is off in the scenario: its agents send no map updates";
+        }
+      } else {
+        for (int id = 1; id <= params.monitor.max_uav_id; ++id) {
+          ids.insert(static_cast<uint16_t>(id));
+        }
+      }
+      model.set_explored(
+          swarm::console::ExploredLayer(params.explored, std::move(ids), leaf, live, note));
     }
     node.set_observer(&model);
     swarm::console::StateChannel channel;

@@ -14,6 +14,9 @@ constexpr double kCoordinateResolutionM = 0.01;
 constexpr double kAngleResolutionRad = 0.001;
 // A loss fraction to a tenth of a per cent (one heartbeat in a thousand).
 constexpr double kLossResolution = 0.001;
+// Refused map updates logged one by one; later ones are only counted (the
+// layer's updates_rejected), so that a hostile sender cannot flood the log.
+constexpr std::uint64_t kLoggedMapRejects = 5;
 
 double quantize(double v, double resolution) { return std::round(v / resolution) * resolution; }
 
@@ -153,6 +156,17 @@ void ConsoleModel::on_command(const monitor::CommandInput& c) {
 void ConsoleModel::on_sim_event(const SimEvent& e) {
   log(last_now_s_, e.time, event_name(e.kind),
       e.uav_id != 0 ? std::optional<uint16_t>(e.uav_id) : std::nullopt, sim_event_text(e));
+}
+
+void ConsoleModel::on_map_update(const mapshare::MapUpdate& update, double now_s) {
+  last_now_s_ = now_s;
+  if (!explored_) return;
+  const groundstation::FuseResult r = explored_->fuse(update);
+  if (r.rejected && explored_->map().stats().rejected_total() <= kLoggedMapRejects) {
+    log(now_s, std::isfinite(update.stamp_s) ? std::optional<double>(update.stamp_s) : std::nullopt,
+        "map", update.uav_id,
+        r.reason + " refused (" + groundstation::to_string(*r.rejected) + ")");
+  }
 }
 
 void ConsoleModel::set_world(const world::WorldSpec& w, const std::string& label) {
@@ -404,6 +418,14 @@ ConsoleModel::Rendered ConsoleModel::update(const monitor::Snapshot& snap,
   r.full["type"] = "full";
   r.full["world"] = world_;
   r.delta["type"] = "delta";
+  if (explored_) {
+    ExploredLayer::Rendered e = explored_->update(now);
+    r.full["explored"] = std::move(e.full);
+    r.delta["explored"] = std::move(e.delta);
+  } else {
+    r.full["explored"] = nullptr;
+    r.delta["explored"] = nullptr;
+  }
   nlohmann::json full_uavs = nlohmann::json::array();
   nlohmann::json delta_uavs = nlohmann::json::array();
   for (const monitor::UavSnapshot& u : snap.uavs) {

@@ -1,10 +1,50 @@
 #include "swarm/console/params.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 
 #include "swarm/console/access.hpp"
 
 namespace swarm::console {
+
+namespace {
+
+// m: a height band beyond this is no map of an area a UAV flies in (the
+// live map refuses voxels beyond 10 km: LiveMapParams).
+constexpr double kMaxAbsHeight_m = 1.0e4;
+
+std::string metres(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g m", v);
+  return buf;
+}
+
+}  // namespace
+
+void ExploredLayerParams::load(const ConfigNode& node) {
+  node.read("enabled", enabled);
+  node.read("period_s", period_s, Bounds<double>{0.05, 600.0});
+  node.read("max_cells_per_push", max_cells_per_push, Bounds<int>{1, 100000});
+  node.read("max_cells", max_cells, Bounds<int>{1, 1000000});
+  node.read("min_z_m", min_z_m, Bounds<double>{-kMaxAbsHeight_m, kMaxAbsHeight_m});
+  node.read("max_z_m", max_z_m, Bounds<double>{-kMaxAbsHeight_m, kMaxAbsHeight_m});
+  node.reject_unknown_keys();
+  if (!(min_z_m < max_z_m)) {
+    node.fail("min_z_m", "must be below max_z_m (" + metres(max_z_m) + "), got " + metres(min_z_m));
+  }
+}
+
+void ExploredLayerParams::validate() const {
+  if (!(period_s > 0.0) || max_cells_per_push < 1 || max_cells < 1) {
+    throw ConfigError(
+        "explored.period_s must be > 0, explored.max_cells_per_push and explored.max_cells >= 1");
+  }
+  if (!(std::isfinite(min_z_m) && std::isfinite(max_z_m) && min_z_m < max_z_m)) {
+    throw ConfigError("explored.min_z_m (" + metres(min_z_m) +
+                      ") must be below explored.max_z_m (" + metres(max_z_m) + ")");
+  }
+}
 
 void ConsoleParams::load(const ConfigNode& node) {
   node.read("bind_address", bind_address);
@@ -20,6 +60,7 @@ void ConsoleParams::load(const ConfigNode& node) {
   node.read("command_wait_s", command_wait_s, Bounds<double>{0.1, 600.0});
   node.read("link_window_s", link_window_s, Bounds<double>{0.5, 3600.0});
   if (const std::optional<ConfigNode> m = node.optional_child("monitor")) monitor.load(*m);
+  if (const std::optional<ConfigNode> e = node.optional_child("explored")) explored.load(*e);
   node.reject_unknown_keys();
 }
 
@@ -56,6 +97,7 @@ void ConsoleParams::validate() const {
         "event_log_size and max_stream_clients >= 1");
   }
   monitor.validate();
+  explored.validate();
 }
 
 }  // namespace swarm::console

@@ -1,7 +1,8 @@
 // swarm-console page: keeps the state the server streams (/api/stream,
 // Server-Sent Events: one full state, then deltas that append trail points
-// and events) and draws it. The access token, when the console requires one,
-// comes in the page address as #token=... and goes with every API request.
+// and events and set or clear columns of the explored layer) and draws it.
+// The access token, when the console requires one, comes in the page
+// address as #token=... and goes with every API request.
 "use strict";
 
 const POI_COLORS = {
@@ -25,6 +26,11 @@ let dirty = false;
 // (a steady frame while the swarm moves).
 let bounds = null;
 let world = null;        // obstacles of a world file, from the full state
+// What the swarm has seen: the layer's fields from the full state, its
+// columns ("ix,iy" -> [ix, iy, kz_lo, kz_hi]) kept up to date by the deltas.
+let explored = null;
+const exploredCells = new Map();
+let exploredDrawn = 0;   // columns drawn in the newest frame (0 while hidden)
 // The map's transform of the last drawing (world metres <-> canvas pixels),
 // for the mission editor's clicks and drags (mission_edit.js).
 let mapView = null;
@@ -38,7 +44,9 @@ function merge(msg) {
     for (const u of msg.uavs) trails[u.id] = u.trail.slice();
     events = msg.events.slice();
     world = msg.world;
+    mergeExplored(msg.explored, msg.type === "full");
   } else {
+    mergeExplored(msg.explored, false);
     for (const u of msg.uavs) {
       const t = trails[u.id] || (trails[u.id] = []);
       for (const p of u.trail) t.push(p);
@@ -50,6 +58,36 @@ function merge(msg) {
   recordDeviation(msg);
   state = msg;
   dirty = true;
+}
+
+// The explored layer of a full state (every column) or a delta (columns
+// set and cleared since the previous push).
+function mergeExplored(e, full) {
+  if (full) {
+    exploredCells.clear();
+    explored = e ? Object.assign({}, e) : null;
+    if (!e) return;
+    for (let i = 0; i + 3 < e.cells.length; i += 4) {
+      exploredCells.set(e.cells[i] + "," + e.cells[i + 1], e.cells.slice(i, i + 4));
+    }
+    delete explored.cells;
+    return;
+  }
+  if (!e || !explored) return;  // a delta before any full state: nothing to add to
+  for (let i = 0; i + 1 < e.clear.length; i += 2) {
+    exploredCells.delete(e.clear[i] + "," + e.clear[i + 1]);
+  }
+  for (let i = 0; i + 3 < e.set.length; i += 4) {
+    exploredCells.set(e.set[i] + "," + e.set[i + 1], e.set.slice(i, i + 4));
+  }
+  for (const k of ["count", "pending", "not_drawn", "updates_fused", "updates_rejected", "leaves"]) {
+    explored[k] = e[k];
+  }
+}
+
+function layerShown(id) {
+  const box = document.getElementById(id);
+  return !box || box.checked;
 }
 
 function extend(x, y) {
@@ -66,6 +104,11 @@ function drawMap() {
   // The obstacles, not the world's bounds, which may be far larger than the
   // area flown.
   if (world) for (const c of world.cylinders) extend(c[0], c[1]);
+  if (explored) {
+    for (const c of exploredCells.values()) {
+      extend((c[0] + 0.5) * explored.leaf_m, (c[1] + 0.5) * explored.leaf_m);
+    }
+  }
   if (m) {
     extend(m.home[0], m.home[1]);
     for (const p of m.tour) extend(p[0], p[1]);
@@ -94,7 +137,8 @@ function drawMap() {
     g.beginPath(); g.moveTo(px(bounds.x0), py(y)); g.lineTo(px(bounds.x1), py(y)); g.stroke();
     g.fillText(y + " m", px(bounds.x0) - 28, py(y) - 2);
   }
-  if (world) {
+  const showWorld = layerShown("show-world"), showExplored = layerShown("show-explored");
+  if (world && showWorld) {
     g.fillStyle = "#b08d57";
     for (const c of world.cylinders) {
       g.beginPath(); g.arc(px(c[0]), py(c[1]), Math.max(1, c[2] * s), 0, 2 * Math.PI); g.fill();
@@ -105,6 +149,22 @@ function drawMap() {
     g.fillStyle = "#7a5c2e";
     g.fillText(world.label + ", " + world.cylinders.length + " cylinders, " + world.boxes.length +
                " boxes", MAP_MARGIN_PX, 14);
+  }
+  // The swarm's own view over the world file's: squares of the map's leaf
+  // edge, translucent so that the trees they stand for show through.
+  exploredDrawn = 0;
+  if (explored && showExplored) {
+    const r = explored.leaf_m, side = Math.max(1, r * s);
+    g.fillStyle = "#1b7c83"; g.globalAlpha = 0.7;
+    for (const c of exploredCells.values()) {
+      g.fillRect(px(c[0] * r), py((c[1] + 1) * r), side, side);
+      ++exploredDrawn;
+    }
+    g.globalAlpha = 1; g.fillStyle = "#12555a";
+    g.fillText(explored.label + ": " + exploredCells.size + " columns of " + r + " m, " +
+               explored.updates_fused + " updates fused, " + explored.updates_rejected + " refused" +
+               (explored.not_drawn ? ", " + explored.not_drawn + " columns not drawn (max_cells)" : "") +
+               (explored.note ? " — " + explored.note : ""), MAP_MARGIN_PX, 28);
   }
   if (m) {
     g.setLineDash([6, 4]); g.strokeStyle = "#6e7781"; g.lineWidth = 1.5;
@@ -267,6 +327,9 @@ async function sendCommand(kind) {
   }
 }
 
+for (const id of ["show-world", "show-explored"]) {
+  document.getElementById(id).addEventListener("change", () => { dirty = true; });
+}
 for (const b of document.querySelectorAll("#controls button")) {
   b.addEventListener("click", () => sendCommand(b.dataset.command));
 }

@@ -1,12 +1,12 @@
 # swarm-console: unit tests of the DDS-free core (access rule and token,
 # parameters, command requests, the page's JSON state, the thread hand-over,
 # the mission editor's plan requests, each UAV's link quality, the prizes of
-# an observed mission),
+# an observed mission, the explored-map layer),
 # and one process-level test of the executable on a real swarm.
 swarm_add_test(NAME test_console_core
   SOURCES test_access.cpp test_params.cpp test_command_request.cpp test_console_model.cpp
           test_state_channel.cpp test_mission_editor.cpp test_link_quality.cpp
-          test_prize_book.cpp
+          test_prize_book.cpp test_explored_layer.cpp
   LIBS swarm_console_core
   LABELS unit)
 

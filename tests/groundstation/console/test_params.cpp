@@ -86,6 +86,26 @@ TEST_F(ConsoleParamsTest, LoadsYamlWithTheMonitorSection) {
   EXPECT_EQ(error_of(p), "");
 }
 
+TEST_F(ConsoleParamsTest, LoadsTheExploredLayerSection) {
+  ConsoleParams p = params();
+  p.load(ConfigNode::from_string(
+      "explored: {enabled: false, period_s: 2.5, max_cells_per_push: 50, max_cells: 900, "
+      "min_z_m: 1.0, max_z_m: 6.0}\n",
+      "console.yaml"));
+  EXPECT_FALSE(p.explored.enabled);
+  EXPECT_DOUBLE_EQ(p.explored.period_s, 2.5);
+  EXPECT_EQ(p.explored.max_cells_per_push, 50);
+  EXPECT_EQ(p.explored.max_cells, 900);
+  EXPECT_DOUBLE_EQ(p.explored.min_z_m, 1.0);
+  EXPECT_DOUBLE_EQ(p.explored.max_z_m, 6.0);
+  EXPECT_EQ(error_of(p), "");
+  // Set in code past the loader: validate() still refuses it.
+  p.explored.min_z_m = 7.0;
+  EXPECT_NE(error_of(p).find("explored.min_z_m (7 m) must be below explored.max_z_m (6 m)"),
+            std::string::npos)
+      << error_of(p);
+}
+
 TEST_F(ConsoleParamsTest, YamlErrorsNameTheKey) {
   auto load_error = [&](const std::string& yaml) {
     ConsoleParams p = params();
@@ -100,6 +120,14 @@ TEST_F(ConsoleParamsTest, YamlErrorsNameTheKey) {
   EXPECT_NE(load_error("port: 70000\n").find("'port'"), std::string::npos);
   EXPECT_NE(load_error("push_period_s: 0\n").find("'push_period_s'"), std::string::npos);
   EXPECT_NE(load_error("link_window_s: 0.1\n").find("'link_window_s'"), std::string::npos);
+  EXPECT_NE(load_error("explored: {period_s: 0}\n").find("explored.period_s"), std::string::npos)
+      << load_error("explored: {period_s: 0}\n");
+  EXPECT_NE(load_error("explored: {max_cells_per_push: 0}\n").find("explored.max_cells_per_push"),
+            std::string::npos);
+  EXPECT_NE(load_error("explored: {max_cels: 10}\n").find("max_cels"), std::string::npos);
+  EXPECT_NE(load_error("explored: {min_z_m: 2, max_z_m: 1}\n").find("explored.min_z_m"),
+            std::string::npos)
+      << load_error("explored: {min_z_m: 2, max_z_m: 1}\n");
   EXPECT_NE(load_error("monitor: {heartbeat_lost_s: -1}\n").find("monitor.heartbeat_lost_s"),
             std::string::npos)
       << load_error("monitor: {heartbeat_lost_s: -1}\n");

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "swarm/console/explored_layer.hpp"
 #include "swarm/console/link_quality.hpp"
 #include "swarm/console/params.hpp"
 #include "swarm/console/prize_book.hpp"
@@ -55,10 +56,17 @@ class ConsoleModel : public monitor::SampleObserver {
   void on_mission(const MissionPlan& mission) override;
   void on_command(const monitor::CommandInput& command) override;
   void on_sim_event(const SimEvent& event) override;
+  // Fused into the explored layer, when there is one; the first refused
+  // updates go into the event log with the reason, later ones are counted.
+  void on_map_update(const mapshare::MapUpdate& update, double now_s) override;
   // The obstacles of a world file, shown as such (the simulation's world,
   // not what the swarm has seen); sent in the full state only, as they do
   // not change.
   void set_world(const world::WorldSpec& world, const std::string& label);
+  // What the swarm has seen (explored_layer.hpp), drawn apart from the
+  // world file; without one the state's "explored" is null.
+  void set_explored(ExploredLayer layer) { explored_.emplace(std::move(layer)); }
+  const std::optional<ExploredLayer>& explored() const { return explored_; }
   // Where the prizes of an observed mission come from (prize_book.hpp);
   // without one the state's prize is unknown.
   void set_prize_book(PrizeBook book) { prize_book_ = std::move(book); }
@@ -108,6 +116,7 @@ class ConsoleModel : public monitor::SampleObserver {
   std::map<uint32_t, bool> poi_arrived_;  // POI id -> arrival logged
   std::optional<uint32_t> mission_id_;
   nlohmann::json world_ = nullptr;
+  std::optional<ExploredLayer> explored_;
   std::optional<PrizeBook> prize_book_;
 };
 

@@ -11,6 +11,37 @@
 
 namespace swarm::console {
 
+// The explored-map layer of the page (explored_layer.hpp): the swarm's
+// swarm/map_update samples fused as the ground station does, drawn as
+// occupied columns at the map's leaf size.
+struct ExploredLayerParams {
+  // Off: the console fuses nothing and the page has no explored layer.
+  bool enabled = true;
+  // s (console clock, wall) between two projections of the live map to
+  // columns: the agents send an update every 0.5 s of simulated time, and a
+  // map drawn once a second follows them closely enough for an operator.
+  double period_s = 1.0;
+  // Columns added, changed or removed in one push at most; the rest follow
+  // in the next pushes. At most 17 bytes of JSON a column (indices of four
+  // digits and a sign) and 10 pushes a second, 500 bound the layer's
+  // stream to 85 kB/s per page.
+  int max_cells_per_push = 500;
+  // Columns drawn at most (the full state's layer); beyond them new columns
+  // are counted, not drawn. 20000 columns of 0.4 m are 3200 m^2 of obstacle.
+  int max_cells = 20000;
+  // m, ENU z: a leaf is drawn when its centre lies in [min_z_m, max_z_m].
+  // The agents' cameras see the ground, which makes its leaf layer occupied
+  // wherever they looked; 0.5 m leaves out the layers [-0.4, 0.4) m around a
+  // ground at z = 0 (at 0.4 m leaves) and keeps every obstacle above.
+  double min_z_m = 0.5;
+  double max_z_m = 100.0;
+
+  void load(const ConfigNode& node);
+  // Throws ConfigError: min_z_m not below max_z_m, a count or period out of
+  // range.
+  void validate() const;
+};
+
 struct ConsoleParams {
   // IPv4 address the HTTP server binds to. Loopback (127.0.0.0/8) by default:
   // the console can send commands to the swarm, so any other address needs an
@@ -46,8 +77,11 @@ struct ConsoleParams {
   double link_window_s = 10.0;
   // The observation part (rates, loss threshold, arrival radius).
   monitor::MonitorParams monitor;
+  // The explored-map layer ('explored' sub-mapping).
+  ExploredLayerParams explored;
 
-  // Reads the keys; 'monitor' is a sub-mapping with the monitor's keys.
+  // Reads the keys; 'monitor' is a sub-mapping with the monitor's keys,
+  // 'explored' one with ExploredLayerParams'.
   void load(const ConfigNode& node);
   // Throws ConfigError: a non-loopback or unparsable bind address without a
   // token, a token shorter than kMinTokenLength or with characters outside
