@@ -32,7 +32,11 @@ PROBE = """(() => {
             result: document.getElementById("plan-result").textContent,
             edit_rows: document.querySelectorAll("#edit-pois tr.edit-poi").length },
     deviation_series: Object.values(deviations).filter((s) => s.length > 1).length,
-    prize: document.getElementById("prize").dataset.prize });
+    prize: document.getElementById("prize").dataset.prize,
+    explored: explored && { columns: exploredCells.size, drawn: exploredDrawn, count: explored.count,
+                            label: explored.label, updates_fused: explored.updates_fused,
+                            shown: document.getElementById("show-explored").checked },
+    world: world && { label: world.label, shown: document.getElementById("show-world").checked } });
 })()"""
 
 
@@ -150,6 +154,12 @@ class Page:
         r = self.call("Runtime.evaluate", expression=PROBE, returnByValue=True)
         value = r.get("result", {}).get("value")
         return json.loads(value) if isinstance(value, str) else None
+
+    def explored_cells(self):
+        """(leaf edge m, [[ix, iy, kz_lo, kz_hi], ...]) of the explored layer the page holds."""
+        v = json.loads(self.evaluate(
+            "JSON.stringify({leaf_m: explored.leaf_m, cells: [...exploredCells.values()]})"))
+        return v["leaf_m"], v["cells"]
 
     def evaluate(self, expression):
         """The value of a JavaScript expression in the page (JSON-serializable)."""

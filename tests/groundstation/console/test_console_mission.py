@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """swarm-console on a real swarm, driven over HTTP and in headless Chromium.
 
-The swarm runs without a ground station (launch_local.sh --no-groundstation);
-the console, with an access token and the scenario, plans its POI file and
-the operator's edits and dispatches the mission. Checked:
+The swarm runs without a ground station (launch_local.sh --no-groundstation)
+beside five trunks, sharing its maps; the console, with an access token, the
+scenario and its world file, plans its POI file and the operator's edits and
+dispatches the mission. Checked:
 - off loopback without a token the console refuses to start;
 - /api requests without the token get 401, with a wrong one 403;
 - the page shows the plan of the scenario's POI file; a POI moved in the
@@ -16,6 +17,11 @@ the operator's edits and dispatches the mission. Checked:
   mission's home and tour (with POI 2 where the page put it), the swarm
   at POI 1 within its window; the page, rendered by Chromium, has one row per
   UAV, a formation-deviation series per member and the prize collected (a screenshot is kept);
+- the page's explored layer (the agents' map updates), labelled apart from
+  the world file's: it appeared and grew during the flight, holds as many
+  columns as the server counts, every column lies within
+  EXPLORED_TOLERANCE_M of a world-file trunk's surface, and its toggle
+  hides and shows it;
 - a malformed or unconfirmed command is refused with its reason;
 - a confirmed RETURN_HOME from the console brings the swarm home: every
   agent logs RETURN_HOME -> LANDING -> LANDED, the dispatched mission
@@ -28,6 +34,7 @@ the operator's edits and dispatches the mission. Checked:
 import argparse
 import csv
 import json
+import math
 import os
 import re
 import secrets
@@ -44,6 +51,7 @@ from swarm_testlib import REPO, env_with_local_dds, read_file, start_launcher, s
 from page_probe import Page
 
 SCENARIO = os.path.join(HERE, "data", "console_mission.yaml")
+WORLD = os.path.join(HERE, "data", "console_world.yaml")  # the scenario's world
 MISSION_ID = 7  # console_mission.yaml
 # m: where the page moves POI 2 (console_pois.csv has it at (-6, 6)).
 MOVED_POI2_XY = (-8.0, 4.0)
@@ -53,6 +61,15 @@ AGENTS = 5
 LAND_RADIUS_M = 1.0
 # s for headless Chromium to start, load the page and show the swarm.
 PAGE_TIMEOUT_S = 60
+# m: how far the centre of a drawn explored column may lie from the surface
+# of a world-file trunk. A column (0.4 m, the agents' explored-map leaf) is
+# drawn for any occupied 0.1 m voxel in it, so its centre lies up to half
+# its diagonal (0.28 m) from that voxel; the voxel's centre up to half a
+# voxel diagonal (0.07 m) from the surface it was hit on; and the live map
+# holds an occupied leaf up to one leaf (0.4 m) beside the one the
+# surface is in (docs/architecture.md, the live map against the post-run
+# merge: the local map's occlusion padding). 0.28 + 0.07 + 0.4 = 0.75 m.
+EXPLORED_TOLERANCE_M = 0.75
 
 
 def http(url, token=None, body=None):
@@ -68,6 +85,12 @@ def http(url, token=None, body=None):
             return r.status, json.loads(r.read())
     except urllib.error.HTTPError as e:
         return e.code, json.loads(e.read())
+
+
+def world_cylinders(path):
+    """[(x, y, radius), ...] of a world file (the format world_spec.hpp reads)."""
+    return [tuple(float(v) for v in m.groups()) for m in re.finditer(
+        r"\{x: ([-\d.e]+), y: ([-\d.e]+), radius: ([-\d.e]+)", read_file(path))]
 
 
 def final_states(run_dir):
@@ -107,7 +130,7 @@ def main():
     console = subprocess.Popen(
         [console_bin, "--port", "0", "--port-file", port_file, "--token-file", token_file,
          "--domain-id", str(args.domain_id), "--scenario", SCENARIO, "--agents", str(AGENTS),
-         "--run-dir", run_dir],
+         "--run-dir", run_dir, "--world", WORLD],
         env=env_with_local_dds(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
         start_new_session=True)
     try:
@@ -131,7 +154,20 @@ def main():
         assert status == 200 and first["version"] == 1, (status, first)
         assert sorted(first["plan"]["tour"]) == [1, 2] and first["plan"]["optimal"], first["plan"]
 
+        # Columns of the page's explored layer, sampled during the flight.
+        explored_columns = []
+
+        def sample_explored():
+            e = (page.shown() or {}).get("explored")
+            if e:
+                explored_columns.append(e["columns"])
+
+        def explored_grew():
+            positive = [c for c in explored_columns if c > 0]
+            return positive and max(positive) > positive[0]
+
         def executing():
+            sample_explored()
             s = http(base + "/api/state", token=token)[1]
             uavs = s["uavs"]
             ok = (len(uavs) == AGENTS and s["mission"] is not None and
@@ -199,6 +235,7 @@ def main():
             print("state:", json.dumps(state["swarm"]), state["clock"])
 
             def poi1_reached():
+                sample_explored()
                 s = http(base + "/api/state", token=token)[1]
                 p = next(p for p in s["mission"]["pois"] if p["id"] == 1)
                 return p if p["status"] == "reached_in_window" else None
@@ -221,6 +258,37 @@ def main():
             assert shown["events"] > 0
             # The deviation plot holds a series per member (the central UAV has none).
             assert shown["deviation_series"] == AGENTS - 1, shown["deviation_series"]
+            # The explored layer, apart from the world file's and labelled
+            # as the swarm's: it appeared and grew during the flight (the
+            # trunks beyond POI 1 come into view at the hover at the latest).
+            wait_for(lambda: sample_explored() or explored_grew(), 30, period_s=0.25,
+                     what=f"the explored layer growing (columns seen: {explored_columns})")
+            print("explored columns during the flight:", explored_columns)
+            shown = page.shown()
+            e, w = shown["explored"], shown["world"]
+            assert e["label"] == "explored by the swarm (agents' depth, live)", e
+            assert w["label"] == "world file (simulation): console_world", w
+            # The page's columns, built from the full state and the deltas,
+            # are as many as the server counts.
+            assert e["columns"] == e["count"] == e["drawn"] > 0, e
+            # Every drawn column lies at a world-file trunk.
+            leaf_m, cells = page.explored_cells()
+            trunks = world_cylinders(WORLD)
+            nearest = [min(math.hypot((c[0] + 0.5) * leaf_m - x, (c[1] + 0.5) * leaf_m - y) - r
+                           for x, y, r in trunks) for c in cells]
+            seen = {min(range(len(trunks)), key=lambda k: math.hypot(
+                (c[0] + 0.5) * leaf_m - trunks[k][0], (c[1] + 0.5) * leaf_m - trunks[k][1]))
+                for c in cells}
+            print(f"explored: {len(cells)} columns of {leaf_m} m, farthest {max(nearest):.2f} m "
+                  f"from a trunk's surface, trunks seen {sorted(seen)} of {len(trunks)}")
+            assert max(nearest) <= EXPLORED_TOLERANCE_M, sorted(nearest)[-10:]
+            # Each layer has its toggle.
+            page.evaluate('document.getElementById("show-explored").click()')
+            wait_for(lambda: page.shown()["explored"]["drawn"] == 0, 10, period_s=0.1,
+                     what="the explored layer hidden")
+            page.evaluate('document.getElementById("show-explored").click()')
+            wait_for(lambda: page.shown()["explored"]["drawn"] > 0, 10, period_s=0.1,
+                     what="the explored layer shown again")
             # POI 1 (prize 10) reached in its window on the dispatched mission
             # (the page may be a push behind the state read above).
             shown = wait_for(lambda: (lambda s: s if s["prize"] == "10" else None)(page.shown()),

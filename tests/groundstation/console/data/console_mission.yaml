@@ -1,9 +1,10 @@
-# Scenario of the console test: the default swarm in an empty world, no
-# ground station (launch_local.sh --no-groundstation); swarm-console plans
-# console_pois.csv and dispatches it. POI 1's long service keeps the swarm
-# hovering until the test sends it home.
+# Scenario of the console test: the default swarm beside five trunks
+# (console_world.yaml), no ground station (launch_local.sh
+# --no-groundstation); swarm-console plans console_pois.csv and dispatches
+# it. POI 1's long service keeps the swarm hovering until the test sends it
+# home. The agents share their maps, which the console draws.
 name: console_mission
-world: ../../../../config/worlds/empty.yaml
+world: console_world.yaml
 vehicle: ../../../../config/vehicles/hummingbird.yaml
 swarm: {count: 5, central_id: 1}
 simworld:
@@ -21,3 +22,4 @@ mission:
   poi_file: console_pois.csv
 agent:
   input_timeout_s: 5.0
+  map_share: {enabled: true}
