@@ -17,7 +17,12 @@ swarm_add_process_test(integration.loopback test_loopback.py 151 120 integration
 swarm_add_process_test(integration.launch_kill test_launch_kill.py 150 240 integration --domain-id 150)
 swarm_add_process_test(integration.formation_flight test_formation_flight.py 153 600 integration --domain-id 153)
 swarm_add_process_test(integration.determinism test_determinism.py 154 900 integration --domain-id 154)
-swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 integration --domain-id 155)
+# With swarm-console observing and its page shot at mission time 140 s
+# (console-paper.png in the run directory): 3-10 s more wall time, 6 s on
+# average (three runs each way, interleaved at a load average of 9-12:
+# 70.6, 79.3, 72.4 s against 67.3, 69.2, 68.3 s).
+swarm_add_process_test(integration.paper_mission test_paper_mission.py 155 1200 integration --domain-id 155
+                       --console-at 140)
 # Runs the README's commands on DDS domain 0 (nothing else in the tests uses 0).
 swarm_add_process_test(integration.readme test_readme.py 0 900 integration)
 swarm_add_process_test(integration.commands test_commands.py 156 600 integration --domain-id 156)

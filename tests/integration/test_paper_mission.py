@@ -7,7 +7,11 @@ loads with OctoMap and is occupied at the cylinders the UAVs passed.
 Flown through swarm-eval (seed 20250101, lockstep: the same flight on any
 machine), whose figures are a regression guard: a change that flies worse
 than the figures reached below (beyond a small margin) fails.
-Prints the paper's tables for the run."""
+Prints the paper's tables for the run.
+With --console-at T, swarm-console observes the run (its world file, no
+scenario: it plans nothing) and headless Chromium shoots its page at
+mission time T into the run directory (console-paper.png), showing all 5
+UAVs; the console only reads, so the lockstep flight is the same."""
 import argparse
 import csv
 import json
@@ -17,9 +21,13 @@ import re
 import subprocess
 import sys
 import tempfile
+import time
+import urllib.request
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from swarm_testlib import REPO, read_file
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "groundstation",
+                                "console"))
+from swarm_testlib import REPO, env_with_local_dds, read_file, stop_group, wait_for
 
 SCENARIO = os.path.join(REPO, "config", "scenarios", "paper.yaml")
 WORLD = os.path.join(REPO, "config", "worlds", "paper_forest.yaml")
@@ -89,6 +97,90 @@ def check_reached(run):
     assert not failures, "flies worse than reached: " + "; ".join(failures)
 
 
+# s wall: swarm-eval writes the run's world within seconds; Chromium starts,
+# loads the page and shows the swarm within a minute on a loaded machine.
+WORLD_TIMEOUT_S = 120
+PAGE_TIMEOUT_S = 60
+EVAL_TIMEOUT_S = 1200  # s wall for the whole evaluation
+# s of mission time the page is opened before its screenshot: the deviation
+# plot draws what the page received, and Chromium takes 5-10 s of wall time
+# (15-30 s of mission at 3 simulated seconds per wall second) to start and
+# connect on a loaded machine.
+PAGE_HISTORY_S = 45.0
+
+
+def console_state(base):
+    try:
+        with urllib.request.urlopen(base + "/api/state", timeout=10) as r:
+            return json.loads(r.read())
+    except OSError:
+        return None  # 503 before the first push, or not listening yet
+
+
+def shoot_console(args, out_dir, evaluation):
+    """Starts swarm-console on the run's domain and world, shoots its page at
+    mission time args.console_at into the run directory; returns the
+    screenshot's path. Stops the console before returning."""
+    from page_probe import Page
+    run_dir = os.path.join(out_dir, "run-000")  # swarm-eval's first run
+    world = os.path.join(run_dir, "world.yaml")
+    wait_for(lambda: os.path.exists(world) or evaluation.poll() is not None, WORLD_TIMEOUT_S,
+             period_s=0.5, what=f"swarm-eval's {world}")
+    port_file = os.path.join(out_dir, "console-port")
+    console = subprocess.Popen(
+        [os.path.join(args.bin_dir, "swarm-console"), "--port", "0", "--port-file", port_file,
+         "--domain-id", str(args.domain_id), "--world", world],
+        env=env_with_local_dds(), stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+        start_new_session=True)
+    try:
+        wait_for(lambda: read_file(port_file).strip(), 30, what="the console's port file")
+        base = f"http://127.0.0.1:{int(read_file(port_file))}"
+
+        def at_mission_time(t_s):
+            s = console_state(base)
+            t = s and s["clock"]["mission_time_s"]
+            return evaluation.poll() is not None or (t is not None and t >= t_s)
+        opened_at = max(0.0, args.console_at - PAGE_HISTORY_S)
+        wait_for(lambda: at_mission_time(opened_at), EVAL_TIMEOUT_S, period_s=1.0,
+                 what=f"mission time {opened_at} s")
+        assert evaluation.poll() is None, "the run ended before the console's page was opened"
+        page = Page(PAGE_TIMEOUT_S)
+        try:
+            page.open(base + "/")
+
+            def shows_swarm():
+                shown = page.shown()
+                ok = (shown and shown["connection"] == "live" and len(shown["rows"]) == len(UAV_IDS)
+                      and all(r["cells"][5] != "–" for r in shown["rows"]))
+                return shown if ok else None
+            wait_for(shows_swarm, PAGE_TIMEOUT_S, period_s=0.25,
+                     what="the console's page showing 5 UAVs")
+            wait_for(lambda: at_mission_time(args.console_at), EVAL_TIMEOUT_S, period_s=0.5,
+                     what=f"mission time {args.console_at} s")
+            shown = wait_for(shows_swarm, PAGE_TIMEOUT_S, period_s=0.25,
+                             what="the console's page showing 5 UAVs")
+            assert evaluation.poll() is None, "the run ended before the console's screenshot"
+            assert sorted(r["id"] for r in shown["rows"]) == UAV_IDS, shown["rows"]
+            shot = os.path.join(run_dir, "console-paper.png")
+            page.screenshot(shot)
+            span = page.evaluate("Math.max(0, ...Object.values(deviations).map("
+                                 "(s) => s.length ? s[s.length - 1][0] - s[0][0] : 0))")
+            print(f"console: {shown['clock']}, {shown['summary']}, deviation plot over {span:.1f} s; "
+                  f"screenshot {shot}")
+        finally:
+            page.close()
+        assert os.path.getsize(shot) > 10000, "screenshot is (nearly) empty"
+        return shot
+    finally:
+        # The console's CPU time (user + system, /proc/PID/stat fields 14-15).
+        fields = read_file(f"/proc/{console.pid}/stat").rsplit(")", 1)[-1].split()
+        if len(fields) > 12:
+            cpu_s = (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+            print(f"console: {cpu_s:.1f} s CPU")
+        stop_group(console)
+        print(console.stdout.read()[-800:])
+
+
 def cylinders(world):
     out = []
     for m in re.finditer(r"\{x: ([-\d.e]+), y: ([-\d.e]+), radius: ([-\d.e]+)", read_file(world)):
@@ -100,19 +192,35 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--bin-dir", required=True)
     ap.add_argument("--domain-id", type=int, default=155)
+    ap.add_argument("--console-at", type=float, default=None,
+                    help="mission time (s) at which swarm-console's page is shot (console-paper.png)")
     args = ap.parse_args()
     out_dir = tempfile.mkdtemp(prefix="swarm-paper-")
-    out = subprocess.run(
-        [os.path.join(args.bin_dir, "swarm-eval"), "--scenario", SCENARIO, "--runs", "1",
-         "--out", out_dir, "--figures", "none", "--domain-id", str(args.domain_id),
-         "--bin-dir", args.bin_dir, "--repo", REPO],
-        capture_output=True, text=True, timeout=1200)
+    started = time.monotonic()
+    with open(os.path.join(out_dir, "eval.out"), "w") as eval_out, \
+            open(os.path.join(out_dir, "eval.err"), "w") as eval_err:
+        evaluation = subprocess.Popen(
+            [os.path.join(args.bin_dir, "swarm-eval"), "--scenario", SCENARIO, "--runs", "1",
+             "--out", out_dir, "--figures", "none", "--domain-id", str(args.domain_id),
+             "--bin-dir", args.bin_dir, "--repo", REPO],
+            stdout=eval_out, stderr=eval_err, text=True, start_new_session=True)
+        try:
+            shot = shoot_console(args, out_dir, evaluation) if args.console_at is not None else None
+            evaluation.wait(timeout=max(1.0, EVAL_TIMEOUT_S - (time.monotonic() - started)))
+        finally:
+            if evaluation.poll() is None:
+                stop_group(evaluation)
+    out = subprocess.CompletedProcess(evaluation.args, evaluation.returncode,
+                                      read_file(os.path.join(out_dir, "eval.out")),
+                                      read_file(os.path.join(out_dir, "eval.err")))
     print(out.stdout[-4000:], out.stderr[-2000:])
     with open(os.path.join(out_dir, "results.json")) as f:
         run = json.load(f)["runs"][0]
     assert out.returncode == 0 and run["completed"], f"swarm-eval exit {out.returncode}: {run['failure']}"
     assert run["seed"] == 20250101, run["seed"]
     check_reached(run)
+    if shot:
+        print("console screenshot:", shot)
     run_dir = run["run_dir"]
     report = read_file(os.path.join(run_dir, "report.md"))
     assert "outcome: completed" in report, report
