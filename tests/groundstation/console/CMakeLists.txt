@@ -7,7 +7,7 @@ swarm_add_test(NAME test_console_core
   SOURCES test_access.cpp test_params.cpp test_command_request.cpp test_console_model.cpp
           test_state_channel.cpp test_mission_editor.cpp test_link_quality.cpp
           test_prize_book.cpp test_explored_layer.cpp
-  LIBS swarm_console_core
+  LIBS swarm_console_core swarm_test_support
   LABELS unit)
 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)

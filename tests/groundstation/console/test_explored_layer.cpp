@@ -12,6 +12,7 @@
 #include "swarm/console/console_model.hpp"
 #include "swarm/console/explored_layer.hpp"
 #include "swarm/mapshare/share_params.hpp"
+#include "swarm/testing/map_updates.hpp"
 
 namespace swarm::console {
 namespace {
@@ -34,17 +35,7 @@ mapshare::MapUpdate make_update(std::uint16_t uav, std::uint32_t seq, double sta
     }
   }
   const mapshare::VoxelBox box{lo, (hi - lo).array() + 1};
-  mapshare::DecodedUpdate d;
-  for (const Eigen::Vector3i& g : occupied) d.occupied.push_back(box.local_index(g));
-  for (const Eigen::Vector3i& g : free) d.free.push_back(box.local_index(g));
-  mapshare::sort_unique(d.occupied);
-  mapshare::sort_unique(d.free);
-  mapshare::Built b = mapshare::build(d, box, kVoxel_m, mapshare::kMaxUpdateBytes);
-  EXPECT_TRUE(b.deferred.empty());
-  b.update.uav_id = uav;
-  b.update.seq = seq;
-  b.update.stamp_s = stamp;
-  return b.update;
+  return testing::encode_update(uav, seq, stamp, box, kVoxel_m, occupied, free);
 }
 
 // The surface voxels of a vertical trunk (a square ring of 0.1 m voxels

@@ -48,5 +48,5 @@ swarm_add_test(NAME test_gs_tour_timing
 # content, and on hostile updates.
 swarm_add_test(NAME test_gs_live_explored_map
   SOURCES test_live_explored_map.cpp
-  LIBS groundstation_core
+  LIBS groundstation_core swarm_test_support
   LABELS unit)

@@ -20,6 +20,7 @@
 #include "swarm/groundstation/live_explored_map.hpp"
 #include "swarm/mapshare/map_update.hpp"
 #include "swarm/mapshare/share_params.hpp"
+#include "swarm/testing/map_updates.hpp"
 
 namespace swarm::groundstation {
 namespace {
@@ -41,19 +42,12 @@ mapshare::VoxelBox test_box() {
 mapshare::MapUpdate make_update(std::uint16_t uav, std::uint32_t seq, double stamp,
                                 const mapshare::VoxelBox& box,
                                 const std::map<Voxel, SharedClass>& classes) {
-  mapshare::DecodedUpdate d;
+  std::vector<Eigen::Vector3i> occupied, free;
   for (const auto& [v, c] : classes) {
     const Eigen::Vector3i g(std::get<0>(v), std::get<1>(v), std::get<2>(v));
-    (c == SharedClass::kOccupied ? d.occupied : d.free).push_back(box.local_index(g));
+    (c == SharedClass::kOccupied ? occupied : free).push_back(g);
   }
-  mapshare::sort_unique(d.occupied);
-  mapshare::sort_unique(d.free);
-  mapshare::Built b = mapshare::build(d, box, kVoxel_m, mapshare::kMaxUpdateBytes);
-  EXPECT_TRUE(b.deferred.empty());
-  b.update.uav_id = uav;
-  b.update.seq = seq;
-  b.update.stamp_s = stamp;
-  return b.update;
+  return testing::encode_update(uav, seq, stamp, box, kVoxel_m, occupied, free);
 }
 
 // Seeded class changes of voxels of `box`: several updates per UAV, later
@@ -102,27 +96,35 @@ void write_reference_bt(const std::vector<std::map<Voxel, SharedClass>>& updates
   ASSERT_TRUE(tree.writeBinary(path));
 }
 
+// Calls `visit(centre)` for every finest leaf (edge `res` of `tree`) that
+// the leaf at `it` stands for: a pruned leaf stands for n^3 of them.
+template <typename Visit>
+void for_each_finest_leaf(const octomap::OcTree& tree, const octomap::OcTree::leaf_iterator& it,
+                          Visit&& visit) {
+  const double res = tree.getResolution();
+  const int n = static_cast<int>(std::lround(it.getSize() / res));
+  const octomap::point3d c = it.getCoordinate();
+  const double first = -0.5 * it.getSize() + 0.5 * res;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k)
+        visit(octomap::point3d(c.x() + first + i * res, c.y() + first + j * res,
+                               c.z() + first + k * res));
+}
+
 // Every finest leaf of either tree has the same class in the other (both
 // at `res`; pruned leaves are expanded).
 void expect_same_map(const octomap::OcTree& a, const octomap::OcTree& b) {
   ASSERT_DOUBLE_EQ(a.getResolution(), b.getResolution());
   std::size_t compared = 0;
   auto check = [&](const octomap::OcTree& from, const octomap::OcTree& other, const char* name) {
-    const double res = from.getResolution();
     for (auto it = from.begin_leafs(), end = from.end_leafs(); it != end; ++it) {
-      const int n = static_cast<int>(std::lround(it.getSize() / res));
-      const octomap::point3d c = it.getCoordinate();
-      const double first = -0.5 * it.getSize() + 0.5 * res;
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          for (int k = 0; k < n; ++k) {
-            const octomap::OcTreeNode* o = other.search(
-                c.x() + first + i * res, c.y() + first + j * res, c.z() + first + k * res);
-            ++compared;
-            ASSERT_NE(o, nullptr) << name << " leaf at " << c << " unknown in the other map";
-            EXPECT_EQ(from.isNodeOccupied(*it), other.isNodeOccupied(o))
-                << name << " leaf at " << c;
-          }
+      for_each_finest_leaf(from, it, [&](const octomap::point3d& p) {
+        const octomap::OcTreeNode* o = other.search(p);
+        ++compared;
+        ASSERT_NE(o, nullptr) << name << " leaf at " << p << " unknown in the other map";
+        EXPECT_EQ(from.isNodeOccupied(*it), other.isNodeOccupied(o)) << name << " leaf at " << p;
+      });
     }
   };
   check(a, b, "first");
@@ -169,20 +171,12 @@ TEST(LiveExploredMap, FusingUpdatesEqualsTheMergeOfTheSameContent) {
     // occupied_leaves() lists exactly the reference's occupied leaves, as
     // leaf indices (OctoMap's key of the leaf centre, 2^15 at 0).
     std::vector<Eigen::Vector3i> expected;
-    const double res = reference->getResolution();
     for (auto it = reference->begin_leafs(), end = reference->end_leafs(); it != end; ++it) {
       if (!reference->isNodeOccupied(*it)) continue;
-      // A pruned leaf stands for n^3 finest ones.
-      const int n = static_cast<int>(std::lround(it.getSize() / res));
-      const octomap::point3d c = it.getCoordinate();
-      const double first = -0.5 * it.getSize() + 0.5 * res;
-      for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-          for (int k = 0; k < n; ++k) {
-            const octomap::OcTreeKey key = reference->coordToKey(
-                c.x() + first + i * res, c.y() + first + j * res, c.z() + first + k * res);
-            expected.emplace_back(key[0] - 32768, key[1] - 32768, key[2] - 32768);
-          }
+      for_each_finest_leaf(*reference, it, [&](const octomap::point3d& p) {
+        const octomap::OcTreeKey key = reference->coordToKey(p);
+        expected.emplace_back(key[0] - 32768, key[1] - 32768, key[2] - 32768);
+      });
     }
     std::sort(expected.begin(), expected.end(), [](const auto& a, const auto& b) {
       return std::tie(a.x(), a.y(), a.z()) < std::tie(b.x(), b.y(), b.z());
