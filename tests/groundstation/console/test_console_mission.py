@@ -5,7 +5,8 @@ The swarm runs without a ground station (launch_local.sh --no-groundstation)
 beside five trunks, sharing its maps; the console, with an access token, the
 scenario and its world file, plans its POI file and the operator's edits and
 dispatches the mission. Checked:
-- off loopback without a token the console refuses to start;
+- off loopback without a token the console refuses to start; with one,
+  a request without it gets 401;
 - /api requests without the token get 401, with a wrong one 403;
 - the page shows the plan of the scenario's POI file; a POI moved in the
   page's table is replanned (a new plan version with the POI where it was
@@ -122,6 +123,23 @@ def main():
                               str(args.domain_id), "--duration", "1"],
                              env=env_with_local_dds(), capture_output=True, text=True, timeout=30)
     assert refused.returncode == 2 and "access_token" in refused.stderr, refused
+    # Off loopback with the token: it listens, and a request without the
+    # token is refused (the request itself goes to 127.0.0.1: nothing is
+    # sent to any other address).
+    off_port_file = os.path.join(work, "port-off-loopback")
+    off = subprocess.Popen([console_bin, "--bind", "0.0.0.0", "--port", "0", "--port-file",
+                            off_port_file, "--token-file", token_file, "--domain-id",
+                            str(args.domain_id), "--duration", "5"],
+                           env=env_with_local_dds(), stdout=subprocess.DEVNULL,
+                           stderr=subprocess.DEVNULL, start_new_session=True)
+    try:
+        wait_for(lambda: os.path.exists(off_port_file) and read_file(off_port_file).strip(), 10,
+                 what="the off-loopback console's port file")
+        off_base = f"http://127.0.0.1:{int(read_file(off_port_file))}"
+        assert http(off_base + "/api/state")[0] == 401
+        assert http(off_base + "/api/state", token="x" * len(token))[0] == 403
+    finally:
+        stop_group(off)
 
     run_dir = os.path.join(work, "run")
     port_file = os.path.join(work, "port")
