@@ -5,6 +5,19 @@
 
 namespace swarm::console {
 
+namespace {
+
+// A column on the page: ix, iy, then its band's lowest and highest layer
+// (the page reads the flat array four numbers at a time).
+void append_column(nlohmann::json& out, const ColumnKey& key, const Band& band) {
+  out.push_back(key.ix);
+  out.push_back(key.iy);
+  out.push_back(band.lo);
+  out.push_back(band.hi);
+}
+
+}  // namespace
+
 Columns project_columns(const std::vector<Eigen::Vector3i>& occupied_leaves, double leaf_m,
                         double min_z_m, double max_z_m) {
   Columns out;
@@ -118,27 +131,18 @@ ExploredLayer::Rendered ExploredLayer::update(double now_s) {
   }
   if (cells_stale_) {
     cells_ = nlohmann::json::array();
-    for (const auto& [key, band] : drawn_) {
-      cells_.push_back(key.ix);
-      cells_.push_back(key.iy);
-      cells_.push_back(band.lo);
-      cells_.push_back(band.hi);
-    }
+    for (const auto& [key, band] : drawn_) append_column(cells_, key, band);
     cells_stale_ = false;
   }
   nlohmann::json set = nlohmann::json::array();
-  for (const auto& [key, band] : d.set) {
-    set.push_back(key.ix);
-    set.push_back(key.iy);
-    set.push_back(band.lo);
-    set.push_back(band.hi);
-  }
+  for (const auto& [key, band] : d.set) append_column(set, key, band);
   nlohmann::json clear = nlohmann::json::array();
   for (const ColumnKey& key : d.clear) {
     clear.push_back(key.ix);
     clear.push_back(key.iy);
   }
-  Rendered r{counts(), counts()};
+  const nlohmann::json layer_counts = counts();
+  Rendered r{layer_counts, layer_counts};
   r.full["label"] = kExploredLabel;
   r.full["note"] = note_.empty() ? nlohmann::json(nullptr) : nlohmann::json(note_);
   r.full["leaf_m"] = leaf_m_;
